@@ -1,0 +1,25 @@
+# The two commands of the README, plus the stages they are made of.
+# Every target sets up .venv first (scripts/setup.sh is idempotent and quick when nothing changed).
+
+VENV ?= .venv
+PY := $(VENV)/bin/python
+
+.PHONY: setup demo test lint bench clean
+
+setup:
+	bash scripts/setup.sh
+
+demo: setup
+	$(VENV)/bin/planner-demo
+
+test: setup
+	$(PY) -m pytest -q -p no:cacheprovider test
+
+lint: setup
+	$(VENV)/bin/ruff check .
+
+bench: setup
+	bash scripts/bench.sh
+
+clean:
+	rm -rf build install log runs results

@@ -1,0 +1,18 @@
+# The semantic gate's verdict on one /user_feedback message. Published on /gate_decision
+# (reliable, depth 10) for every message received, accepted or not.
+
+std_msgs/Header header
+# The request text after cleaning (control characters stripped).
+string text
+# "new" (a new preference revision follows), "rephrase" (no replan) or "rejected".
+string decision
+# Why: e.g. "new_assignment", "same_assignments", "empty", "too_long", "unsafe", "rate_limited".
+string reason
+# Best cosine similarity against the accepted texts (0 when not computed).
+float32 similarity
+# The earlier accepted text it matched ("" if none).
+string matched
+# Preference revision published because of this request (0 when none was).
+uint32 preference_revision
+# Extra flags, e.g. "instruction_like".
+string[] flags

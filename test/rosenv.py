@@ -1,0 +1,45 @@
+"""Helpers for tests that run ROS 2 processes: isolated domains and child environments."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import sys
+from typing import Dict, Iterator
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def venv_prefix() -> str:
+    """Return the prefix of the running interpreter (the project venv in tests)."""
+    return sys.prefix
+
+
+def child_env(domain_id: int, **extra: str) -> Dict[str, str]:
+    """Return a full copy of the environment for a ROS child process on `domain_id`.
+
+    The full environment matters: the ROS wheels re-execute Python with LD_LIBRARY_PATH.
+    """
+    env = dict(os.environ)
+    prefixes = [p for p in env.get('AMENT_PREFIX_PATH', '').split(os.pathsep) if p]
+    if venv_prefix() not in prefixes:
+        prefixes.insert(0, venv_prefix())
+    env.update({
+        'AMENT_PREFIX_PATH': os.pathsep.join(prefixes),
+        'ROS_DOMAIN_ID': str(domain_id),
+        'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
+        'PYTHONUNBUFFERED': '1',
+        'PYTHONPATH': os.pathsep.join(x for x in (REPO, env.get('PYTHONPATH', '')) if x),
+    })
+    env.pop('ROS_LOCALHOST_ONLY', None)
+    env.update(extra)
+    return env
+
+
+@contextlib.contextmanager
+def isolated_domain() -> Iterator[int]:
+    """Reserve a ROS_DOMAIN_ID no other test process on this machine is using."""
+    import domain_coordinator
+
+    with domain_coordinator.domain_id() as domain:
+        yield domain
