@@ -1,0 +1,231 @@
+"""The executor node: owns the simulated world, publishes /scene, runs /plan step by step.
+
+An arm thread executes one pick-and-place at a time; ROS callbacks only record the newest
+/plan and /planner_status. At every action boundary the arm thread adopts the newest plan
+revision (waiting, bounded by `replan_wait`, while the replanner is planning something newer),
+so a step of a superseded plan never starts and a step in progress is never cut in half.
+After each step it publishes /action_done and the updated /scene.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import threading
+import time
+from typing import Any, Dict, Optional
+
+from planner_msgs.msg import ActionDone, PlannerStatus
+from planner_msgs.msg import Plan as PlanMsg
+from planner_msgs.msg import Scene as SceneMsg
+import rclpy
+from rclpy.node import Node
+
+from planner_pkg.nodes.common import (
+    ACTION_DONE_QOS,
+    STATE_QOS,
+    TOPIC_ACTION_DONE,
+    TOPIC_PLAN,
+    TOPIC_SCENE,
+    TOPIC_STATUS,
+    ParamSpec,
+    at_least,
+    config_path,
+    declare_parameters,
+    one_of,
+    spin_node,
+    wants_help,
+)
+from planner_pkg.nodes.sequencer import NextStep, StepSequencer
+from planner_pkg.ros_conversions import action_done_msg, plan_from_msg, scene_to_msg
+
+NODE_NAME = 'executor'
+
+PARAMS = [
+    ParamSpec('sim', 'pybullet', 'World to drive: pybullet (sim_bridge.World) or fake '
+              '(in-memory, for tests).', one_of(('pybullet', 'fake'))),
+    ParamSpec('scene_file', 'living_room', 'Scene file: a path, or a name under '
+              'config/scenes/ of the installed package (used when objects is empty).'),
+    ParamSpec('objects', [], 'Object names for a generated scene (overrides scene_file).',
+              kind='string_array'),
+    ParamSpec('receptacles', [], 'Receptacle names for a generated scene (with objects).',
+              kind='string_array'),
+    ParamSpec('seed', 0, 'Random seed of the simulated world.', at_least(0)),
+    ParamSpec('gui', False, 'Open the PyBullet GUI instead of headless DIRECT mode.'),
+    ParamSpec('replan_wait', 10.0, 'Longest wait in seconds at an action boundary while the '
+              'replanner is planning a newer plan; then the current plan continues.',
+              at_least(0.0)),
+    ParamSpec('max_retries', 1, 'Times a failed step is retried before moving on.',
+              at_least(0)),
+    ParamSpec('snapshot_dir', '', 'Folder for a PNG snapshot after every step ("" = none).'),
+    ParamSpec('fake_step_time', 0.05, 'Seconds one step takes in the fake world.',
+              at_least(0.0)),
+]
+
+
+def make_world(values: Dict[str, Any]):
+    """Build the world the parameters describe (sim_bridge imported only for pybullet)."""
+    objects, receptacles = list(values['objects']), list(values['receptacles'])
+    if values['sim'] == 'fake':
+        from planner_pkg.nodes.fake_world import FakeWorld
+        if not objects:
+            objects, receptacles = _names_from_scene_file(config_path(values['scene_file'],
+                                                                      'scenes'))
+        return FakeWorld(objects, receptacles, step_time=values['fake_step_time'])
+    from sim_bridge import World
+    if objects:
+        return World.from_names(objects, receptacles, seed=values['seed'], gui=values['gui'])
+    return World.from_file(config_path(values['scene_file'], 'scenes'), seed=values['seed'],
+                           gui=values['gui'])
+
+
+def _names_from_scene_file(path: str):
+    import yaml
+
+    with open(path, encoding='utf-8') as stream:
+        data = yaml.safe_load(stream) or {}
+
+    def names(key):
+        return [e['name'] if isinstance(e, dict) else str(e) for e in data.get(key) or []]
+    return names('objects'), names('receptacles')
+
+
+def _slug(text: str) -> str:
+    return re.sub(r'[^a-z0-9]+', '_', text.lower()).strip('_')
+
+
+class ExecutorNode(Node):
+    """Execute the newest plan on the world, one uninterrupted step at a time."""
+
+    def __init__(self, world: Optional[object] = None,
+                 sequencer: Optional[StepSequencer] = None, start: bool = True,
+                 **node_kwargs: Any) -> None:
+        super().__init__(NODE_NAME, **node_kwargs)
+        self.params = declare_parameters(self, PARAMS)
+        self.world = world if world is not None else make_world(self.params)
+        self.sequencer = sequencer or StepSequencer(replan_wait=self.params['replan_wait'],
+                                                    max_retries=self.params['max_retries'])
+        self._scene_pub = self.create_publisher(SceneMsg, TOPIC_SCENE, STATE_QOS)
+        self._done_pub = self.create_publisher(ActionDone, TOPIC_ACTION_DONE, ACTION_DONE_QOS)
+        self.create_subscription(PlanMsg, TOPIC_PLAN, self._on_plan, STATE_QOS)
+        self.create_subscription(PlannerStatus, TOPIC_STATUS, self._on_status, STATE_QOS)
+        self.steps_done = 0
+        self._stopping = threading.Event()
+        self._arm = threading.Thread(target=self._arm_loop, name='executor-arm', daemon=True)
+        self.publish_scene()
+        self.get_logger().info(
+            f'world ready ({self.params["sim"]}): {len(self.world.object_names)} objects, '
+            f'receptacles {", ".join(self.world.receptacle_names)}')
+        if start:
+            self._arm.start()
+
+    # -- ROS side ------------------------------------------------------------------------
+
+    def _on_plan(self, msg: PlanMsg) -> None:
+        if self.sequencer.offer_plan(plan_from_msg(msg)):
+            self.get_logger().info(f'received plan revision {msg.revision} '
+                                   f'({len(msg.steps)} steps); adopted at the next boundary')
+
+    def _on_status(self, msg: PlannerStatus) -> None:
+        self.sequencer.set_status(msg.state, msg.revision, msg.preference_revision)
+
+    def publish_scene(self) -> None:
+        """Publish the world's objects, receptacles and where each object rests now."""
+        msg = scene_to_msg(self.world.object_names, self.world.receptacle_names,
+                           self.world.placements())
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self._safe_publish(self._scene_pub, msg)
+
+    def _safe_publish(self, publisher, msg) -> None:
+        try:
+            if self.context.ok():
+                publisher.publish(msg)
+        except Exception as exc:  # noqa: BLE001 - publishing races with shutdown
+            if self.context.ok():
+                raise
+            self.get_logger().debug(f'not published during shutdown: {exc}')
+
+    def _publish_done(self, nxt: NextStep, success: bool, reason: str, sim_time: float,
+                      wall_time: float) -> None:
+        msg = action_done_msg(nxt.plan_revision, nxt.index, nxt.step, success, reason,
+                              sim_time, wall_time)
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self._safe_publish(self._done_pub, msg)
+
+    # -- arm thread ----------------------------------------------------------------------
+
+    def _on_skip(self, nxt: NextStep) -> None:
+        self.get_logger().info(f'plan {nxt.plan_revision} step {nxt.index}: '
+                               f'{nxt.step.object_name} already in {nxt.step.receptacle}')
+        self._publish_done(nxt, True, 'already_in_place', 0.0, 0.0)
+
+    def _arm_loop(self) -> None:
+        while not self._stopping.is_set():
+            nxt = self.sequencer.next_step(self.world.where, on_skip=self._on_skip)
+            if nxt is None:
+                break
+            self._execute(nxt)
+
+    def _execute(self, nxt: NextStep) -> None:
+        step = nxt.step
+        retry = f' (attempt {nxt.attempt})' if nxt.attempt > 1 else ''
+        self.get_logger().info(f'plan {nxt.plan_revision} step {nxt.index}: '
+                               f'pick_and_place({step.object_name!r}, {step.receptacle!r})'
+                               f'{retry}')
+        started = time.monotonic()
+        try:
+            result = self.world.pick_and_place(step.object_name, step.receptacle)
+            success, reason = bool(result.success), str(result.reason)
+            sim_time = float(result.sim_time)
+        except Exception as exc:  # noqa: BLE001 - a world bug must not kill the arm thread
+            success, reason, sim_time = False, f'error: {exc}', 0.0
+        self.steps_done += 1
+        folder = self.params['snapshot_dir']
+        if folder:
+            os.makedirs(folder, exist_ok=True)
+            name = (f'step_{self.steps_done:02d}_p{nxt.plan_revision}_'
+                    f'{_slug(step.object_name)}.png')
+            try:
+                self.world.snapshot(os.path.join(folder, name))
+            except Exception as exc:  # noqa: BLE001 - a missing picture is not fatal
+                self.get_logger().warning(f'snapshot failed: {exc}')
+        wall_time = time.monotonic() - started
+        self.sequencer.report(success)
+        level = self.get_logger().info if success else self.get_logger().warning
+        level(f'plan {nxt.plan_revision} step {nxt.index} done: '
+              f'{"ok" if success else "FAILED " + reason} ({wall_time:.2f} s)')
+        self._publish_done(nxt, success, reason, sim_time, wall_time)
+        self.publish_scene()
+
+    def stop(self, timeout: float = 60.0) -> None:
+        """Let the step in progress finish, then stop the arm thread."""
+        self._stopping.set()
+        self.sequencer.stop()
+        if self._arm.is_alive() and threading.current_thread() is not self._arm:
+            self._arm.join(timeout)
+
+    def destroy_node(self) -> None:
+        """Stop the arm (finishing its step), close the world, destroy the node."""
+        self.stop()
+        try:
+            self.world.close()
+        finally:
+            super().destroy_node()
+
+
+def main(args=None) -> None:
+    """Run the executor node until Ctrl-C."""
+    if wants_help(args, NODE_NAME, 'run /plan on the simulated arm, publish /scene and '
+                  '/action_done', PARAMS):
+        return
+    rclpy.init(args=args)
+    try:
+        node = ExecutorNode()
+    except Exception:
+        rclpy.try_shutdown()
+        raise
+    spin_node(node)
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,70 @@
+"""Plan diffing and formatting for the nodes and the command-line tools (no rclpy)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Dict, List, Mapping, Optional, Sequence, Tuple
+
+Step = Tuple[str, str]
+
+
+@dataclass
+class PlanDiff:
+    """How a new plan's destinations differ from the previous plan's."""
+
+    added: List[Step] = field(default_factory=list)
+    changed: List[Tuple[str, str, str]] = field(default_factory=list)  # object, old, new
+    removed: List[Step] = field(default_factory=list)
+    unchanged: List[Step] = field(default_factory=list)
+
+    @property
+    def empty(self) -> bool:
+        """Return True when no destination changed."""
+        return not (self.added or self.changed or self.removed)
+
+
+def destinations(steps: Sequence[Step]) -> Dict[str, str]:
+    """Return object -> final receptacle of a step list (a later step wins)."""
+    out: Dict[str, str] = {}
+    for obj, receptacle in steps:
+        out[obj] = receptacle
+    return out
+
+
+def diff_plans(old: Optional[Sequence[Step]], new: Sequence[Step]) -> PlanDiff:
+    """Compare two step lists by destination; `old` None means there was no plan before."""
+    before = destinations(old or [])
+    after = destinations(new)
+    diff = PlanDiff()
+    for obj, receptacle in after.items():
+        if obj not in before:
+            diff.added.append((obj, receptacle))
+        elif before[obj] != receptacle:
+            diff.changed.append((obj, before[obj], receptacle))
+        else:
+            diff.unchanged.append((obj, receptacle))
+    diff.removed = [(obj, r) for obj, r in before.items() if obj not in after]
+    return diff
+
+
+def format_diff(diff: PlanDiff, indent: str = '  ') -> List[str]:
+    """Return readable lines: `~` changed, `+` added, `-` no longer in the plan."""
+    lines = [f'{indent}~ {obj}: {old} -> {new}' for obj, old, new in diff.changed]
+    lines += [f'{indent}+ {obj} -> {r}' for obj, r in diff.added]
+    lines += [f'{indent}- {obj} (was -> {r}; done or no longer planned)'
+              for obj, r in diff.removed]
+    if not lines:
+        lines.append(f'{indent}(no destination changed)')
+    return lines
+
+
+def format_steps(steps: Sequence[Step], indent: str = '  ') -> List[str]:
+    """Return one numbered line per step."""
+    return [f'{indent}{i}. {obj} -> {r}' for i, (obj, r) in enumerate(steps)]
+
+
+def unsatisfied(final: Mapping[str, Optional[str]],
+                expected: Mapping[str, str]) -> List[Tuple[str, str, Optional[str]]]:
+    """Return (object, expected, actual) for every object not where `expected` wants it."""
+    return [(obj, want, final.get(obj)) for obj, want in expected.items()
+            if final.get(obj) != want]

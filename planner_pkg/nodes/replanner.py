@@ -1,0 +1,217 @@
+"""The replanner node: turns /scene + /preference into /plan, off the ROS executor.
+
+Planning runs on a worker thread (`PlanCoordinator`), so callbacks never wait on an LLM.
+On a new preference it plans the objects not yet placed and passes the placed ones as
+`placed`, so the planner adds a move step for any the new preference sends elsewhere. A newer
+preference cancels the call in flight; a burst of preferences yields one plan for the newest.
+"""
+
+from __future__ import annotations
+
+import threading
+from typing import Any, Dict, Optional
+
+from planner_msgs.msg import ActionDone, PlannerStatus
+from planner_msgs.msg import Plan as PlanMsg
+from planner_msgs.msg import Preference as PreferenceMsg
+from planner_msgs.msg import Scene as SceneMsg
+import rclpy
+from rclpy.node import Node
+
+from planner_pkg.core.types import Plan, Preference, Scene
+from planner_pkg.nodes.common import (
+    ACTION_DONE_QOS,
+    BACKENDS,
+    STATE_QOS,
+    STRATEGIES,
+    TOPIC_ACTION_DONE,
+    TOPIC_PLAN,
+    TOPIC_PREFERENCE,
+    TOPIC_SCENE,
+    TOPIC_STATUS,
+    ParamSpec,
+    at_least,
+    declare_parameters,
+    llm_options,
+    one_of,
+    resolve_backend,
+    spin_node,
+    wants_help,
+)
+from planner_pkg.nodes.coordinator import PlanCoordinator, PlanRequest
+from planner_pkg.ros_conversions import (
+    locations_from_msg,
+    plan_to_msg,
+    preference_from_msg,
+    status_msg,
+)
+
+NODE_NAME = 'replanner'
+
+PARAMS = [
+    ParamSpec('backend', 'auto', 'Planner backend: auto (gemini when GEMINI_API_KEY or '
+              'GOOGLE_API_KEY is set, else embedding), embedding, gemini, openai, local, '
+              'scripted, replay.', one_of(BACKENDS)),
+    ParamSpec('strategy', 'few_shot', 'Prompting strategy of an LLM backend.',
+              one_of(STRATEGIES)),
+    ParamSpec('self_repair', False, 'Run the self-repair post-pass on LLM plans.'),
+    ParamSpec('model', '', 'Model name or path for the LLM backend ("" = its default).'),
+    ParamSpec('scripted_file', '', 'Replies file for the scripted or replay backend.'),
+    ParamSpec('base_url', '', 'Server URL for the openai backend ("" = its default).'),
+    ParamSpec('plan_timeout', 60.0, 'Seconds before a planner call is abandoned (status '
+              'failed); 0 disables the timeout.', at_least(0.0)),
+    ParamSpec('llm_delay', 0.0, 'Extra seconds every planner call takes (a test aid to '
+              'exercise supersession; keep 0).', at_least(0.0)),
+]
+
+
+class DelayedPlanner:
+    """Wrap a planner so every call first waits `delay` seconds (cancellable)."""
+
+    def __init__(self, planner: object, delay: float) -> None:
+        self._planner = planner
+        self.delay = delay
+        self.name = getattr(planner, 'name', 'unknown')
+        self.strategy = getattr(planner, 'strategy', '')
+
+    def plan(self, scene: Scene, preference: Preference, placed=None, cancel=None) -> Plan:
+        """Wait, then plan; raise the core's PlanCancelled if cancelled meanwhile."""
+        event = cancel or threading.Event()
+        if event.wait(self.delay):
+            from planner_pkg.core.planner import PlanCancelled
+            raise PlanCancelled('cancelled by a newer preference')
+        return self._planner.plan(scene, preference, placed=placed, cancel=cancel)
+
+
+def build_planner(values: Dict[str, Any], logger=None) -> object:
+    """Build the planner the parameters name (the core imported lazily)."""
+    from planner_pkg.core.planner import make_planner
+
+    backend, why = resolve_backend(values['backend'])
+    if logger is not None:
+        logger.info(why)
+    options = llm_options(backend, values['model'], values['scripted_file'],
+                          values['base_url'])
+    planner = make_planner(backend=backend, strategy=values['strategy'],
+                           self_repair=values['self_repair'], **options)
+    if values['llm_delay'] > 0:
+        planner = DelayedPlanner(planner, values['llm_delay'])
+    return planner
+
+
+class ReplannerNode(Node):
+    """Plan on worker threads; publish /plan and /planner_status."""
+
+    def __init__(self, planner: Optional[object] = None, **node_kwargs: Any) -> None:
+        super().__init__(NODE_NAME, **node_kwargs)
+        self.params = declare_parameters(self, PARAMS)
+        self.planner = planner if planner is not None else build_planner(self.params,
+                                                                        self.get_logger())
+        self._lock = threading.RLock()
+        self._plan_pub = self.create_publisher(PlanMsg, TOPIC_PLAN, STATE_QOS)
+        self._status_pub = self.create_publisher(PlannerStatus, TOPIC_STATUS, STATE_QOS)
+        self.coordinator = PlanCoordinator(self.planner, self._publish_plan,
+                                           self._publish_status,
+                                           timeout=self.params['plan_timeout'])
+        self.scene: Optional[SceneMsg] = None
+        self.preference: Optional[Preference] = None
+        self.placed: Dict[str, str] = {}
+        self.revision = 0
+        self.planned_preference: Optional[int] = None
+        self._scene_key: Optional[tuple] = None
+        self.create_subscription(SceneMsg, TOPIC_SCENE, self._on_scene, STATE_QOS)
+        self.create_subscription(PreferenceMsg, TOPIC_PREFERENCE, self._on_preference,
+                                 STATE_QOS)
+        self.create_subscription(ActionDone, TOPIC_ACTION_DONE, self._on_done, ACTION_DONE_QOS)
+        self._publish_status('idle', 0, 'waiting for /scene and /preference')
+        self.get_logger().info(f'planner {getattr(self.planner, "name", "?")} / '
+                               f'{getattr(self.planner, "strategy", "?")} ready')
+
+    # -- inputs --------------------------------------------------------------------------
+
+    def _on_scene(self, msg: SceneMsg) -> None:
+        with self._lock:
+            self.scene = msg
+            self.placed = locations_from_msg(msg)
+            key = (tuple(msg.objects), tuple(msg.receptacles))
+            changed = key != self._scene_key
+            self._scene_key = key
+        if changed:
+            self.get_logger().info(f'scene: {len(msg.objects)} objects, '
+                                   f'{len(msg.receptacles)} receptacles')
+            self._replan('new scene')
+
+    def _on_preference(self, msg: PreferenceMsg) -> None:
+        with self._lock:
+            if self.preference is not None and msg.revision <= self.preference.revision:
+                return
+            self.preference = preference_from_msg(msg)
+        self.get_logger().info(f'preference revision {msg.revision} ({msg.source})')
+        self._replan(f'preference revision {msg.revision}')
+
+    def _on_done(self, msg: ActionDone) -> None:
+        with self._lock:
+            self.revision = max(self.revision, int(msg.plan_revision))
+            if msg.success:
+                self.placed[msg.object_name] = msg.receptacle
+
+    # -- planning ------------------------------------------------------------------------
+
+    def _replan(self, why: str) -> None:
+        with self._lock:
+            if self.scene is None or self.preference is None:
+                return
+            objects = [o for o in self.scene.objects if o not in self.placed]
+            placed = {o: r for o, r in self.placed.items() if o in self.scene.objects}
+            scene = Scene.of(objects, self.scene.receptacles)
+            preference = self.preference
+        generation = self.coordinator.request(scene, preference, placed)
+        self.get_logger().info(f'plan request {generation} ({why}): {len(objects)} to place, '
+                               f'{len(placed)} already placed')
+
+    def _publish_plan(self, plan: Plan, request: PlanRequest) -> None:
+        with self._lock:
+            self.revision += 1
+            plan.revision = self.revision
+            plan.preference_revision = request.preference.revision
+            plan.preference = plan.preference or request.preference.text
+            plan.backend = plan.backend or getattr(self.planner, 'name', '')
+            plan.strategy = plan.strategy or getattr(self.planner, 'strategy', '')
+            msg = plan_to_msg(plan)
+            msg.header.stamp = self.get_clock().now().to_msg()
+            self._plan_pub.publish(msg)
+            self.planned_preference = request.preference.revision
+            self._publish_status('ready', request.preference.revision,
+                                 f'{plan.backend}/{plan.strategy}, {len(plan.steps)} steps')
+        self.get_logger().info(f'published plan revision {plan.revision} for preference '
+                               f'revision {request.preference.revision}: '
+                               f'{len(plan.steps)} steps')
+
+    def _publish_status(self, state: str, preference_revision: int, detail: str) -> None:
+        with self._lock:
+            msg = status_msg(state, self.revision, preference_revision, detail)
+            msg.header.stamp = self.get_clock().now().to_msg()
+            if self.context.ok():
+                self._status_pub.publish(msg)
+
+    def destroy_node(self) -> None:
+        """Cancel the call in flight, then destroy the node."""
+        self.coordinator.close()
+        super().destroy_node()
+
+
+def main(args=None) -> None:
+    """Run the replanner node until Ctrl-C."""
+    if wants_help(args, NODE_NAME, 'plan /scene + /preference into /plan', PARAMS):
+        return
+    rclpy.init(args=args)
+    try:
+        node = ReplannerNode()
+    except Exception:
+        rclpy.try_shutdown()
+        raise
+    spin_node(node)
+
+
+if __name__ == '__main__':
+    main()

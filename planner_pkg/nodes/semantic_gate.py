@@ -1,0 +1,138 @@
+"""The semantic_gate node: decides whether each /user_feedback is new, a rephrasing, or rejected.
+
+It publishes a /gate_decision for every message and, only for a `new` request, the next
+/preference revision (the merged history: old rules hold where the new request is silent).
+The decision itself is `planner_pkg.gate.SemanticGate` (pure Python).
+"""
+
+from __future__ import annotations
+
+import threading
+from typing import Any, List, Optional
+
+from planner_msgs.msg import GateDecision
+from planner_msgs.msg import Preference as PreferenceMsg
+from planner_msgs.msg import Scene as SceneMsg
+import rclpy
+from rclpy.node import Node
+from std_msgs.msg import String
+
+from planner_pkg.core.types import Preference
+from planner_pkg.nodes.common import (
+    FEEDBACK_QOS,
+    GATE_QOS,
+    STATE_QOS,
+    TOPIC_FEEDBACK,
+    TOPIC_GATE,
+    TOPIC_PREFERENCE,
+    TOPIC_SCENE,
+    ParamSpec,
+    declare_parameters,
+    spin_node,
+    wants_help,
+)
+from planner_pkg.ros_conversions import gate_decision_msg, preference_from_msg, preference_to_msg
+
+NODE_NAME = 'semantic_gate'
+
+PARAMS = [
+    ParamSpec('config_file', '', 'Gate configuration YAML (thresholds, safety policy, rate '
+              'limit); "" = the calibrated defaults shipped with planner_pkg.gate.'),
+    ParamSpec('warm_up', True, 'Load the sentence-embedding model at start-up instead of on '
+              'the first request.'),
+]
+
+
+def build_gate(values: dict) -> object:
+    """Build the `SemanticGate` the parameters describe (imported lazily)."""
+    from planner_pkg import gate as gate_pkg
+
+    config = None
+    if values['config_file']:
+        config = gate_pkg.GateConfig.from_file(values['config_file'])
+    return gate_pkg.SemanticGate(config=config)
+
+
+class SemanticGateNode(Node):
+    """Gate /user_feedback; publish /gate_decision and, on `new`, /preference."""
+
+    def __init__(self, gate: Optional[object] = None, **node_kwargs: Any) -> None:
+        super().__init__(NODE_NAME, **node_kwargs)
+        self.params = declare_parameters(self, PARAMS)
+        self.gate = gate if gate is not None else build_gate(self.params)
+        self._lock = threading.Lock()
+        self.preference: Optional[Preference] = None
+        self.receptacles: List[str] = []
+        self._preference_pub = self.create_publisher(PreferenceMsg, TOPIC_PREFERENCE,
+                                                     STATE_QOS)
+        self._decision_pub = self.create_publisher(GateDecision, TOPIC_GATE, GATE_QOS)
+        self.create_subscription(PreferenceMsg, TOPIC_PREFERENCE, self._on_preference,
+                                 STATE_QOS)
+        self.create_subscription(SceneMsg, TOPIC_SCENE, self._on_scene, STATE_QOS)
+        self.create_subscription(String, TOPIC_FEEDBACK, self._on_feedback, FEEDBACK_QOS)
+        if self.params['warm_up']:
+            self._warm_up()
+        self.get_logger().info('semantic gate ready')
+
+    def _warm_up(self) -> None:
+        warm = getattr(self.gate, 'warm_up', None)
+        if callable(warm):
+            warm()
+            return
+        try:
+            from planner_pkg.core.embeddings import shared_embedder
+            shared_embedder().encode(['put the toys in the box'])
+        except Exception as exc:  # noqa: BLE001 - warm-up is an optimisation only
+            self.get_logger().warning(f'embedding warm-up skipped: {exc}')
+
+    def _on_preference(self, msg: PreferenceMsg) -> None:
+        with self._lock:
+            if self.preference is None or msg.revision > self.preference.revision:
+                self.preference = preference_from_msg(msg)
+
+    def _on_scene(self, msg: SceneMsg) -> None:
+        with self._lock:
+            self.receptacles = list(msg.receptacles)
+
+    def _on_feedback(self, msg: String) -> None:
+        with self._lock:
+            current = self.preference or Preference(text='', revision=0, history=[])
+            receptacles = list(self.receptacles)
+        result = self.gate.decide(msg.data, current, receptacles)
+        revision = 0
+        if result.decision == 'new':
+            if self.preference is None:
+                nxt = Preference(text=result.text, revision=1, source='feedback',
+                                 history=[result.text])
+            else:
+                nxt = current.with_update(result.text)
+            with self._lock:
+                self.preference = nxt
+            revision = nxt.revision
+            self._preference_pub.publish(preference_to_msg(nxt))
+        decision = gate_decision_msg(result, revision)
+        decision.header.stamp = self.get_clock().now().to_msg()
+        self._decision_pub.publish(decision)
+        detail = f' -> preference revision {revision}' if revision else ''
+        matched = f', matched {result.matched!r}' if result.matched else ''
+        self.get_logger().info(f'{result.decision} ({result.reason}, similarity '
+                               f'{result.similarity:.2f}{matched}){detail}: '
+                               f'{result.text[:80]!r}')
+
+
+def main(args=None) -> None:
+    """Run the semantic gate node until Ctrl-C."""
+    if wants_help(args, NODE_NAME, 'gate /user_feedback into /gate_decision and /preference',
+                  PARAMS):
+        return
+    rclpy.init(args=args)
+    try:
+        node = SemanticGateNode()
+    except Exception:
+        rclpy.try_shutdown()
+        raise
+    spin_node(node)
+
+
+if __name__ == '__main__':
+    main()

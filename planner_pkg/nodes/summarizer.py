@@ -1,0 +1,160 @@
+"""The summarizer node: generalises example placements into the first /preference.
+
+It reads example placements (a file under config/examples/ or an inline list), takes the
+receptacles from the file or from /scene, asks the configured backend for a TidyBot-style
+summary on a worker thread, and publishes /preference revision 0 (source `summary`) once.
+If a newer preference is already on /preference (a late start), it publishes nothing.
+"""
+
+from __future__ import annotations
+
+import threading
+from typing import Any, List, Optional, Sequence, Tuple
+
+from planner_msgs.msg import Preference as PreferenceMsg
+from planner_msgs.msg import Scene as SceneMsg
+import rclpy
+from rclpy.node import Node
+
+from planner_pkg.core.types import Placement, Preference
+from planner_pkg.nodes.common import (
+    BACKENDS,
+    STATE_QOS,
+    TOPIC_PREFERENCE,
+    TOPIC_SCENE,
+    ParamSpec,
+    config_path,
+    declare_parameters,
+    llm_options,
+    load_examples,
+    one_of,
+    parse_inline_examples,
+    resolve_backend,
+    spin_node,
+    wants_help,
+)
+from planner_pkg.ros_conversions import preference_to_msg
+
+NODE_NAME = 'summarizer'
+
+PARAMS = [
+    ParamSpec('examples_file', 'living_room', 'Example placements: a path, or a name under '
+              'config/examples/ of the installed package (ignored when examples is set).'),
+    ParamSpec('examples', [], 'Inline example placements, each "object -> receptacle".',
+              kind='string_array'),
+    ParamSpec('use_scene_receptacles', True, 'Summarise over the receptacles of /scene (wait '
+              'for it); false uses the receptacles of the examples file.'),
+    ParamSpec('backend', 'auto', 'Summary backend: auto (gemini when a key is set, else '
+              'embedding), embedding, gemini, openai, local, scripted, replay.',
+              one_of(BACKENDS)),
+    ParamSpec('model', '', 'Model name or path for the LLM backend ("" = its default).'),
+    ParamSpec('scripted_file', '', 'Replies file for the scripted or replay backend.'),
+    ParamSpec('base_url', '', 'Server URL for the openai backend ("" = its default).'),
+]
+
+Summarize = Any  # Callable[[Sequence[Placement], Sequence[str]], str]
+
+
+def load_example_placements(values: dict) -> Tuple[List[Placement], List[str]]:
+    """Return the example placements and the file's receptacles from the parameters."""
+    if values['examples']:
+        pairs = parse_inline_examples(values['examples'])
+        receptacles: List[str] = []
+    else:
+        data = load_examples(config_path(values['examples_file'], 'examples'))
+        pairs, receptacles = data['examples'], data['receptacles']
+    examples = [Placement(o, r) for o, r in pairs]
+    if not receptacles:
+        receptacles = list(dict.fromkeys(p.receptacle for p in examples))
+    return examples, receptacles
+
+
+def build_summarize(values: dict, logger=None) -> Summarize:
+    """Return a summarize(examples, receptacles) function for the configured backend."""
+    from planner_pkg.core.planner import summarize
+
+    backend, why = resolve_backend(values['backend'])
+    if logger is not None:
+        logger.info(why)
+    options = llm_options(backend, values['model'], values['scripted_file'],
+                          values['base_url'])
+
+    def run(examples: Sequence[Placement], receptacles: Sequence[str]) -> str:
+        return summarize(examples, receptacles, backend=backend, **options)
+    return run
+
+
+class SummarizerNode(Node):
+    """Publish the summary of the example placements as /preference revision 0."""
+
+    def __init__(self, summarize: Optional[Summarize] = None,
+                 examples: Optional[Sequence[Placement]] = None, **node_kwargs: Any) -> None:
+        super().__init__(NODE_NAME, **node_kwargs)
+        self.params = declare_parameters(self, PARAMS)
+        if examples is None:
+            self.examples, self.file_receptacles = load_example_placements(self.params)
+        else:
+            self.examples = list(examples)
+            self.file_receptacles = list(dict.fromkeys(p.receptacle for p in self.examples))
+        self.summarize = summarize or build_summarize(self.params, self.get_logger())
+        self._lock = threading.Lock()
+        self._started = False
+        self.seen_revision: Optional[int] = None
+        self.published: Optional[Preference] = None
+        self._pub = self.create_publisher(PreferenceMsg, TOPIC_PREFERENCE, STATE_QOS)
+        self.create_subscription(PreferenceMsg, TOPIC_PREFERENCE, self._on_preference,
+                                 STATE_QOS)
+        self.get_logger().info(f'{len(self.examples)} example placements loaded')
+        if self.params['use_scene_receptacles']:
+            self.create_subscription(SceneMsg, TOPIC_SCENE, self._on_scene, STATE_QOS)
+        else:
+            self._start(self.file_receptacles)
+
+    def _on_preference(self, msg: PreferenceMsg) -> None:
+        if self.published is None or msg.revision > self.published.revision:
+            self.seen_revision = max(self.seen_revision or 0, int(msg.revision))
+
+    def _on_scene(self, msg: SceneMsg) -> None:
+        self._start(list(msg.receptacles))
+
+    def _start(self, receptacles: List[str]) -> None:
+        with self._lock:
+            if self._started:
+                return
+            self._started = True
+        threading.Thread(target=self._summarize, args=(receptacles,), name='summarize',
+                         daemon=True).start()
+
+    def _summarize(self, receptacles: List[str]) -> None:
+        try:
+            text = self.summarize(self.examples, receptacles)
+        except Exception as exc:  # noqa: BLE001 - report any backend failure clearly
+            self.get_logger().error(f'summary failed: {exc}')
+            return
+        if self.seen_revision is not None and self.seen_revision > 0:
+            self.get_logger().info(f'preference revision {self.seen_revision} already '
+                                   'published; the summary is not needed')
+            return
+        preference = Preference(text=text, revision=0, source='summary', history=[text],
+                                examples=list(self.examples))
+        self.published = preference
+        if self.context.ok():
+            self._pub.publish(preference_to_msg(preference))
+        self.get_logger().info(f'preference revision 0: {text!r}')
+
+
+def main(args=None) -> None:
+    """Run the summarizer node until Ctrl-C."""
+    if wants_help(args, NODE_NAME, 'summarise example placements into /preference', PARAMS):
+        return
+    rclpy.init(args=args)
+    try:
+        node = SummarizerNode()
+    except Exception:
+        rclpy.try_shutdown()
+        raise
+    spin_node(node)
+
+
+if __name__ == '__main__':
+    main()
