@@ -1,0 +1,403 @@
+"""The `embedding` planner: places objects with MiniLM sentence embeddings, no generative model.
+
+Evidence, combined per object and receptacle:
+- the rules read from the preference text (`language.read_preference`), each scored by the
+  cosine between the object name and the rule's category phrase, with "other X" rules yielding
+  to more specific ones, "everything else" a fixed default, "non-X" an exclusion, and attribute
+  axes (colour, cleanliness, size, weight, material, ...) decided by the object's own cue words
+  or its closeness to the pole descriptions, not by its noun;
+- the example placements (nearest neighbours and receptacle centroids), which speak for the
+  original preference only.
+Later requests in `preference.history` override the earlier assignment for the objects they
+speak about (a restated category moves its whole group; a new or narrower category moves the
+objects that fit it better than their current rule), swaps exchange two groups, and the rest
+keeps its place.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+import logging
+import threading
+import time
+from typing import Dict, List, Mapping, Optional, Sequence, Tuple
+
+import numpy as np
+
+from planner_pkg.core.offline.language import (
+    Reading,
+    Rule,
+    mentions_object,
+    read_preference,
+    tokenize,
+)
+from planner_pkg.core.offline.vocabulary import AttributePole, load_vocabulary
+from planner_pkg.core.types import Placement, Plan, PlanDiagnostics, Preference, Scene
+
+LOG = logging.getLogger(__name__)
+
+
+class PlanCancelled(Exception):
+    """Planning was cancelled (a newer preference arrived)."""
+
+
+@dataclass
+class Options:
+    """Weights of the offline planner (general settings, not per-dataset)."""
+
+    other_margin: float = 0.08     # "other X" yields this much to a specific rule
+    else_score: float = 0.25       # score of an "everything else" rule
+    non_weight: float = 1.0        # how hard "non-X" pushes away objects like X
+    missing_text: float = 0.15     # text score of a receptacle the text never names
+    example_weight: float = 1.0    # weight of the example evidence against the text
+    centroid_share: float = 0.4    # example score = (1 - s) * nearest + s * centroid
+    attribute_weight: float = 0.5  # weight of an attribute axis between rival rules
+    cue_strength: float = 1.0      # affinity of an explicit cue word in an object's name
+    attribute_scale: float = 8.0   # scale of embedding affinity to a pole description
+    restate_threshold: float = 0.72  # update category this close to an old one restates it
+    cover_margin: float = 0.05     # an update rule takes an object that fits it this well
+    cover_floor: float = 0.25      # ... and at least this well
+    named_near: float = 0.75       # objects this close to a named example go with it
+    name_prior: float = 0.1        # weight of receptacle-name similarity (commonsense)
+
+
+@dataclass
+class _Context:
+    """Embeddings of every text one plan needs, encoded in one batch."""
+
+    vectors: Dict[str, np.ndarray] = field(default_factory=dict)
+
+    def sim(self, a: str, b: str) -> float:
+        return float(self.vectors[a] @ self.vectors[b])
+
+
+class OfflinePlanner:
+    """Plan with sentence embeddings over the preference's clauses and its example placements."""
+
+    name = 'embedding'
+    strategy = 'offline'
+
+    def __init__(self, embedder=None, **options) -> None:
+        """Use `embedder` (default: the shared MiniLM) and override `Options` by keyword."""
+        self._embedder = embedder
+        unknown = set(options) - set(Options.__dataclass_fields__)
+        if unknown:
+            raise TypeError(f'unknown offline planner option(s): {", ".join(sorted(unknown))}')
+        self.options = Options(**options)
+
+    @property
+    def embedder(self):
+        """Return the embedder, loading the shared one on first use."""
+        if self._embedder is None:
+            from planner_pkg.core.embeddings import shared_embedder
+            self._embedder = shared_embedder()
+        return self._embedder
+
+    # ------------------------------------------------------------------ public API
+    def plan(self, scene: Scene, preference: Preference,
+             placed: Optional[Mapping[str, str]] = None,
+             cancel: Optional[threading.Event] = None) -> Plan:
+        """Return a complete plan: a step per scene object, a move per misplaced object."""
+        started = time.monotonic()
+        placed = dict(placed or {})
+        diagnostics = PlanDiagnostics()
+        receptacles = list(scene.receptacles)
+        objects = [o for o in scene.objects if o not in placed]
+        if len(objects) != len(scene.objects):
+            diagnostics.add('dropped_duplicate', 'objects already placed were not planned again')
+        choice = self.assign(objects + list(placed), receptacles, preference, cancel)
+        steps = [Placement(o, choice[o]) for o in placed if choice[o] != placed[o]]
+        steps += [Placement(o, choice[o]) for o in objects]
+        diagnostics.seconds = time.monotonic() - started
+        return Plan(steps=steps, preference_revision=preference.revision,
+                    preference=preference.text, strategy=self.strategy, backend=self.name,
+                    diagnostics=diagnostics)
+
+    def assign(self, objects: Sequence[str], receptacles: Sequence[str],
+               preference: Preference,
+               cancel: Optional[threading.Event] = None) -> Dict[str, str]:
+        """Return object -> receptacle for every object, under the whole preference history."""
+        objects = list(dict.fromkeys(objects))
+        if not objects:
+            return {}
+        if not receptacles:
+            raise ValueError('the scene has no receptacles')
+        history = list(preference.history) or ([preference.text] if preference.text else [])
+        readings = [read_preference(t, receptacles, k) for k, t in enumerate(history)]
+        examples = [e for e in preference.examples if e.receptacle in receptacles]
+        _check(cancel)
+        ctx = self._embed(objects, receptacles, readings, examples)
+        _check(cancel)
+        original = readings[0] if readings else Reading([])
+        scores, member = self._score(objects, receptacles, original, examples, ctx)
+        choice = {o: receptacles[int(np.argmax(scores[i]))] for i, o in enumerate(objects)}
+        rules = list(original.rules)
+        for reading in readings[1:]:
+            _check(cancel)
+            choice, member = self._apply_update(objects, receptacles, reading, rules, choice,
+                                                member, scores, ctx)
+            rules += reading.rules
+        return choice
+
+    # ------------------------------------------------------------------ embedding
+    def _embed(self, objects, receptacles, readings, examples) -> _Context:
+        texts = set(objects) | set(receptacles) | {e.object_name for e in examples}
+        for reading in readings:
+            for rule in reading.rules:
+                texts.update(rule.phrases)
+                texts.update(rule.examples)
+                texts.update(_strip_poles(p) for p in rule.phrases)
+        for pole in load_vocabulary().poles:
+            texts.add(pole.text)
+        texts.discard('')
+        texts = sorted(texts)
+        matrix = self.embedder.encode(texts)
+        return _Context(dict(zip(texts, matrix)))
+
+    # ------------------------------------------------------------------ scoring
+    def _score(self, objects, receptacles, reading: Reading, examples, ctx):
+        """Return (objects x receptacles scores, object -> the rule it follows or None)."""
+        opt = self.options
+        n, m = len(objects), len(receptacles)
+        index = {r: j for j, r in enumerate(receptacles)}
+        rules = [r for r in reading.rules if not r.negative]
+        text = np.full((n, m), opt.missing_text if rules else 0.0)
+        best_rule: List[Optional[Rule]] = [None] * n
+        if rules:
+            rule_scores = self._rule_scores(objects, rules, ctx)
+            best_per = np.full((n, m), -np.inf)
+            for k, rule in enumerate(rules):
+                j = index[rule.receptacle]
+                best_per[:, j] = np.maximum(best_per[:, j], rule_scores[:, k])
+            named = np.isfinite(best_per)
+            text = np.where(named, best_per, text)
+            choice = np.argmax(rule_scores, axis=1)
+            best_rule = [rules[int(k)] for k in choice]
+        for rule in reading.rules:
+            if rule.negative:
+                j = index[rule.receptacle]
+                for i, o in enumerate(objects):
+                    if max(ctx.sim(o, p) for p in rule.phrases or [o]) > 0.45:
+                        text[i, j] -= 1.0
+        total = text.copy()
+        if examples:
+            total += opt.example_weight * self._example_scores(objects, receptacles, examples,
+                                                               ctx)
+        if not rules and not examples:
+            total += np.array([[ctx.sim(o, r) for r in receptacles] for o in objects])
+        elif opt.name_prior:
+            total += opt.name_prior * np.array([[ctx.sim(o, r) for r in receptacles]
+                                                for o in objects])
+        member: Dict[str, Optional[Rule]] = {}
+        for i, o in enumerate(objects):
+            j = int(np.argmax(total[i]))
+            fits = [(self._rule_score(o, r, ctx), r) for r in rules
+                    if r.receptacle == receptacles[j]]
+            member[o] = max(fits, key=lambda x: x[0])[1] if fits else None
+        del best_rule
+        return total, member
+
+    def _rule_scores(self, objects, rules: Sequence[Rule], ctx) -> np.ndarray:
+        scores = np.array([[self._rule_score(o, r, ctx) for r in rules] for o in objects])
+        # Attribute axes on which rival rules differ: decide by the attribute, not the noun.
+        for axis, rule_poles in _active_axes(rules).items():
+            affinity = {pole.name: np.array([_affinity(o, pole, axis, ctx, self.options)
+                                             for o in objects])
+                        for pole in load_vocabulary().axis_poles(axis)}
+            mean = np.mean(list(affinity.values()), axis=0)
+            for k, pole in rule_poles.items():
+                rule = rules[k]
+                base = np.array([max(ctx.sim(o, _strip_poles(p)) for p in rule.phrases)
+                                 for o in objects])
+                if rule.kind == 'other':
+                    base -= self.options.other_margin
+                scores[:, k] = base + self.options.attribute_weight * (affinity[pole] - mean)
+        return scores
+
+    def _rule_score(self, o: str, rule: Rule, ctx) -> float:
+        opt = self.options
+        if rule.kind == 'else':
+            return opt.else_score
+        sim = max((ctx.sim(o, p) for p in rule.phrases), default=0.0)
+        if rule.kind == 'other':
+            return sim - opt.other_margin
+        if rule.kind == 'non':
+            return opt.else_score - opt.non_weight * max(0.0, sim - opt.else_score)
+        return sim
+
+    def _example_scores(self, objects, receptacles, examples, ctx) -> np.ndarray:
+        opt = self.options
+        out = np.zeros((len(objects), len(receptacles)))
+        groups: Dict[str, List[str]] = {}
+        for e in examples:
+            groups.setdefault(e.receptacle, []).append(e.object_name)
+        obj = np.stack([ctx.vectors[o] for o in objects])
+        floor = 0.0
+        for j, r in enumerate(receptacles):
+            names = groups.get(r)
+            if not names:
+                out[:, j] = floor
+                continue
+            vec = np.stack([ctx.vectors[x] for x in names])
+            sims = obj @ vec.T
+            centroid = vec.mean(axis=0)
+            centroid /= np.linalg.norm(centroid) or 1.0
+            out[:, j] = (1 - opt.centroid_share) * sims.max(axis=1) + \
+                opt.centroid_share * (obj @ centroid)
+        return out
+
+    # ------------------------------------------------------------------ updates
+    def _apply_update(self, objects, receptacles, reading: Reading, old_rules: List[Rule],
+                      choice: Dict[str, str], member: Dict[str, Optional[Rule]], scores,
+                      ctx) -> Tuple[Dict[str, str], Dict[str, Optional[Rule]]]:
+        opt = self.options
+        choice, member = dict(choice), dict(member)
+        positive = [r for r in reading.rules if not r.negative]
+        if reading.swap and not positive:
+            return _swap(reading, old_rules, choice), member
+        claims: Dict[str, Tuple[float, Rule]] = {}
+
+        def claim(o: str, strength: float, rule: Rule) -> None:
+            if o not in claims or strength > claims[o][0]:
+                claims[o] = (strength, rule)
+
+        for rule in positive:
+            if rule.examples:
+                for o in objects:
+                    named = [e for e in rule.examples if mentions_object(e, o)]
+                    near = max((ctx.sim(o, e) for e in rule.examples), default=0.0)
+                    if named or near >= opt.named_near:
+                        claim(o, 2.0 + near, rule)
+                continue
+            old, closeness = _closest_rule(rule, old_rules, ctx)
+            restated = old is not None and closeness >= opt.restate_threshold and \
+                not _narrows(rule, old)
+            for o in objects:
+                if restated and member.get(o) is old:
+                    claim(o, 1.0 + closeness, rule)
+                    continue
+                fit = self._rule_score(o, rule, ctx)
+                current = member.get(o)
+                held = self._rule_score(o, current, ctx) if current is not None else \
+                    opt.else_score
+                if fit >= held - opt.cover_margin and fit >= opt.cover_floor:
+                    claim(o, fit, rule)
+        for o, (_, rule) in claims.items():
+            choice[o] = rule.receptacle
+            member[o] = rule
+        for rule in reading.rules:
+            if rule.negative:
+                j_bad = rule.receptacle
+                for i, o in enumerate(objects):
+                    if choice[o] != j_bad or o in claims:
+                        continue
+                    if max((ctx.sim(o, p) for p in rule.phrases), default=1.0) < 0.4:
+                        continue
+                    order = np.argsort(-scores[i])
+                    for j in order:
+                        if receptacles[int(j)] != j_bad:
+                            choice[o] = receptacles[int(j)]
+                            break
+        return choice, member
+
+
+def _check(cancel: Optional[threading.Event]) -> None:
+    if cancel is not None and cancel.is_set():
+        raise PlanCancelled('planning was cancelled')
+
+
+def _closest_rule(rule: Rule, old_rules: Sequence[Rule], ctx) -> Tuple[Optional[Rule], float]:
+    best, best_sim = None, -1.0
+    for old in old_rules:
+        if old.negative or not old.phrases or not rule.phrases:
+            continue
+        sim = float(np.mean([max(ctx.sim(p, q) for q in old.phrases) for p in rule.phrases]))
+        if _poles_conflict(rule, old):
+            sim -= 0.5
+        if sim > best_sim:
+            best, best_sim = old, sim
+    return best, best_sim
+
+
+def _narrows(rule: Rule, old: Rule) -> bool:
+    """Return True when `rule` names a part of `old` ("small snow gear" of "snow gear")."""
+    new_words = set(tokenize(rule.category))
+    old_words = set(tokenize(old.category))
+    return bool(old_words) and old_words < new_words
+
+
+def _rule_poles(rule: Rule) -> Dict[str, AttributePole]:
+    words = set()
+    for phrase in rule.phrases:
+        for token in tokenize(phrase):
+            words.add(token)
+            words.update(token.split('-'))
+    out = {}
+    for pole in load_vocabulary().poles:
+        if pole.name in words or (words & pole.words and pole.name in _first_cues(words)):
+            out[pole.axis] = pole
+    return out
+
+
+def _first_cues(words) -> set:
+    """Return the pole names whose own name, or a hyphenated form of it, appears in `words`."""
+    names = set()
+    for pole in load_vocabulary().poles:
+        if pole.name in words or any(w.startswith(pole.name + '-') for w in words):
+            names.add(pole.name)
+    return names
+
+
+def _poles_conflict(a: Rule, b: Rule) -> bool:
+    pa, pb = _rule_poles(a), _rule_poles(b)
+    return any(axis in pb and pb[axis].name != pole.name for axis, pole in pa.items())
+
+
+def _active_axes(rules: Sequence[Rule]) -> Dict[str, Dict[int, str]]:
+    """Return axis -> {rule index: pole name} for axes on which two rules take sides."""
+    per_axis: Dict[str, Dict[int, str]] = {}
+    for k, rule in enumerate(rules):
+        for axis, pole in _rule_poles(rule).items():
+            per_axis.setdefault(axis, {})[k] = pole.name
+    return {axis: poles for axis, poles in per_axis.items() if len(set(poles.values())) >= 2}
+
+
+def _strip_poles(phrase: str) -> str:
+    words = load_vocabulary().attribute_words
+    kept = [t for t in tokenize(phrase) if t not in words and not any(
+        t.startswith(w + '-') for w in ('light', 'dark'))]
+    return ' '.join(kept) or phrase
+
+
+def _affinity(o: str, pole: AttributePole, axis: str, ctx, opt: Options) -> float:
+    tokens = set()
+    for t in tokenize(o):
+        tokens.add(t)
+        tokens.update(t.split('-'))
+    poles = load_vocabulary().axis_poles(axis)
+    own = bool(tokens & pole.words)
+    rival = any(tokens & p.words for p in poles if p.name != pole.name)
+    if own and not rival:
+        return opt.cue_strength
+    if rival and not own:
+        return -opt.cue_strength
+    sims = [ctx.sim(o, p.text) for p in poles]
+    return float(np.tanh(opt.attribute_scale * (ctx.sim(o, pole.text) - np.mean(sims))))
+
+
+def _swap(reading: Reading, old_rules: Sequence[Rule], choice: Dict[str, str]) -> Dict[str, str]:
+    """Exchange two receptacles' groups: the two it names, or the original's only two."""
+    pair = list(dict.fromkeys(reading.swap_receptacles))
+    if len(pair) < 2:
+        pair = list(dict.fromkeys(r.receptacle for r in old_rules if not r.negative))
+    if len(pair) != 2:
+        return choice
+    a, b = pair
+    return {o: (b if r == a else a if r == b else r) for o, r in choice.items()}
+
+
+def choose_receptacles(objects: Sequence[str], receptacles: Sequence[str],
+                       preference: Preference, embedder=None) -> Dict[str, str]:
+    """Return a receptacle for each object (constrained choice from the scene's names)."""
+    planner = OfflinePlanner(embedder)
+    return planner.assign(objects, receptacles, preference)

@@ -1,0 +1,106 @@
+"""Offline preference summaries: name each receptacle's example group with a category word.
+
+"banana, apple -> coffee table; Lego brick, toy car -> storage box" becomes "Put fruits on the
+coffee table and toys in the storage box." The category words come from a household vocabulary
+shipped as data (`categories.txt`); the word chosen for a group is the one closest to the
+group's embedding centroid and far from the other groups' centroids. An attribute shared by a
+whole group and absent from the others ("clean", "dark-colored", "plastic") is named instead
+when the groups share a noun.
+"""
+
+from __future__ import annotations
+
+from typing import Dict, List, Optional, Sequence
+
+import numpy as np
+
+from planner_pkg.core.offline.language import singular, tokenize
+from planner_pkg.core.offline.vocabulary import load_vocabulary
+from planner_pkg.core.types import Placement
+
+
+def offline_summary(examples: Sequence[Placement], receptacles: Sequence[str],
+                    embedder=None) -> str:
+    """Return a readable TidyBot-style preference sentence from example placements."""
+    groups: Dict[str, List[str]] = {}
+    for e in examples:
+        groups.setdefault(e.receptacle, []).append(e.object_name)
+    order = [r for r in receptacles if r in groups] + [r for r in groups if r not in receptacles]
+    if not order:
+        return ''
+    if embedder is None:
+        from planner_pkg.core.embeddings import shared_embedder
+        embedder = shared_embedder()
+    vocabulary = load_vocabulary()
+    words = list(vocabulary.categories)
+    word_vectors = embedder.encode(words)
+    centroids = []
+    for r in order:
+        vectors = embedder.encode(groups[r])
+        centroid = vectors.mean(axis=0)
+        centroids.append(centroid / (np.linalg.norm(centroid) or 1.0))
+    centroids = np.stack(centroids)
+    sims = word_vectors @ centroids.T  # words x groups
+    names: List[str] = []
+    used: set = set()
+    for j, r in enumerate(order):
+        others = np.delete(sims, j, axis=1)
+        rival = others.max(axis=1) if others.shape[1] else np.zeros(len(words))
+        score = sims[:, j] - 0.5 * rival
+        attribute = _shared_attribute(groups, r)
+        for k in np.argsort(-score):
+            if words[k] not in used:
+                break
+        word = words[int(k)]
+        if attribute and attribute not in word:
+            word = f'{attribute} {_noun_of(word)}'
+        used.add(word)
+        names.append(word)
+    clauses = [f'{name} {_preposition(r)} the {r}' for name, r in zip(names, order)]
+    if len(clauses) == 1:
+        body = clauses[0]
+    else:
+        body = ', '.join(clauses[:-1]) + (',' if len(clauses) > 2 else '') + ' and ' + \
+            clauses[-1]
+    return f'Put {body}.'
+
+
+def _preposition(receptacle: str) -> str:
+    words = [singular(t) for t in tokenize(receptacle) if not t.isdigit()]
+    surfaces = load_vocabulary().surface_receptacles
+    return 'on' if words and words[-1] in surfaces else 'in'
+
+
+def _noun_of(word: str) -> str:
+    """Return the noun of a category phrase ("clean clothes" -> "clothes")."""
+    attributes = load_vocabulary().attribute_words
+    kept = [t for t in tokenize(word) if t not in attributes and not t.endswith('-colored')]
+    return ' '.join(kept) or 'items'
+
+
+def _shared_attribute(groups: Dict[str, List[str]], receptacle: str) -> Optional[str]:
+    """Return an attribute cue word every object of the group has and no other group uses."""
+    vocabulary = load_vocabulary()
+
+    def poles_of(name: str) -> set:
+        tokens = set()
+        for t in tokenize(name):
+            tokens.add(t)
+            tokens.update(t.split('-'))
+        return {(p.axis, p.name) for p in vocabulary.poles if tokens & p.words}
+
+    mine = [poles_of(o) for o in groups[receptacle]]
+    if not mine:
+        return None
+    shared = set.intersection(*mine)
+    others = set()
+    for r, names in groups.items():
+        if r != receptacle:
+            for o in names:
+                others |= poles_of(o)
+    for axis, name in sorted(shared):
+        rivals = {n for a, n in others if a == axis}
+        if rivals and name not in rivals:
+            return {'light': 'light-colored', 'dark': 'dark-colored'}.get(name, name) \
+                if axis == 'colour' else name
+    return None

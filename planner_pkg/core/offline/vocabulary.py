@@ -1,0 +1,79 @@
+"""The offline planner's shipped vocabulary (package data), loaded once."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import functools
+import os
+from typing import Dict, FrozenSet, List, Tuple
+
+import yaml
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+VOCABULARY_FILE = os.path.join(HERE, 'vocabulary.yml')
+CATEGORIES_FILE = os.path.join(HERE, 'categories.txt')
+
+
+@dataclass(frozen=True)
+class AttributePole:
+    """One side of an attribute axis: cue words and a description to embed."""
+
+    axis: str
+    name: str
+    words: FrozenSet[str]
+    text: str
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    """Word lists the language reader, the planner and the summariser share."""
+
+    fillers: FrozenSet[str]
+    generic_nouns: FrozenSet[str]
+    irregular_plurals: Dict[str, str]
+    receptacle_synonyms: Dict[str, Tuple[str, ...]]
+    poles: Tuple[AttributePole, ...]
+    surface_receptacles: FrozenSet[str]
+    categories: Tuple[str, ...]
+
+    @property
+    def attribute_words(self) -> FrozenSet[str]:
+        """Return every word that names a pole of an attribute axis."""
+        words = set()
+        for pole in self.poles:
+            words.add(pole.name)
+            words.update(w for w in pole.words if not any(c == ' ' for c in w))
+        return frozenset(words)
+
+    def axis_poles(self, axis: str) -> List[AttributePole]:
+        """Return the poles of one axis."""
+        return [p for p in self.poles if p.axis == axis]
+
+
+def _words(values) -> FrozenSet[str]:
+    return frozenset(str(v).lower() for v in values or ())
+
+
+@functools.lru_cache(maxsize=1)
+def load_vocabulary() -> Vocabulary:
+    """Return the shipped vocabulary (cached)."""
+    with open(VOCABULARY_FILE, encoding='utf-8') as stream:
+        raw = yaml.safe_load(stream)
+    poles = []
+    for axis, sides in (raw.get('attributes') or {}).items():
+        for name, spec in sides.items():
+            poles.append(AttributePole(axis, name, _words(spec.get('words')), spec['text']))
+    with open(CATEGORIES_FILE, encoding='utf-8') as stream:
+        categories = tuple(line.strip() for line in stream
+                           if line.strip() and not line.startswith('#'))
+    return Vocabulary(
+        fillers=_words(raw.get('fillers')),
+        generic_nouns=_words(raw.get('generic_nouns')),
+        irregular_plurals={str(k): str(v)
+                           for k, v in (raw.get('irregular_plurals') or {}).items()},
+        receptacle_synonyms={str(k): tuple(str(x) for x in v)
+                             for k, v in (raw.get('receptacle_synonyms') or {}).items()},
+        poles=tuple(poles),
+        surface_receptacles=_words(raw.get('surface_receptacles')),
+        categories=categories,
+    )
