@@ -78,9 +78,16 @@ class DelayedPlanner:
         """Wait, then plan; raise the core's PlanCancelled if cancelled meanwhile."""
         event = cancel or threading.Event()
         if event.wait(self.delay):
-            from planner_pkg.core.planner import PlanCancelled
-            raise PlanCancelled('cancelled by a newer preference')
+            raise _plan_cancelled()('cancelled by a newer preference')
         return self._planner.plan(scene, preference, placed=placed, cancel=cancel)
+
+
+def _plan_cancelled() -> type:
+    try:
+        from planner_pkg.core.planner import PlanCancelled
+    except ImportError:
+        from planner_pkg.core.offline import PlanCancelled
+    return PlanCancelled
 
 
 def build_planner(values: Dict[str, Any], logger=None) -> object:

@@ -1,0 +1,46 @@
+# Parameters of the planner_pkg nodes, keyed by node name (loaded by bringup, planner-demo and
+# launch/household.launch.py). Every parameter is declared in its node with a typed default and
+# a description: `ros2 run planner_pkg <node> --help` lists them.
+summarizer:
+  ros__parameters:
+    # Example placements: a path or a name under config/examples/.
+    examples_file: living_room
+    # Summarise over the receptacles of /scene (waits for the executor).
+    use_scene_receptacles: true
+    # auto: gemini when GEMINI_API_KEY or GOOGLE_API_KEY is set, else the offline embedding one.
+    backend: auto
+    model: ''
+    scripted_file: ''
+    base_url: ''
+
+semantic_gate:
+  ros__parameters:
+    # Gate configuration YAML ('' = the calibrated defaults of planner_pkg.gate).
+    config_file: ''
+    warm_up: true
+
+replanner:
+  ros__parameters:
+    backend: auto
+    strategy: few_shot
+    self_repair: false
+    model: ''
+    scripted_file: ''
+    base_url: ''
+    # Seconds before a planner call is abandoned and /planner_status says failed.
+    plan_timeout: 60.0
+    llm_delay: 0.0
+
+executor:
+  ros__parameters:
+    # pybullet (sim_bridge.World) or fake (in-memory, tests only).
+    sim: pybullet
+    # A path or a name under config/scenes/.
+    scene_file: living_room
+    seed: 0
+    gui: false
+    # Longest wait at an action boundary while the replanner plans a newer plan.
+    replan_wait: 10.0
+    max_retries: 1
+    snapshot_dir: ''
+    fake_step_time: 0.05

@@ -1,0 +1,177 @@
+"""`say "text"`: publish one /user_feedback, print the gate's decision and the new plan's diff.
+
+The stand-in for `ros2 topic pub --once /user_feedback std_msgs/msg/String "{data: ...}"`
+where ros2cli is absent. Exit codes: 0 the request was taken (new plan printed, or a
+rephrasing), 1 the gate rejected it (reason printed), 2 no gate answered within --timeout,
+3 the gate accepted it but no plan for it arrived within --plan-timeout.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from typing import Any, List, Optional, Sequence
+
+from planner_msgs.msg import GateDecision
+from planner_msgs.msg import Plan as PlanMsg
+import rclpy
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.utilities import remove_ros_args
+from std_msgs.msg import String
+
+from planner_pkg.nodes.common import (
+    FEEDBACK_QOS,
+    GATE_QOS,
+    STATE_QOS,
+    TOPIC_FEEDBACK,
+    TOPIC_GATE,
+    TOPIC_PLAN,
+)
+from planner_pkg.nodes.plan_tools import diff_plans, format_diff, format_steps
+from planner_pkg.ros_conversions import steps_of
+
+NODE_NAME = 'say'
+
+EXIT_OK, EXIT_REJECTED, EXIT_NO_GATE, EXIT_NO_PLAN = 0, 1, 2, 3
+
+
+class SayNode(Node):
+    """Publish one request and collect the answers."""
+
+    def __init__(self, **node_kwargs: Any) -> None:
+        super().__init__(NODE_NAME, **node_kwargs)
+        self.decisions: List[GateDecision] = []
+        self.plans: List[PlanMsg] = []
+        self.publisher = self.create_publisher(String, TOPIC_FEEDBACK, FEEDBACK_QOS)
+        self.create_subscription(GateDecision, TOPIC_GATE, self.decisions.append, GATE_QOS)
+        self.create_subscription(PlanMsg, TOPIC_PLAN, self.plans.append, STATE_QOS)
+
+    def spin_until(self, predicate, timeout: float) -> bool:
+        """Spin this node until `predicate()` holds or `timeout` seconds pass."""
+        deadline = time.monotonic() + timeout
+        while not predicate():
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                return False
+            rclpy.spin_once(self, timeout_sec=min(0.05, remaining))
+        return True
+
+
+def parse_args(argv: Sequence[str]) -> argparse.Namespace:
+    """Parse the command line (ROS arguments already removed)."""
+    parser = argparse.ArgumentParser(
+        prog='say', description='Send one request to the tidying robot on /user_feedback and '
+        'print the semantic gate decision and, if it is new, the new plan as a diff. '
+        'Exit codes: 0 taken, 1 rejected, 2 no gate answered, 3 no plan arrived.')
+    parser.add_argument('text', help='the request, e.g. "put the toys on the shelf"')
+    parser.add_argument('--timeout', type=float, default=10.0,
+                        help='seconds to wait for a semantic_gate to listen and answer '
+                        '(default 10)')
+    parser.add_argument('--plan-timeout', type=float, default=60.0,
+                        help='seconds to wait for the plan of an accepted request (default 60)')
+    parser.add_argument('--no-plan', action='store_true',
+                        help='print the gate decision only, do not wait for the plan')
+    return parser.parse_args(list(argv))
+
+
+def _normal(text: str) -> str:
+    return ' '.join(''.join(ch for ch in text if ch.isprintable() or ch.isspace()).split())
+
+
+def _matches(decision: GateDecision, text: str) -> bool:
+    return _normal(decision.text) == _normal(text)
+
+
+def run(node: SayNode, options: argparse.Namespace, out=sys.stdout) -> int:
+    """Publish the request, wait for the answers, print them; return the exit code."""
+    if not node.spin_until(lambda: node.publisher.get_subscription_count() > 0,
+                           options.timeout):
+        print(f'say: no semantic_gate is listening on {TOPIC_FEEDBACK} after '
+              f'{options.timeout:g} s; is the graph running (bringup, or planner-demo '
+              '--interactive) on this ROS_DOMAIN_ID?', file=sys.stderr)
+        return EXIT_NO_GATE
+    # A plan publisher is there: give transient-local delivery a moment to bring the current one.
+    node.spin_until(lambda: bool(node.plans) or node.count_publishers(TOPIC_PLAN) == 0, 2.0)
+    previous = node.plans[-1] if node.plans else None
+    seen = len(node.decisions)
+    node.publisher.publish(String(data=options.text))
+    started = time.monotonic()
+
+    def answer() -> Optional[GateDecision]:
+        fresh = node.decisions[seen:]
+        for decision in fresh:
+            if _matches(decision, options.text):
+                return decision
+        return None
+
+    if not node.spin_until(lambda: answer() is not None, options.timeout):
+        if len(node.decisions) > seen:  # the gate rewrote the text (e.g. cut an oversized one)
+            decision = node.decisions[seen]
+        else:
+            decision = None
+    else:
+        decision = answer()
+    if decision is None:
+        print(f'say: no gate decision within {options.timeout:g} s (the semantic_gate node '
+              'did not answer)', file=sys.stderr)
+        return EXIT_NO_GATE
+    similarity = f', similarity {decision.similarity:.2f}' if decision.similarity else ''
+    matched = f', matched "{decision.matched}"' if decision.matched else ''
+    flags = f' [flags: {", ".join(decision.flags)}]' if decision.flags else ''
+    print(f'gate: {decision.decision} ({decision.reason}{similarity}{matched}){flags}',
+          file=out)
+    if decision.decision == 'rejected':
+        print(f'rejected: {decision.reason}; the robot keeps its current plan', file=out)
+        return EXIT_REJECTED
+    if decision.decision != 'new' or options.no_plan:
+        if decision.decision == 'rephrase':
+            print('no replan: the request says what the robot already follows', file=out)
+        return EXIT_OK
+    wanted = decision.preference_revision
+
+    def new_plan() -> Optional[PlanMsg]:
+        for plan in reversed(node.plans):
+            if plan.preference_revision >= wanted and (
+                    previous is None or plan.revision > previous.revision):
+                return plan
+        return None
+
+    if not node.spin_until(lambda: new_plan() is not None, options.plan_timeout):
+        print(f'say: the gate accepted the request (preference revision {wanted}) but no '
+              f'plan arrived within {options.plan_timeout:g} s', file=sys.stderr)
+        return EXIT_NO_PLAN
+    plan = new_plan()
+    latency = time.monotonic() - started
+    print(f'plan revision {plan.revision} for preference revision '
+          f'{plan.preference_revision} ({plan.backend}/{plan.strategy}, {latency:.2f} s):',
+          file=out)
+    for line in format_steps(steps_of(plan)):
+        print(line, file=out)
+    if previous is not None:
+        print(f'changes against plan revision {previous.revision}:', file=out)
+        for line in format_diff(diff_plans(steps_of(previous), steps_of(plan))):
+            print(line, file=out)
+    return EXIT_OK
+
+
+def main(args=None) -> None:
+    """Run `say`; exits with the code `run` returns."""
+    argv = remove_ros_args(args if args is not None else sys.argv)
+    options = parse_args(argv[1:] if args is None else argv)
+    rclpy.init(args=args)
+    node = SayNode()
+    code = EXIT_NO_GATE
+    try:
+        code = run(node, options)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        code = 130
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    sys.exit(code)
+
+
+if __name__ == '__main__':
+    main()
