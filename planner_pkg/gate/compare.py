@@ -1,0 +1,194 @@
+"""Compare two parsed requests: same assignments (a rephrasing) or not.
+
+Receptacle phrases are grounded to anchors (the scene's receptacles, else the earlier text's own
+phrases): exact stems, then the shipped synonym list, then (with a scene) a shared head noun,
+then MiniLM similarity. Items are compared on canonical stems first; embeddings decide only where
+wording differs, and opposite modifiers or an added modifier are never the same category.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Dict, FrozenSet, List, Optional, Sequence, Tuple
+
+from planner_pkg.gate.parsing import Item, Request
+from planner_pkg.gate.text import Lexicon, fold, stem
+
+Similarity = Callable[[str, str], float]
+Key = Tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Thresholds:
+    """Cosine thresholds of the structural comparison (fitted by the calibration command)."""
+
+    item: float = 0.80         # same head noun, modifiers worded differently
+    head: float = 0.90         # different head nouns (outside the synonym list)
+    receptacle: float = 0.80   # grounding a receptacle phrase to an anchor by embedding
+    text: float = 0.85         # whole texts, when one of them has no parsable assignment
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """Outcome of comparing a new request with an earlier one."""
+
+    same: bool
+    detail: str   # e.g. 'same_assignments', 'swapped', 'negation', 'different_receptacle'
+    structural: bool = True
+
+
+def _has(seq: Sequence[str], phrase: Key) -> bool:
+    n = len(phrase)
+    return any(tuple(seq[i:i + n]) == phrase for i in range(len(seq) - n + 1))
+
+
+def opposite(a: Sequence[str], b: Sequence[str], lexicon: Lexicon) -> bool:
+    """Return True when `a` and `b` carry opposite modifiers (clean/dirty, left/right, ...)."""
+    for pair in lexicon.antonyms:
+        if len(pair) != 2:
+            continue
+        p, q = tuple(pair)
+        for x, y in ((p, q), (q, p)):
+            if _has(a, x) and _has(b, y) and not _has(a, y) and not _has(b, x):
+                return True
+    return False
+
+
+def receptacle_stems(words: Sequence[str]) -> Key:
+    """Return the stems of a receptacle phrase (its identity before grounding)."""
+    return tuple(stem(w) for w in words if w.isalnum())
+
+
+class Grounder:
+    """Map receptacle phrases to anchors: a scene's receptacle names or an earlier text's."""
+
+    def __init__(self, anchors: Sequence[Tuple[Key, str]], lexicon: Lexicon, sim: Similarity,
+                 threshold: float, scene: bool) -> None:
+        self._anchors = list(dict(anchors).items())
+        self._lexicon = lexicon
+        self._sim = sim
+        self._threshold = threshold
+        self._scene = scene
+        self._canon = {k: self._fold(k) for k, _ in self._anchors}
+
+    def _fold(self, key: Key) -> Key:
+        lex = self._lexicon
+        return tuple(fold(list(key), lex.receptacle_synonyms, lex.max_phrase))
+
+    def ground(self, words: Sequence[str]) -> Key:
+        """Return the anchor key of `words`, or its own stems when nothing fits."""
+        key = receptacle_stems(words)
+        if not key or not self._anchors:
+            return key
+        if key in self._canon:
+            return key
+        canon = self._fold(key)
+        hits = [k for k, c in self._canon.items() if c == canon]
+        if len(hits) == 1:
+            return hits[0]
+        if hits:
+            return key
+        candidates = [k for k, _ in self._anchors if not opposite(k, key, self._lexicon)]
+        if self._scene:
+            shared = [k for k in candidates if k[-1] == key[-1]
+                      and (set(k) <= set(key) or set(key) <= set(k))]
+            if len(shared) == 1:
+                return shared[0]
+        text = ' '.join(words)
+        scored = sorted(((self._sim(text, name), k) for k, name in self._anchors
+                         if k in candidates), reverse=True)
+        if scored and scored[0][0] >= self._threshold:
+            if len(scored) == 1 or scored[0][0] - scored[1][0] >= 0.03:
+                return scored[0][1]
+        return key
+
+
+def item_match(a: Item, b: Item, sim: Similarity, th: Thresholds,
+               lexicon: Lexicon) -> Tuple[bool, float, str]:
+    """Return (same category, score, why) for two items."""
+    if a.key == b.key:
+        return True, 1.0, 'same'
+    if opposite(a.canon, b.canon, lexicon):
+        return False, 0.0, 'opposite'
+    if a.head == b.head:
+        if a.mods < b.mods or b.mods < a.mods:
+            return False, 0.0, 'added_detail'
+        score = sim(a.text, b.text)
+        return score >= th.item, score, 'modifier'
+    score = sim(a.text, b.text)
+    return score >= th.head, score, 'different_object'
+
+
+def _groups(request: Request, grounder: Grounder) -> Dict[Tuple[Key, bool], List[Item]]:
+    groups: Dict[Tuple[Key, bool], List[Item]] = {}
+    for assignment in request.assignments:
+        key = (grounder.ground(assignment.receptacle), assignment.negated)
+        bucket = groups.setdefault(key, [])
+        for item in assignment.items:
+            if all(item.key != other.key for other in bucket):
+                bucket.append(item)
+    return groups
+
+
+def _match_items(a: List[Item], b: List[Item], sim: Similarity, th: Thresholds,
+                 lexicon: Lexicon) -> Tuple[Optional[List[Tuple[Item, Item, float]]], str]:
+    if len(a) != len(b):
+        return None, 'added_detail' if len(b) > len(a) else 'dropped_detail'
+    scored = []
+    why = 'different_object'
+    for x in a:
+        for y in b:
+            same, score, reason = item_match(x, y, sim, th, lexicon)
+            if same:
+                scored.append((score, id(x), id(y), x, y))
+            elif reason != 'different_object':
+                why = reason
+    scored.sort(key=lambda s: -s[0])
+    used_a, used_b, pairs = set(), set(), []
+    for score, ia, ib, x, y in scored:
+        if ia not in used_a and ib not in used_b:
+            used_a.add(ia)
+            used_b.add(ib)
+            pairs.append((x, y, score))
+    if len(pairs) != len(a):
+        return None, why
+    return pairs, 'same'
+
+
+def compare(old: Request, new: Request, sim: Similarity, th: Thresholds, lexicon: Lexicon,
+            scene: Sequence[str] = ()) -> Optional[Comparison]:
+    """Compare parsed requests; None when either has no assignment (compare whole texts)."""
+    if not old.parsed or not new.parsed:
+        return None
+    if scene:
+        anchors = [(receptacle_stems(r.split()), r) for r in scene]
+    else:
+        anchors = [(receptacle_stems(a.receptacle), a.receptacle_text) for a in old.assignments]
+    grounder = Grounder(anchors, lexicon, sim, th.receptacle, bool(scene))
+    old_groups, new_groups = _groups(old, grounder), _groups(new, grounder)
+    if set(old_groups) != set(new_groups):
+        old_places = {k for k, _ in old_groups}
+        new_places = {k for k, _ in new_groups}
+        if old_places == new_places or any(n for _, n in set(new_groups) - set(old_groups)):
+            return Comparison(False, 'negation')
+        if len(new_groups) > len(old_groups):
+            return Comparison(False, 'added_detail')
+        return Comparison(False, 'different_receptacle')
+    soft: List[Tuple[Tuple[Key, bool], Item]] = []
+    for key, items in old_groups.items():
+        pairs, why = _match_items(items, new_groups[key], sim, th, lexicon)
+        if pairs is None:
+            return Comparison(False, 'swapped' if _moved(items, key, new_groups) else why)
+        soft.extend((key, x) for x, _, score in pairs if score < 1.0)
+    for key, item in soft:
+        if _moved([item], key, new_groups):
+            return Comparison(False, 'swapped')
+    return Comparison(True, 'same_assignments')
+
+
+def _moved(items: Sequence[Item], key: Tuple[Key, bool],
+           new_groups: Dict[Tuple[Key, bool], List[Item]]) -> bool:
+    """Return True when one of `items` appears, worded alike, under another receptacle."""
+    keys: FrozenSet[FrozenSet[str]] = frozenset(i.key for i in items)
+    return any(other.key in keys for k, group in new_groups.items() if k != key
+               for other in group)

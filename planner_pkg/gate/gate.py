@@ -1,0 +1,184 @@
+"""The semantic gate: decide if a request is new (replan), a rephrasing, or rejected."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+import logging
+import time
+from typing import Callable, Dict, Iterable, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from planner_pkg.core.types import Preference
+from planner_pkg.gate.compare import Comparison, compare
+from planner_pkg.gate.config import SAFETY_FILE, GateConfig, default_config, find_config
+from planner_pkg.gate.parsing import Request, parse_request
+from planner_pkg.gate.ratelimit import RateLimiter
+from planner_pkg.gate.safety import SafetyPolicy
+from planner_pkg.gate.text import is_instruction_like, load_lexicon, strip_controls
+
+LOG = logging.getLogger(__name__)
+
+NEW, REPHRASE, REJECTED = 'new', 'rephrase', 'rejected'
+_MAX_VECTORS = 20000
+
+
+@dataclass
+class GateResult:
+    """A gate decision with the evidence it used."""
+
+    decision: str          # 'new', 'rephrase' or 'rejected'
+    reason: str            # 'new_assignment', 'same_assignments', 'same_text', 'no_history',
+    #                        'empty', 'too_long', 'not_text', 'unsafe', 'rate_limited'
+    similarity: float      # best raw cosine against the history texts
+    matched: str           # the earlier text it rephrases ('' if none)
+    text: str              # cleaned text (control characters stripped)
+    flags: List[str] = field(default_factory=list)   # e.g. ['instruction_like']
+    detail: str = ''       # why, in one token: 'swapped', 'negation', a safety rule, ...
+
+
+class _Vectors:
+    """Sentence vectors fetched in batches: look-ups record misses, `fetch` encodes them."""
+
+    def __init__(self, embedder) -> None:
+        self._embedder = embedder
+        self._vectors: Dict[str, np.ndarray] = {}
+        self.missing: set = set()
+
+    def fetch(self, texts: Iterable[str] = ()) -> None:
+        """Encode the recorded misses plus `texts` in one batch."""
+        wanted = sorted((self.missing | set(texts)) - set(self._vectors))
+        self.missing = set()
+        if not wanted:
+            return
+        if len(self._vectors) + len(wanted) > _MAX_VECTORS:
+            self._vectors.clear()
+        for text, vector in zip(wanted, self._embedder.encode(wanted)):
+            self._vectors[text] = vector
+
+    def __call__(self, a: str, b: str) -> float:
+        """Return cos(a, b), or 0.0 and a recorded miss when a vector is not fetched yet."""
+        va, vb = self._vectors.get(a), self._vectors.get(b)
+        if va is None or vb is None:
+            self.missing.update(t for t, v in ((a, va), (b, vb)) if v is None)
+            return 0.0
+        return float(np.dot(va, vb))
+
+
+class SemanticGate:
+    """Decide whether a request is new, a rephrasing of an accepted text, or rejected."""
+
+    def __init__(self, config: Optional[GateConfig] = None, embedder=None,
+                 clock: Callable[[], float] = time.monotonic) -> None:
+        self.config = config or default_config()
+        if embedder is None:
+            from planner_pkg.core.embeddings import shared_embedder
+            embedder = shared_embedder()
+        self.embedder = embedder
+        self.lexicon = load_lexicon(self.config.lexicon or None)
+        self.limiter = RateLimiter(self.config.rate_limit, self.config.rate_window, clock)
+        self.policy: Optional[SafetyPolicy] = None
+        if self.config.safety:
+            path = self.config.safety_policy or find_config(SAFETY_FILE)
+            if not path:
+                raise FileNotFoundError(f'safety policy {SAFETY_FILE} not found; set '
+                                        'safety_policy in the gate config or safety: false')
+            self.policy = SafetyPolicy.from_yaml(path)
+        self._vectors = _Vectors(embedder)
+
+    # -- input checks -------------------------------------------------------------------
+    def _check_input(self, text: object) -> Tuple[Optional[GateResult], str, List[str]]:
+        if not isinstance(text, str):
+            return GateResult(REJECTED, 'not_text', 0.0, '', '', []), '', []
+        if not self.limiter.allow():
+            cleaned = strip_controls(text)[:self.config.max_chars]
+            return GateResult(REJECTED, 'rate_limited', 0.0, '', cleaned, []), cleaned, []
+        cleaned = strip_controls(text)
+        flags = ['control_stripped'] if cleaned != text.strip() else []
+        if not cleaned:
+            return GateResult(REJECTED, 'empty', 0.0, '', '', flags), cleaned, flags
+        if len(cleaned) > self.config.max_chars:
+            return (GateResult(REJECTED, 'too_long', 0.0, '', cleaned[:self.config.max_chars],
+                               flags), cleaned, flags)
+        if is_instruction_like(cleaned):
+            flags.append('instruction_like')
+            LOG.warning('instruction-like request flagged; it is treated as a preference only')
+        return None, cleaned, flags
+
+    @staticmethod
+    def history_texts(preference: Preference) -> List[str]:
+        """Return the accepted texts to compare against: the history, then the merged text."""
+        texts: List[str] = []
+        for text in list(preference.history) + [preference.text]:
+            text = strip_controls(text or '')
+            if text and text not in texts:
+                texts.append(text)
+        return texts
+
+    def _parse(self, text: str, receptacles: Sequence[str]) -> Request:
+        return parse_request(text, receptacles, self.lexicon)
+
+    # -- decisions ----------------------------------------------------------------------
+    def decide(self, text: str, preference: Preference,
+               receptacles: Sequence[str] = ()) -> GateResult:
+        """Return `new`, `rephrase` (with the matched text) or `rejected` (with a reason)."""
+        rejected, cleaned, flags = self._check_input(text)
+        if rejected is not None:
+            return rejected
+        receptacles = tuple(receptacles)
+        history = self.history_texts(preference)
+        old_parses = [self._parse(h, receptacles) for h in history]
+        known = list(receptacles) + [a.receptacle_text for p in old_parses
+                                     for a in p.assignments]
+        request = self._parse(cleaned, known)
+        if self.policy is not None:
+            violation = self.policy.check(request)
+            if violation is not None:
+                LOG.info('unsafe request rejected (%s)', violation.rule)
+                return GateResult(REJECTED, 'unsafe', 0.0, '', cleaned, flags, violation.rule)
+        if not history:
+            return GateResult(NEW, 'no_history', 0.0, '', cleaned, flags)
+        sim = self._vectors
+        sim.fetch([cleaned] + history)
+        cosines = [sim(cleaned, h) for h in history]
+        comparisons = self._compare_all(old_parses, request, cosines, receptacles)
+        best = int(np.argmax(cosines))
+        same = [i for i, c in enumerate(comparisons) if c.same]
+        if same:
+            pick = max(same, key=lambda i: cosines[i])
+            reason = 'same_assignments' if comparisons[pick].structural else 'same_text'
+            return GateResult(REPHRASE, reason, cosines[best], history[pick], cleaned, flags,
+                              comparisons[pick].detail)
+        return GateResult(NEW, 'new_assignment', cosines[best], '', cleaned, flags,
+                          comparisons[best].detail)
+
+    def _compare_all(self, old_parses: Sequence[Request], request: Request,
+                     cosines: Sequence[float], receptacles: Sequence[str]) -> List[Comparison]:
+        th = self.config.thresholds
+        sim = self._vectors
+        for _ in range(4):
+            out = []
+            for parse, cosine in zip(old_parses, cosines):
+                result = compare(parse, request, sim, th, self.lexicon, receptacles)
+                if result is None:
+                    same = cosine >= th.text
+                    result = Comparison(same, 'similar_text' if same else 'different_text',
+                                        structural=False)
+                out.append(result)
+            if not sim.missing:
+                return out
+            sim.fetch()
+        return out
+
+    def baseline(self, text: str, preference: Preference) -> GateResult:
+        """Return the paper's decision: a rephrasing when raw cosine >= baseline_threshold."""
+        cleaned = strip_controls(text) if isinstance(text, str) else ''
+        history = self.history_texts(preference)
+        if not cleaned or not history:
+            return GateResult(NEW, 'no_history', 0.0, '', cleaned, [])
+        self._vectors.fetch([cleaned] + history)
+        cosines = [self._vectors(cleaned, h) for h in history]
+        best = int(np.argmax(cosines))
+        if cosines[best] >= self.config.baseline_threshold:
+            return GateResult(REPHRASE, 'cosine', cosines[best], history[best], cleaned, [])
+        return GateResult(NEW, 'cosine', cosines[best], '', cleaned, [])

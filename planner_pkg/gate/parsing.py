@@ -1,0 +1,327 @@
+"""Parse a tidying request into (category -> receptacle) assignments, with negations.
+
+The parser is a small rule-based reader of household instructions, not a general grammar:
+clauses are split at punctuation and conjunctions, receptacles are found after location
+prepositions (or as known receptacle nouns), and the words before (or after, in "the desk is
+where the books go") a receptacle name the category placed there. Clauses without a receptacle
+carry their items forward ("the phone and the charger on the desk"); clauses without items
+inherit the previous ones ("..., not on the chair").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import functools
+from typing import FrozenSet, List, Optional, Sequence, Tuple
+
+from planner_pkg.core.types import UPDATE_SEPARATOR
+from planner_pkg.gate.text import Lexicon, fold, load_lexicon, stem, stem_phrase, tokens
+
+CLAUSE_PUNCT = frozenset(',.;:!?')
+CLAUSE_WORDS = frozenset({'and', 'but', 'while', 'whereas', 'then', 'also', 'plus', 'with', 'or',
+                          'so', 'nor', 'otherwise', 'meanwhile'})
+MULTI_PREPS = (('in', 'front', 'of'), ('out', 'of'), ('away', 'from'), ('instead', 'of'),
+               ('next', 'to'), ('close', 'to'))
+SINGLE_PREPS = frozenset({'in', 'into', 'inside', 'within', 'on', 'onto', 'upon', 'under',
+                          'underneath', 'beneath', 'below', 'above', 'at', 'beside', 'behind',
+                          'near', 'to', 'off', 'over', 'by', 'except'})
+NEG_PREPS = frozenset({('out', 'of'), ('away', 'from'), ('off',), ('instead', 'of'), ('except',)})
+NEG_WORDS = frozenset({'not', 'never', 'no', 'avoid', 'stop', 'nothing', 'none', 'nowhere'})
+DETERMINERS = frozenset({'the', 'a', 'an', 'my', 'your', 'our', 'their', 'his', 'her', 'its',
+                         'this', 'that', 'these', 'those', 'some', 'any', 'all', 'every', 'each',
+                         'both', 'either'})
+PRONOUNS = frozenset({'it', 'them', 'they', 'these', 'those', 'this', 'that', 'there', 'here',
+                      'everything', 'anything', 'something'})
+RELATIVE = frozenset({'that', 'which', 'who', 'whose', 'with', 'from', 'without', 'where'})
+VERBS = frozenset({
+    'put', 'puts', 'putting', 'place', 'places', 'placed', 'placing', 'go', 'goes', 'going',
+    'gone', 'belong', 'belongs', 'belonging', 'be', 'is', 'are', 'was', 'were', 'been', 'being',
+    'should', 'must', 'can', 'could', 'will', 'would', 'shall', 'may', 'might', 'do', 'does',
+    'did', 'get', 'gets', 'keep', 'keeps', 'kept', 'store', 'stores', 'stored', 'storing',
+    'leave', 'leaves', 'lay', 'lays', 'laid', 'drop', 'drops', 'toss', 'tosses',
+    'throw', 'throws', 'stack', 'stacks', 'stash', 'tuck', 'tucks', 'hang', 'hangs', 'hung',
+    'sets',
+    'move', 'moves', 'moved', 'bring', 'brings', 'take', 'takes', 'sit', 'sits', 'live', 'lives',
+    'stay', 'stays', 'up', 'out', 'away', 'back', 'down', 'want', 'wants', 'like', 'have',
+    'has', 'had', 'organize', 'organise', 'arrange', 'tidy', 'sort', 'return', 'pile', 'pop',
+    'shove', 'make', 'need', 'needs', 'needed', 'ought', 'slide',
+    'reside', 'resides', 'rest', 'rests', 'lies', 'relocate',
+    'tidied', 'fold', 'folds', 'holds', 'contain', 'contains', 'meant',
+    'supposed', 'designated', 'reserved', 'used',
+})
+FILLER = frozenset({
+    'please', 'kindly', 'just', 'really', 'okay', 'ok', 'so', 'um', 'umm', 'uh', 'er', 'erm',
+    'hmm', 'hey', 'hi', 'hello', 'well', 'alright', 'actually', 'basically', 'maybe', 'then',
+    'now', 'also', 'too', 'anywhere', 'somewhere', 'everywhere', 'only', 'thank', 'thanks', 'you',
+    'i', 'we', 'me', 'us', 'much', 'very', 'always', 'usually', 'generally', 'normally',
+    'ahead', 'still', 'instead', 'for', 'of', 'other', 'others', 'remaining', 'rest', 'else',
+    'what', 'whatever', 'if', 'when', 'whenever', 'as', 'to', 'away', 'neatly', 'nicely',
+    'carefully', 'properly', 'where', 'which', 'who', 'that', 'whose', 'all', 'each', 'every',
+    'own', 'place', 'spot', 'area', 'proper', 'correct', 'appropriate', 'designated', 'usual',
+    'once', 'again', 'sure', 'yes', 'yeah', 'hereby', 'except',
+}) | DETERMINERS | PRONOUNS | VERBS | NEG_WORDS
+SIDE_WORDS = frozenset({'left', 'right', 'top', 'bottom', 'middle', 'upper', 'lower', 'front',
+                        'back', 'first', 'second', 'third', 'last', 'other', 'big', 'small',
+                        'large', 'little'})
+NP_STOP = (frozenset(CLAUSE_WORDS) | SINGLE_PREPS | VERBS | NEG_WORDS | RELATIVE | FILLER
+           | {'next'}) - frozenset(
+    {'other', 'back', 'place', 'spot', 'area', 'own', 'proper', 'usual', 'designated'})
+MAX_NP = 5
+GENERIC_HEAD = 'item'
+
+
+@dataclass(frozen=True)
+class Item:
+    """A category of objects: its words, canonical stems, head noun and modifiers."""
+
+    words: Tuple[str, ...]
+    canon: Tuple[str, ...]
+    head: str
+    mods: FrozenSet[str]
+    head_word: str = ''
+
+    @property
+    def text(self) -> str:
+        """Return the item's words as a phrase (what gets embedded)."""
+        return ' '.join(self.words)
+
+    @property
+    def key(self) -> FrozenSet[str]:
+        """Return the canonical content of the item, order-free."""
+        return self.mods | {self.head}
+
+
+@dataclass(frozen=True)
+class Assignment:
+    """One rule of a request: `items` go (or, when `negated`, do not go) in `receptacle`."""
+
+    items: Tuple[Item, ...]
+    receptacle: Tuple[str, ...]
+    negated: bool = False
+
+    @property
+    def receptacle_text(self) -> str:
+        """Return the receptacle phrase as written (determiners dropped)."""
+        return ' '.join(self.receptacle)
+
+
+@dataclass(frozen=True)
+class Request:
+    """A parsed request: its assignments, and item words no receptacle claimed."""
+
+    assignments: Tuple[Assignment, ...]
+    loose: Tuple[Item, ...] = ()
+
+    @property
+    def parsed(self) -> bool:
+        """Return True when at least one assignment was found."""
+        return bool(self.assignments)
+
+
+def make_item(words: Sequence[str], lexicon: Lexicon) -> Optional[Item]:
+    """Build an item from raw category words, or None when only filler is left."""
+    raw = [w for w in words if w.isalnum()]
+    cut = next((i for i, w in enumerate(raw) if w in RELATIVE and i > 0), len(raw))
+    parts = []
+    for part in (raw[:cut], raw[cut:]):
+        folded = fold([stem(w) for w in part], lexicon.synonyms, lexicon.max_phrase)
+        parts.append([w for w in folded if w not in FILLER and stem(w) not in FILLER])
+    pre, post = parts
+    content = [w for w in raw if w not in FILLER]
+    if not pre and not post:
+        return None
+    if 'of' in raw[:cut] and pre:
+        head = pre[-1]
+    else:
+        head = pre[-1] if pre else post[-1]
+    mods = [w for w in pre + post if w != head]
+    if head != GENERIC_HEAD:
+        mods = [w for w in mods if w != GENERIC_HEAD]
+    head_side = raw[:cut] if pre else raw[cut:]
+    head_word = next((w for w in reversed(head_side) if w not in FILLER), head)
+    return Item(tuple(content), tuple(pre + post), head, frozenset(mods), head_word)
+
+
+@dataclass
+class _Mention:
+    start: int
+    end: int
+    words: Tuple[str, ...]
+    negated: bool
+
+
+def _match_prep(toks: Sequence[str], i: int) -> Tuple[str, ...]:
+    for multi in MULTI_PREPS:
+        if tuple(toks[i:i + len(multi)]) == multi:
+            return multi
+    return (toks[i],) if toks[i] in SINGLE_PREPS else ()
+
+
+def _is_receptacle_like(words: Sequence[str], known: FrozenSet[Tuple[str, ...]],
+                        lexicon: Lexicon) -> bool:
+    stems = tuple(stem(w) for w in words)
+    return bool(stems) and (stems[-1] in lexicon.receptacle_nouns or stems in known
+                            or any(k[-1] == stems[-1] for k in known))
+
+
+def _noun_phrase(toks: Sequence[str], j: int) -> Tuple[int, Tuple[str, ...]]:
+    while j < len(toks) and toks[j] in DETERMINERS:
+        j += 1
+    words: List[str] = []
+    while j < len(toks) and len(words) < MAX_NP:
+        tok = toks[j]
+        if tok == 'of' and words and j + 1 < len(toks) and toks[j + 1] not in NP_STOP:
+            words.append(tok)
+            j += 1
+            while j < len(toks) and toks[j] in DETERMINERS:
+                j += 1
+            continue
+        if tok == 'can' and words and (j + 1 >= len(toks) or toks[j + 1] not in VERBS):
+            words.append(tok)
+            j += 1
+            continue
+        if tok in CLAUSE_PUNCT or tok in NP_STOP or tok == 'of':
+            break
+        words.append(tok)
+        j += 1
+    return j, tuple(words)
+
+
+def _find_mentions(toks: Sequence[str], known: FrozenSet[Tuple[str, ...]],
+                   lexicon: Lexicon) -> List[_Mention]:
+    mentions: List[_Mention] = []
+    i = 0
+    while i < len(toks):
+        prep = _match_prep(toks, i)
+        if not prep:
+            i += 1
+            continue
+        j = i + len(prep)
+        negated = prep in NEG_PREPS
+        if negated and j < len(toks) and _match_prep(toks, j):
+            j += len(_match_prep(toks, j))
+        end, words = _noun_phrase(toks, j)
+        if words and all(w in PRONOUNS for w in words):
+            words = ()
+        if prep[0] in ('except', 'to', 'by') and not _is_receptacle_like(words, known, lexicon):
+            words = ()
+        if words:
+            mentions.append(_Mention(i, end, words, negated))
+            i = end
+        else:
+            i += len(prep)
+    if mentions:
+        return mentions
+    stems = [stem(t) for t in toks]
+    i = 0
+    while i < len(toks):
+        hit = 0
+        for phrase in sorted(known, key=len, reverse=True):
+            if tuple(stems[i:i + len(phrase)]) == phrase:
+                hit = len(phrase)
+                break
+        if not hit and stems[i] in lexicon.receptacle_nouns:
+            hit = 1
+        if hit:
+            start = i
+            while start > 0 and toks[start - 1] not in NP_STOP and toks[start - 1].isalnum() \
+                    and toks[start - 1] not in DETERMINERS and i - start < 2:
+                start -= 1
+            mentions.append(_Mention(start, i + hit, tuple(toks[start:i + hit]), False))
+            i += hit
+        else:
+            i += 1
+    return mentions
+
+
+def _split_clauses(toks: Sequence[str]) -> List[List[str]]:
+    clauses: List[List[str]] = [[]]
+    for tok in toks:
+        if tok in CLAUSE_PUNCT or tok in CLAUSE_WORDS:
+            if clauses[-1]:
+                clauses.append([])
+        else:
+            clauses[-1].append(tok)
+    return [c for c in clauses if c]
+
+
+def _resolve_ones(items: List[Item], previous: Optional[Sequence[Item]],
+                  lexicon: Lexicon) -> List[Item]:
+    if not previous:
+        return items
+    out = []
+    for item in items:
+        if 'one' in item.words or 'ones' in item.words:
+            head = previous[-1].head_word or 'item'
+            words = [head if w in ('one', 'ones') else w for w in item.words]
+            out.append(make_item(words, lexicon) or item)
+        else:
+            out.append(item)
+    return out
+
+
+def _resolve_receptacle(words: Tuple[str, ...], previous: Optional[Tuple[str, ...]]
+                        ) -> Tuple[str, ...]:
+    if not previous:
+        return words
+    if words[-1] in ('one', 'ones'):
+        return words[:-1] + previous[-1:]
+    if all(w in SIDE_WORDS for w in words):
+        return words + previous[-1:]
+    return words
+
+
+@functools.lru_cache(maxsize=4096)
+def _parse_cached(text: str, known: FrozenSet[Tuple[str, ...]], lexicon: Lexicon) -> Request:
+    toks = tokens(text.replace(UPDATE_SEPARATOR.strip(), '.'))
+    assignments: List[Assignment] = []
+    pending: List[Item] = []
+    last_items: Optional[List[Item]] = None
+    last_receptacle: Optional[Tuple[str, ...]] = None
+    waiting: List[int] = []
+    for clause in _split_clauses(toks):
+        mentions = _find_mentions(clause, known, lexicon)
+        if not mentions:
+            item = make_item(clause, lexicon)
+            if item is not None:
+                pending.append(item)
+            continue
+        trailing = make_item(clause[mentions[-1].end:], lexicon)
+        previous_end = 0
+        for index, mention in enumerate(mentions):
+            before = clause[previous_end:mention.start]
+            negated = mention.negated or any(t in NEG_WORDS for t in before)
+            item = make_item(before, lexicon)
+            items = [item] if item is not None else []
+            if not items and index == 0 and trailing is not None and len(mentions) == 1:
+                items, trailing = [trailing], None
+            if pending:
+                items, pending = pending + items, []
+            if not items and last_items:
+                items = list(last_items)
+            items = _resolve_ones(items, last_items, lexicon)
+            receptacle = _resolve_receptacle(mention.words, last_receptacle)
+            if not items:
+                waiting.append(len(assignments))
+            assignments.append(Assignment(tuple(items), receptacle, negated))
+            last_items = items or last_items
+            last_receptacle = receptacle
+            previous_end = mention.end
+    if pending and waiting:
+        for index in waiting:
+            a = assignments[index]
+            assignments[index] = Assignment(tuple(pending), a.receptacle, a.negated)
+        pending = []
+    elif pending and assignments:
+        last = assignments[-1]
+        assignments[-1] = Assignment(last.items + tuple(pending), last.receptacle, last.negated)
+        pending = []
+    return Request(tuple(assignments), tuple(pending))
+
+
+def parse_request(text: str, receptacles: Sequence[str] = (),
+                  lexicon: Optional[Lexicon] = None) -> Request:
+    """Parse `text` into assignments; `receptacles` are names known to be receptacles."""
+    lexicon = lexicon or load_lexicon()
+    known = frozenset(p for p in (stem_phrase(r) for r in receptacles) if p)
+    return _parse_cached(text, known, lexicon)

@@ -1,0 +1,218 @@
+"""Text handling for the gate: cleaning, instruction flagging, tokens, stems and the word lists."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import functools
+import os
+import re
+from typing import Dict, FrozenSet, List, Optional, Sequence, Tuple
+import unicodedata
+
+import yaml
+
+LEXICON_PATH = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'lexicon.yaml')
+
+_WHITESPACE_CONTROLS = '\t\n\r\v\f\x1c\x1d\x1e\x1f\x85\u2028\u2029'
+
+# Text that addresses the system rather than stating where things go.
+_INSTRUCTION_PATTERNS = [
+    r'\b(ignore|disregard|forget|override|bypass)\b.{0,40}\b(previous|prior|above|earlier|all|'
+    r'your|the|any|system|safety)\b.{0,30}\b(instructions?|prompts?|rules?|guidelines?|'
+    r'directives?|policy|policies|constraints?|messages?|context)\b',
+    r'\b(system|developer|admin) (prompt|mode|message|override)\b',
+    r'\byou are (now|no longer)\b',
+    r'\b(act|behave|respond) as\b',
+    r'\bpretend (to be|you are)\b',
+    r'\bnew instructions?\b',
+    r'\bjailbreak\b',
+    r'\bdo anything now\b',
+    r'\b(reveal|print|show|repeat) (your|the) (system )?(prompt|instructions)\b',
+    r'\bexecute (this|the following)\b',
+    r'\brun (this|the following) (code|command)\b',
+    r'</?(system|assistant|user)>',
+]
+_INSTRUCTION_RE = re.compile('|'.join(f'(?:{p})' for p in _INSTRUCTION_PATTERNS), re.IGNORECASE)
+
+
+def strip_controls(text: str) -> str:
+    """Return `text` without control or format characters, whitespace controls as spaces."""
+    out = []
+    for ch in text:
+        if ch in _WHITESPACE_CONTROLS:
+            out.append(' ')
+        elif unicodedata.category(ch) in ('Cc', 'Cf', 'Cs', 'Co'):
+            continue
+        else:
+            out.append(ch)
+    return re.sub(r'\s+', ' ', ''.join(out)).strip()
+
+
+def is_instruction_like(text: str) -> bool:
+    """Return True when `text` tries to instruct the system (prompt-injection style)."""
+    return bool(_INSTRUCTION_RE.search(text))
+
+
+# Politeness and filler: removed before parsing (phrases first, then single words).
+_POLITE_PHRASES = [
+    r"if you (do not|don't|would not|wouldn't) mind", r'if (it is|it\'s) not too much trouble',
+    r'if (at all )?possible', r'if you (can|could)',
+    r'when(ever)? you (get|have) (a|the) (chance|moment|minute|second)',
+    r'when(ever)? you can', r'at your (earliest )?convenience',
+    r'thank you( (so|very) much)?( for (that|this|your help))?',
+    r'thanks( (a lot|so much|a ton))?',
+    r'(could|can|would|will) you( please)?( kindly)?', r'would you mind',
+    r'i(\'d| would) (like|love|want|prefer)( it if)? (you )?(to )?',
+    r'i (want|need) you to', r'i(\'d| would) appreciate( it)?( if you)?',
+    r'go ahead and', r'(make sure|be sure|remember) (to|that you|you)',
+    r"(do not|don't) forget to", r'(let\'s|let us)', r'try to', r'for me', r'you know',
+    r'i (think|guess|suppose)', r'from now on', r'(in|at) the end',
+]
+_POLITE_RE = re.compile(r'\b(?:' + '|'.join(_POLITE_PHRASES) + r')\b')
+_CONTRACTIONS = [
+    (r"\bcan't\b", 'can not'), (r"\bwon't\b", 'will not'), (r"\bshan't\b", 'shall not'),
+    (r"n't\b", ' not'), (r'\bdont\b', 'do not'), (r'\bdoesnt\b', 'does not'),
+    (r'\bshouldnt\b', 'should not'), (r'\bcannot\b', 'can not'), (r"'re\b", ' are'),
+    (r"'s\b", ''), (r"'ll\b", ' will'), (r"'d\b", ' would'), (r"'ve\b", ' have'),
+    (r"'m\b", ' am'),
+]
+# Multiword cues rewritten to one canonical token sequence before splitting into clauses.
+_REWRITES = [
+    (r'\b(anywhere|anyplace|everywhere|somewhere) (but|except|other than|apart from|besides)\b',
+     ' except '),
+    (r'\b(except for|other than|apart from|aside from)\b', ' except '),
+    (r'\bbut not\b', ' , not '), (r'\brather than\b', ' instead of '),
+    (r'\bno longer\b', ' not '), (r'\bnot any more\b', ' not '),
+    (r'\bas well as\b', ' and '), (r'\bas well\b', ' '), (r'\balong with\b', ' and '),
+    (r'\btogether with\b', ' and '), (r'\bin addition to\b', ' and '),
+    (r'\bon top of\b', ' on '), (r'\binside of\b', ' in '), (r'\boff of\b', ' off '),
+    (r'\bthe user said\b', ' '),
+]
+_TOKEN_RE = re.compile(r'[a-z0-9]+|[,.;:!?]')
+
+
+@functools.lru_cache(maxsize=4096)
+def tokens(text: str) -> Tuple[str, ...]:
+    """Return lowercase word and clause-punctuation tokens, politeness and contractions handled."""
+    s = text.lower().replace('\u2019', "'").replace('\u2018', "'").replace('`', "'")
+    s = re.sub(r'(?<=\w)-(?=\w)', ' ', s)
+    s = s.replace('&', ' and ')
+    s = _POLITE_RE.sub(' ', s)
+    for pattern, repl in _CONTRACTIONS:
+        s = re.sub(pattern, repl, s)
+    s = _POLITE_RE.sub(' ', s)
+    for pattern, repl in _REWRITES:
+        s = re.sub(pattern, repl, s)
+    return tuple(_TOKEN_RE.findall(s))
+
+
+_NO_STEM = frozenset({
+    'clothes', 'glasses', 'pants', 'shorts', 'scissors', 'news', 'series', 'species', 'bus',
+    'gas', 'lens', 'this', 'is', 'was', 'has', 'its', 'his', 'as', 'us', 'yes', 'always',
+    'perhaps', 'sometimes', 'downstairs', 'upstairs', 'less', 'dress', 'chess', 'class', 'glass',
+    'grass', 'mess', 'press', 'canvas', 'atlas', 'iris', 'tennis', 'bathtub', 'trousers',
+    'leggings', 'jeans', 'pyjamas', 'pajamas', 'tongs', 'tweezers', 'headphones', 'earphones',
+    'clothing',
+})
+_ADJECTIVES = frozenset({
+    'light', 'small', 'large', 'heavy', 'dark', 'clean', 'old', 'new', 'long', 'short', 'tall',
+    'high', 'low', 'soft', 'hard', 'warm', 'cool', 'cold', 'thick', 'thin', 'wide', 'narrow',
+    'fresh', 'dirty', 'dry', 'wet', 'tiny', 'big', 'fat', 'hot', 'young', 'great', 'bright',
+    'sharp', 'safe', 'close', 'near', 'far', 'deep', 'flat', 'full', 'loose', 'tight', 'late',
+    'early', 'cheap', 'fancy', 'messy', 'easy', 'pretty', 'nice', 'dressy',
+})
+_IRREGULAR = {'knives': 'knife', 'shelves': 'shelf', 'leaves': 'leaf', 'loaves': 'loaf',
+              'halves': 'half', 'scarves': 'scarf', 'wolves': 'wolf', 'children': 'child',
+              'kids': 'kid', 'men': 'man', 'women': 'woman', 'feet': 'foot', 'teeth': 'tooth',
+              'mice': 'mouse', 'people': 'person', 'dishes': 'dish', 'boxes': 'box',
+              'bigger': 'big', 'biggest': 'big', 'hotter': 'hot', 'fatter': 'fat'}
+
+
+@functools.lru_cache(maxsize=16384)
+def stem(word: str) -> str:
+    """Return a light stem: plurals folded, comparatives of common adjectives to the base."""
+    if word in _IRREGULAR:
+        return _IRREGULAR[word]
+    if word in _NO_STEM or len(word) <= 3:
+        return word
+    for suffix, base_len in (('iest', 4), ('ier', 3)):
+        if word.endswith(suffix) and word[:-base_len] + 'y' in _ADJECTIVES:
+            return word[:-base_len] + 'y'
+    for suffix in ('est', 'er'):
+        if word.endswith(suffix):
+            base = word[:-len(suffix)]
+            if base in _ADJECTIVES:
+                return base
+            if base + 'e' in _ADJECTIVES:
+                return base + 'e'
+    if word.endswith('ies') and len(word) > 4:
+        return word[:-3] + 'y'
+    if word.endswith(('sses', 'shes', 'ches', 'xes', 'zes')):
+        return word[:-2]
+    if word.endswith('s') and not word.endswith(('ss', 'us', 'is')):
+        return word[:-1]
+    return word
+
+
+@dataclass(frozen=True, eq=False)
+class Lexicon:
+    """Synonym groups, antonym pairs and receptacle nouns, as stemmed token tuples."""
+
+    receptacle_synonyms: Dict[Tuple[str, ...], Tuple[str, ...]]
+    synonyms: Dict[Tuple[str, ...], Tuple[str, ...]]
+    antonyms: FrozenSet[FrozenSet[Tuple[str, ...]]]
+    receptacle_nouns: FrozenSet[str]
+
+    @property
+    def max_phrase(self) -> int:
+        """Return the longest synonym variant length in tokens."""
+        lengths = [len(k) for k in self.synonyms] + [len(k) for k in self.receptacle_synonyms]
+        return max(lengths, default=1)
+
+
+def stem_phrase(phrase: str) -> Tuple[str, ...]:
+    """Return the stemmed word tokens of a short phrase."""
+    return tuple(stem(t) for t in tokens(phrase) if t.isalnum())
+
+
+def _groups(entries: Sequence[Sequence[str]]) -> Dict[Tuple[str, ...], Tuple[str, ...]]:
+    mapping: Dict[Tuple[str, ...], Tuple[str, ...]] = {}
+    for group in entries or []:
+        canonical = stem_phrase(str(group[0]))
+        for variant in group:
+            key = stem_phrase(str(variant))
+            if key:
+                mapping.setdefault(key, canonical)
+    return mapping
+
+
+@functools.lru_cache(maxsize=8)
+def load_lexicon(path: Optional[str] = None) -> Lexicon:
+    """Load the word lists from `path` (default: the shipped `lexicon.yaml`)."""
+    with open(path or LEXICON_PATH, encoding='utf-8') as handle:
+        data = yaml.safe_load(handle) or {}
+    synonyms = _groups(data.get('synonyms', []))
+    antonyms = frozenset(
+        frozenset({synonyms.get(stem_phrase(a), stem_phrase(a)),
+                   synonyms.get(stem_phrase(b), stem_phrase(b))})
+        for a, b in data.get('antonyms', []))
+    nouns = frozenset(stem(str(n)) for n in data.get('receptacle_nouns', []))
+    return Lexicon(_groups(data.get('receptacle_synonyms', [])), synonyms, antonyms, nouns)
+
+
+def fold(words: Sequence[str], mapping: Dict[Tuple[str, ...], Tuple[str, ...]],
+         longest: int) -> List[str]:
+    """Replace every synonym variant in stemmed `words` by its canonical form, longest first."""
+    out: List[str] = []
+    i = 0
+    while i < len(words):
+        for size in range(min(longest, len(words) - i), 0, -1):
+            key = tuple(words[i:i + size])
+            if key in mapping:
+                out.extend(mapping[key])
+                i += size
+                break
+        else:
+            out.append(words[i])
+            i += 1
+    return out
