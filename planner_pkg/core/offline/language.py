@@ -325,6 +325,12 @@ def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rul
             content = rest
     if kind == 'non':
         rest = [w for w in content if w not in load_vocabulary().generic_nouns]
+        if exclude and rest:
+            # "non-perishable food": a kind of food, not an exclusion.
+            words_kept = [w for w in chosen if w not in load_vocabulary().generic_nouns]
+            content = _content(words_kept)
+            category = ' '.join(content)
+            return Rule(category, receptacle, [category], 'plain', negative, examples, source)
         category = ' '.join(exclude) if exclude else ' '.join(rest)
         return Rule(category, receptacle, [category] if category else [], 'non', negative,
                     examples, source)

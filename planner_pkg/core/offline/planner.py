@@ -54,8 +54,9 @@ class Options:
     attribute_weight: float = 0.5  # weight of an attribute axis between rival rules
     cue_strength: float = 1.0      # affinity of an explicit cue word in an object's name
     attribute_scale: float = 8.0   # scale of embedding affinity to a pole description
+    lone_cue: float = 0.1          # bonus of a cue word for a rule's only attribute
     restate_threshold: float = 0.72  # update category this close to an old one restates it
-    cover_margin: float = 0.05     # an update rule takes an object that fits it this well
+    cover_margin: float = 0.0      # a new rule takes an object that fits it this much better
     cover_floor: float = 0.25      # ... and at least this well
     named_near: float = 0.75       # objects this close to a named example go with it
     name_prior: float = 0.1        # weight of receptacle-name similarity (commonsense)
@@ -200,18 +201,29 @@ class OfflinePlanner:
     def _rule_scores(self, objects, rules: Sequence[Rule], ctx) -> np.ndarray:
         scores = np.array([[self._rule_score(o, r, ctx) for r in rules] for o in objects])
         # Attribute axes on which rival rules differ: decide by the attribute, not the noun.
-        for axis, rule_poles in _active_axes(rules).items():
+        # The object's best-fitting pole keeps the noun's score; the others lose by how much
+        # worse they fit, so an attribute never lifts an object into a rule of another noun.
+        active = _active_axes(rules)
+        for axis, rule_poles in active.items():
             affinity = {pole.name: np.array([_affinity(o, pole, axis, ctx, self.options)
                                              for o in objects])
-                        for pole in load_vocabulary().axis_poles(axis)}
-            mean = np.mean(list(affinity.values()), axis=0)
+                        for pole in load_vocabulary().axis_poles(axis)
+                        if pole.name in rule_poles.values()}
+            top = np.max(list(affinity.values()), axis=0)
             for k, pole in rule_poles.items():
                 rule = rules[k]
                 base = np.array([max(ctx.sim(o, _strip_poles(p)) for p in rule.phrases)
                                  for o in objects])
                 if rule.kind == 'other':
                     base -= self.options.other_margin
-                scores[:, k] = base + self.options.attribute_weight * (affinity[pole] - mean)
+                scores[:, k] = base + self.options.attribute_weight * (affinity[pole] - top)
+        # A lone attribute ("winter clothes") still counts where the object's name says it.
+        for k, rule in enumerate(rules):
+            for axis, pole in _rule_poles(rule).items():
+                if axis in active:
+                    continue
+                cues = np.array([_cue(o, pole, axis) for o in objects])
+                scores[:, k] += self.options.lone_cue * cues
         return scores
 
     def _rule_score(self, o: str, rule: Rule, ctx) -> float:
@@ -273,14 +285,16 @@ class OfflinePlanner:
             restated = old is not None and closeness >= opt.restate_threshold and \
                 not _narrows(rule, old)
             for o in objects:
-                if restated and member.get(o) is old:
+                current = member.get(o)
+                if restated and current is old:
                     claim(o, 1.0 + closeness, rule)
                     continue
+                if restated and current is not None:
+                    continue  # a restated rule speaks for its own group only
                 fit = self._rule_score(o, rule, ctx)
-                current = member.get(o)
                 held = self._rule_score(o, current, ctx) if current is not None else \
                     opt.else_score
-                if fit >= held - opt.cover_margin and fit >= opt.cover_floor:
+                if fit >= held + opt.cover_margin and fit >= opt.cover_floor:
                     claim(o, fit, rule)
         for o, (_, rule) in claims.items():
             choice[o] = rule.receptacle
@@ -369,7 +383,8 @@ def _strip_poles(phrase: str) -> str:
     return ' '.join(kept) or phrase
 
 
-def _affinity(o: str, pole: AttributePole, axis: str, ctx, opt: Options) -> float:
+def _cue(o: str, pole: AttributePole, axis: str) -> float:
+    """Return +1 when the name carries a cue word of `pole` only, -1 of a rival only, else 0."""
     tokens = set()
     for t in tokenize(o):
         tokens.add(t)
@@ -377,10 +392,14 @@ def _affinity(o: str, pole: AttributePole, axis: str, ctx, opt: Options) -> floa
     poles = load_vocabulary().axis_poles(axis)
     own = bool(tokens & pole.words)
     rival = any(tokens & p.words for p in poles if p.name != pole.name)
-    if own and not rival:
-        return opt.cue_strength
-    if rival and not own:
-        return -opt.cue_strength
+    return 1.0 if own and not rival else -1.0 if rival and not own else 0.0
+
+
+def _affinity(o: str, pole: AttributePole, axis: str, ctx, opt: Options) -> float:
+    cue = _cue(o, pole, axis)
+    if cue:
+        return opt.cue_strength * cue
+    poles = load_vocabulary().axis_poles(axis)
     sims = [ctx.sim(o, p.text) for p in poles]
     return float(np.tanh(opt.attribute_scale * (ctx.sim(o, pole.text) - np.mean(sims))))
 

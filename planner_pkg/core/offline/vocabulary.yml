@@ -106,7 +106,8 @@ attributes:
                       rubber, silicone, melamine],
               text: a plastic object}
     metal: {words: [metal, metallic, steel, stainless, iron, aluminum, aluminium, copper, brass,
-                    tin, silver, chrome, cast-iron, titanium, bronze, wire],
+                    tin, silver, chrome, cast-iron, titanium, bronze, wire, galvanized, zinc,
+                    nickel, pewter, foil],
             text: a metal steel object}
     wooden: {words: [wooden, wood, bamboo, oak, pine, maple, walnut, timber, cedar, birch,
                      teak, cork, rattan, wicker],
