@@ -1,0 +1,127 @@
+"""Any OpenAI-compatible server (OpenAI, Ollama, vLLM, llama.cpp server) via the openai SDK."""
+
+from __future__ import annotations
+
+import logging
+import os
+from typing import Any, Optional, Sequence
+
+from planner_pkg.core.llm.base import prompt_digest, truncate_at_stop, with_retries
+from planner_pkg.core.llm.errors import (
+    BackendUnavailableError,
+    LLMConfigError,
+    LLMError,
+    MissingKeyError,
+    RefusalError,
+)
+from planner_pkg.core.llm.gemini import status_error, transport_error
+
+LOG = logging.getLogger(__name__)
+
+OPENAI_URL = 'https://api.openai.com/v1'
+MODES = ('chat', 'completion')
+
+
+class OpenAILLM:
+    """Chat or completion calls against an OpenAI-compatible HTTP server.
+
+    A hosted OpenAI endpoint needs the key in `api_key_env`; a self-hosted server
+    (any other `base_url`) works without one.
+    """
+
+    name = 'openai'
+
+    def __init__(self, model: Optional[str] = None, base_url: Optional[str] = None,
+                 api_key_env: str = 'OPENAI_API_KEY', mode: str = 'chat',
+                 timeout: float = 60.0, retries: int = 3, backoff: float = 1.0,
+                 system: Optional[str] = None) -> None:
+        """Check the options and the key; never touches the network."""
+        if mode not in MODES:
+            raise LLMConfigError(f'openai mode must be one of {", ".join(MODES)}, not {mode!r}.')
+        self.base_url = (base_url or os.environ.get('OPENAI_BASE_URL') or OPENAI_URL).rstrip('/')
+        self.model = model or os.environ.get('OPENAI_MODEL') or 'gpt-4o-mini'
+        self.mode = mode
+        self.timeout = float(timeout)
+        self.retries = int(retries)
+        self.backoff = float(backoff)
+        self.system = system
+        key = os.environ.get(api_key_env, '').strip() if api_key_env else ''
+        if not key:
+            if self.base_url == OPENAI_URL:
+                raise MissingKeyError(f'the openai backend needs an API key for {OPENAI_URL}: '
+                                      f'set {api_key_env}.')
+            key = 'not-needed'  # self-hosted servers ignore the key
+        self._api_key = key
+        self._client: Any = None
+        self._where = f'the OpenAI-compatible server at {self.base_url}'
+
+    def _get_client(self) -> Any:
+        if self._client is None:
+            try:
+                import openai
+            except ImportError as exc:
+                raise BackendUnavailableError(
+                    'the openai backend needs the openai package: pip install openai.') from exc
+            self._client = openai.OpenAI(base_url=self.base_url, api_key=self._api_key,
+                                         timeout=self.timeout, max_retries=0)
+        return self._client
+
+    def generate(self, prompt: str, stop: Optional[Sequence[str]] = None,
+                 max_tokens: int = 256, temperature: float = 0.0) -> str:
+        """Return the server's completion of `prompt`, cut at the first stop sequence."""
+        client = self._get_client()
+        stops = [s for s in (stop or []) if s][:4] or None
+        LOG.debug('openai %s %s prompt %s', self.model, self.mode, prompt_digest(prompt))
+
+        def call() -> str:
+            try:
+                if self.mode == 'chat':
+                    messages = [{'role': 'user', 'content': prompt}]
+                    if self.system:
+                        messages.insert(0, {'role': 'system', 'content': self.system})
+                    response = client.chat.completions.create(
+                        model=self.model, messages=messages, stop=stops,
+                        max_tokens=max_tokens, temperature=temperature)
+                    return self._chat_text(response)
+                response = client.completions.create(
+                    model=self.model, prompt=prompt, stop=stops, max_tokens=max_tokens,
+                    temperature=temperature)
+                return self._completion_text(response)
+            except LLMError:
+                raise
+            except Exception as exc:  # noqa: BLE001 - the SDK raises many types
+                raise self._translate(exc) from exc
+
+        text = with_retries(call, attempts=self.retries, backoff=self.backoff,
+                            what=f'openai {self.model}')
+        return truncate_at_stop(text, stop)
+
+    def _translate(self, exc: BaseException) -> LLMError:
+        error = transport_error(exc, self._where, self.timeout)
+        if error is not None:
+            return error
+        code = getattr(exc, 'status_code', None)
+        if isinstance(code, int):
+            return status_error(code, self._where, getattr(exc, 'message', None) or exc)
+        return LLMError(f'{self._where} call failed: {type(exc).__name__}: {exc}')
+
+    def _chat_text(self, response: Any) -> str:
+        choices = getattr(response, 'choices', None) or []
+        if not choices:
+            raise RefusalError(f'{self._where} returned no choice for the prompt.')
+        choice = choices[0]
+        message = getattr(choice, 'message', None)
+        refusal = getattr(message, 'refusal', None)
+        if refusal:
+            raise RefusalError(f'{self._where} refused to answer: {refusal}')
+        if getattr(choice, 'finish_reason', None) == 'content_filter':
+            raise RefusalError(f'{self._where} filtered the reply (content_filter).')
+        return getattr(message, 'content', None) or ''
+
+    def _completion_text(self, response: Any) -> str:
+        choices = getattr(response, 'choices', None) or []
+        if not choices:
+            raise RefusalError(f'{self._where} returned no choice for the prompt.')
+        if getattr(choices[0], 'finish_reason', None) == 'content_filter':
+            raise RefusalError(f'{self._where} filtered the reply (content_filter).')
+        return getattr(choices[0], 'text', None) or ''
