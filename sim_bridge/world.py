@@ -1,0 +1,694 @@
+"""The simulated tidying table: a Franka Panda that picks and places objects with its gripper.
+
+Everything goes through explicit PyBullet client ids: one client for the world (DIRECT unless a
+GUI is asked for) and a second DIRECT client holding only the robot, used to solve and check
+inverse kinematics without disturbing the world.  The skill never moves an object by hand and
+never attaches it to the gripper: the fingers hold it by friction, and success is read back from
+the physics once the object has come to rest.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import logging
+import math
+import time
+from typing import Callable, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+import pybullet as pb
+import pybullet_data
+
+from sim_bridge import shapes
+from sim_bridge.spec import (
+    ANGLE_MAX,
+    ObjectSpec,
+    ReceptacleSpec,
+    SceneSpec,
+    load_scene,
+    receptacle_local,
+    receptacle_world,
+    scene_from_names,
+)
+
+LOG = logging.getLogger(__name__)
+
+DT = 1.0 / 240.0
+ARM = list(range(7))
+FINGERS = [9, 10]
+EE = 11                      # panda_grasptarget: between the fingertips
+ARM_FORCES = [87.0] * 4 + [12.0] * 3
+FINGER_FORCE = 40.0
+FINGER_OPEN = 0.04
+HOME_Q = [0.0, -0.55, 0.0, -2.35, 0.0, 1.85, math.pi / 4]
+TRAVEL_Z = 0.27              # grasp-point height for carrying over walls
+FINGER_BELOW = 0.014         # fingertips reach this far below the grasp point
+HAND_ABOVE = 0.031           # the palm starts this far above the grasp point
+HAND_HALF = (0.107, 0.032)   # palm half extents: along the closing axis, across it
+MAX_WIDTH = 0.074            # widest thing the 8 cm gripper can close on safely
+REASONS = ('unknown_object', 'unknown_receptacle', 'unreachable', 'grasp_failed', 'dropped',
+           'receptacle_full')
+
+
+@dataclass
+class SkillResult:
+    """Outcome of one skill call: `reason` is 'placed' or 'already_there' on success."""
+
+    success: bool
+    reason: str
+    sim_time: float
+    wall_time: float
+
+
+@dataclass
+class _Grasp:
+    xy: Tuple[float, float]
+    z: float
+    yaw: float            # closing direction of the fingers in the world
+    width: float
+    bottom: float         # grasp height above the object's lowest point
+
+
+@dataclass
+class _Slot:
+    xy: Tuple[float, float]   # grasp-point position over the receptacle
+    yaw: float
+    z: float                  # grasp-point height at release
+
+
+class _Abort(Exception):
+    """Internal: stop the skill with a failure reason (never leaves `pick_and_place`)."""
+
+    def __init__(self, reason: str):
+        super().__init__(reason)
+        self.reason = reason
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+class World:
+    """A table with a Panda, objects and receptacles, and the pick-and-place skill."""
+
+    def __init__(self, spec: SceneSpec, seed: int = 0, gui: bool = False):
+        spec.validate()
+        self.spec = spec
+        self.seed = seed
+        self.sim_time = 0.0
+        self._hooks: List[Callable[['World', str], None]] = []
+        self._frames: List[np.ndarray] = []
+        self._record_every = 0
+        self._record_view = 'front'
+        self._step_count = 0
+        self.client = pb.connect(pb.GUI if gui else pb.DIRECT)
+        self._ik_client = pb.connect(pb.DIRECT)
+        try:
+            self._build()
+        except Exception:
+            self.close()
+            raise
+
+    # --- construction ----------------------------------------------------------------------
+
+    @classmethod
+    def from_file(cls, path: str, seed: int = 0, gui: bool = False) -> 'World':
+        """Build the world of a scene YAML file."""
+        return cls(load_scene(path), seed=seed, gui=gui)
+
+    @classmethod
+    def from_names(cls, objects: Sequence[str], receptacles: Sequence[str], seed: int = 0,
+                   gui: bool = False) -> 'World':
+        """Build a world of labelled primitives from bare names (a TidyBot scenario)."""
+        return cls(scene_from_names(objects, receptacles, seed=seed), seed=seed, gui=gui)
+
+    def _build(self) -> None:
+        c = self.client
+        for client in (c, self._ik_client):
+            pb.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=client)
+        pb.setPhysicsEngineParameter(fixedTimeStep=DT, numSolverIterations=60,
+                                     deterministicOverlappingPairs=1, physicsClientId=c)
+        pb.setGravity(0, 0, -9.81, physicsClientId=c)
+        pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=c)
+        self.plane = pb.loadURDF('plane.urdf', (0, 0, -0.45), physicsClientId=c)
+        self.table = shapes.build_table(c)
+        self.robot = pb.loadURDF('franka_panda/panda.urdf', (0, 0, 0), useFixedBase=True,
+                                 flags=pb.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c)
+        self._ik_robot = pb.loadURDF('franka_panda/panda.urdf', (0, 0, 0), useFixedBase=True,
+                                     physicsClientId=self._ik_client)
+        info = [pb.getJointInfo(self._ik_robot, j, physicsClientId=self._ik_client)
+                for j in ARM]
+        self._lower = [i[8] for i in info]
+        self._upper = [i[9] for i in info]
+        self._ranges = [u - lo for lo, u in zip(self._lower, self._upper)]
+        for j, q in enumerate(HOME_Q):
+            pb.resetJointState(self.robot, j, q, physicsClientId=c)
+        for j in FINGERS:
+            pb.resetJointState(self.robot, j, FINGER_OPEN, physicsClientId=c)
+            pb.changeDynamics(self.robot, j, lateralFriction=1.5, spinningFriction=0.02,
+                              frictionAnchor=1, physicsClientId=c)
+        self._finger_target = FINGER_OPEN
+        self._finger_force = FINGER_FORCE
+        self._arm_target = list(HOME_Q)
+        self._arm_velocity = [0.0] * 7
+        # The palm's yaw at the home pose fixes where the wrist is comfortable (its neutral).
+        home = self._fk(HOME_Q)
+        self._home_pos = home[0]
+        self._yaw_offset = _wrap(self._closing_yaw_of(home[1]) - math.atan2(home[0][1],
+                                                                            max(home[0][0], 1e-6)))
+        self.receptacles: Dict[str, ReceptacleSpec] = {r.name: r for r in self.spec.receptacles}
+        self.objects: Dict[str, ObjectSpec] = {o.name: o for o in self.spec.objects}
+        self._rec_body = {r.name: shapes.build_receptacle(c, r) for r in self.spec.receptacles}
+        self._body: Dict[str, int] = {}
+        for obj in self.spec.objects:
+            surface = 0.0
+            for rec in self.spec.receptacles:
+                lx, ly = receptacle_local(rec, *obj.position)
+                if abs(lx) < rec.inner[0] / 2 and abs(ly) < rec.inner[1] / 2:
+                    surface = shapes.floor_top(rec)
+            self._body[obj.name] = shapes.build_object(c, obj, surface)
+        self._geometry = {o.name: shapes.object_geometry(o) for o in self.spec.objects}
+        self._local_bounds = {n: shapes.local_bounds(g.parts) for n, g in self._geometry.items()}
+        self.object_names: List[str] = [o.name for o in self.spec.objects]
+        self.receptacle_names: List[str] = [r.name for r in self.spec.receptacles]
+        self._run(0.4, 'settle')
+
+    def close(self) -> None:
+        """Disconnect both PyBullet clients (safe to call twice)."""
+        for attr in ('client', '_ik_client'):
+            cid = getattr(self, attr, -1)
+            if cid is not None and cid >= 0:
+                try:
+                    pb.disconnect(physicsClientId=cid)
+                except pb.error:
+                    pass
+                setattr(self, attr, -1)
+
+    def __enter__(self) -> 'World':
+        """Return the world itself (closed on exit)."""
+        return self
+
+    def __exit__(self, *exc) -> None:
+        """Close the world."""
+        self.close()
+
+    # --- state -------------------------------------------------------------------------------
+
+    def body_id(self, object_name: str) -> int:
+        """Return the PyBullet body id of an object (for tests and renderers)."""
+        return self._body[object_name]
+
+    def add_step_hook(self, hook: Callable[['World', str], None]) -> None:
+        """Call `hook(world, phase)` after every physics step (for tests and recording)."""
+        self._hooks.append(hook)
+
+    def where(self, object_name: str) -> Optional[str]:
+        """Return the receptacle the object lies in now, or None."""
+        if object_name not in self._body:
+            return None
+        lo, hi = pb.getAABB(self._body[object_name], physicsClientId=self.client)
+        cx, cy, cz = ((a + b) / 2 for a, b in zip(lo, hi))
+        for rec in self.spec.receptacles:
+            lx, ly = receptacle_local(rec, cx, cy)
+            floor = shapes.floor_top(rec)
+            if (abs(lx) <= rec.inner[0] / 2 + 0.004 and abs(ly) <= rec.inner[1] / 2 + 0.004
+                    and lo[2] >= floor - 0.02 and cz <= floor + 0.3):
+                return rec.name
+        return None
+
+    def placements(self) -> Dict[str, Optional[str]]:
+        """Return where every object lies now (None: not in any receptacle)."""
+        return {name: self.where(name) for name in self.object_names}
+
+    def is_at_rest(self, object_name: str, lin: float = 0.01, ang: float = 0.15) -> bool:
+        """Return True when the object is (momentarily) still."""
+        v, w = pb.getBaseVelocity(self._body[object_name], physicsClientId=self.client)
+        return float(np.linalg.norm(v)) < lin and float(np.linalg.norm(w)) < ang
+
+    def settle_and_check(self, object_name: str, receptacle: str, max_s: float = 1.5) -> bool:
+        """Step until the object rests (bounded), then return whether it lies in `receptacle`.
+
+        This is the success check of the skill: an object that bounced out, or one still
+        rolling when time runs out, does not count as placed.
+        """
+        still = 0
+        steps = int(max_s / DT)
+        for _ in range(steps):
+            self._step('settle')
+            still = still + 1 if self.is_at_rest(object_name) else 0
+            if still >= 15:
+                break
+        return still >= 15 and self.where(object_name) == receptacle
+
+    # --- the skill ---------------------------------------------------------------------------
+
+    def pick_and_place(self, object_name: str, receptacle: str) -> SkillResult:
+        """Pick the object with the gripper and put it into the receptacle.
+
+        Returns a `SkillResult`; failures carry one of `REASONS` and are never raised.
+        """
+        wall0, sim0 = time.perf_counter(), self.sim_time
+        try:
+            reason = self._pick_and_place(object_name, receptacle)
+            success = reason in ('placed', 'already_there')
+        except _Abort as abort:
+            reason, success = abort.reason, False
+        except pb.error as err:   # a physics-server error must not escape to the executor
+            LOG.warning('pick_and_place(%r, %r): pybullet error: %s', object_name,
+                        receptacle, err)
+            reason, success = 'unreachable', False
+        result = SkillResult(success, reason, self.sim_time - sim0, time.perf_counter() - wall0)
+        LOG.info('pick_and_place(%r, %r) -> %s', object_name, receptacle, result)
+        return result
+
+    def _pick_and_place(self, name: str, receptacle: str) -> str:
+        if name not in self._body:
+            raise _Abort('unknown_object')
+        if receptacle not in self.receptacles:
+            raise _Abort('unknown_receptacle')
+        if self.where(name) == receptacle:
+            return 'already_there'
+        rec = self.receptacles[receptacle]
+        inside = [o for o in self.object_names if o != name and self.where(o) == receptacle]
+        if rec.capacity and len(inside) >= rec.capacity:
+            raise _Abort('receptacle_full')
+        grasp = self._plan_grasp(name)
+        if grasp is None:
+            raise _Abort('unreachable')
+        if grasp.width > MAX_WIDTH:
+            LOG.info('%r is %.3f m wide: the gripper cannot close on it', name, grasp.width)
+            raise _Abort('grasp_failed')
+        footprint = self._footprint(name, grasp)
+        slot = self._find_slot(rec, grasp, footprint, inside)
+        if slot is None:
+            raise _Abort('receptacle_full')
+        q_now = self._arm_q()
+        pre = (grasp.xy[0], grasp.xy[1], grasp.z + 0.10)
+        at = (grasp.xy[0], grasp.xy[1], grasp.z)
+        approach = self._transit(self._ee_pose(), (pre, grasp.yaw), q_now)
+        if approach is None:
+            raise _Abort('unreachable')
+        descend = self._line(approach[-1], (at, grasp.yaw), 0.25)
+        if descend is None:
+            raise _Abort('unreachable')
+        lift = self._line(descend[-1], ((at[0], at[1], TRAVEL_Z), grasp.yaw), 0.35)
+        carry = None if lift is None else self._carry_plan(lift[-1], slot)
+        if None in (approach, descend, lift, carry):
+            raise _Abort('unreachable')
+        opening = min(FINGER_OPEN, grasp.width / 2 + 0.016)
+        self._finger_target, self._finger_force = opening, FINGER_FORCE
+        self._follow(approach, 'approach')
+        self._follow(descend, 'descend')
+        self._close_gripper()
+        z_before = self._object_pos(name)[2]
+        self._follow(self._line(descend[-1], ((at[0], at[1], at[2] + 0.06), grasp.yaw), 0.2),
+                     'lift')
+        self._run(0.15, 'lift')
+        if not self._holding(name) or self._object_pos(name)[2] - z_before < 0.035:
+            self._let_go(name, grasp.width)
+            raise _Abort('grasp_failed')
+        # Re-plan the carry with the object as it actually sits between the fingers.
+        held_bottom = self._ee_pose()[0][2] - pb.getAABB(self._body[name],
+                                                           physicsClientId=self.client)[0][2]
+        grasp.bottom = max(held_bottom, FINGER_BELOW)
+        footprint = self._footprint(name, None)
+        better = self._find_slot(rec, grasp, footprint, inside)
+        rest = self._line(self._ee_pose(), ((at[0], at[1], TRAVEL_Z), grasp.yaw), 0.35)
+        if better is not None and rest is not None:
+            new_carry = self._carry_plan(rest[-1], better)
+            if new_carry is not None:
+                carry, slot = new_carry, better
+        if rest is None:
+            rest = lift
+        self._follow(rest, 'lift', watch=name)
+        transit, lower = carry
+        self._follow(transit, 'carry', watch=name)
+        self._follow(lower, 'lower', watch=name)
+        self._run(0.1, 'lower')
+        self._let_go(name, grasp.width)
+        return 'placed' if self.settle_and_check(name, receptacle) else 'dropped'
+
+    # --- planning ----------------------------------------------------------------------------
+
+    def _plan_grasp(self, name: str) -> Optional[_Grasp]:
+        body = self._body[name]
+        obj = self.objects[name]
+        geo = self._geometry[name]
+        pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=self.client)
+        lo, hi = pb.getAABB(body, physicsClientId=self.client)
+        if lo[2] < -0.05 or math.hypot(pos[0], pos[1]) > 0.95:
+            return None          # fell off the table
+        rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        centre = [(a + b) / 2 for a, b in zip(lo, hi)]
+        top, bottom = hi[2], lo[2]
+        half = self._local_half_extents(obj)
+        if obj.shape == 'sphere':
+            xy = (pos[0], pos[1])
+            yaw = math.atan2(pos[1], pos[0]) + self._yaw_offset
+            width = 2 * obj.size[0]
+        elif geo.grasp is not None and abs(rot[2, 2]) > 0.9:
+            frame = np.array(pos) - rot @ np.array(geo.com)
+            point = frame + rot @ np.array([geo.grasp[0], geo.grasp[1], 0.0])
+            xy = (float(point[0]), float(point[1]))
+            axis = rot @ np.array([math.cos(geo.grasp_yaw), math.sin(geo.grasp_yaw), 0.0])
+            yaw = math.atan2(axis[1], axis[0])
+            width = geo.grasp_width
+        else:
+            up = int(np.argmax(np.abs(rot[2, :])))
+            sides = [i for i in range(3) if i != up]
+            narrow = min(sides, key=lambda i: half[i])
+            axis = rot[:, narrow]
+            yaw = math.atan2(axis[1], axis[0])
+            xy = (centre[0], centre[1])
+            width = 2 * half[narrow]
+        yaw = self._comfortable(yaw, math.atan2(xy[1], xy[0]))
+        z = max(bottom + FINGER_BELOW, min((top + bottom) / 2, top - 0.022))
+        return _Grasp(xy, z, yaw, width, z - bottom)
+
+    @staticmethod
+    def _local_half_extents(obj: ObjectSpec) -> Tuple[float, float, float]:
+        if obj.shape == 'box':
+            return tuple(s / 2 for s in obj.size)
+        if obj.shape == 'cylinder':
+            return (obj.size[0], obj.size[0], obj.size[1] / 2)
+        if obj.shape == 'sphere':
+            return (obj.size[0],) * 3
+        s = obj.size[0]
+        return {'airplane': (0.097 * s, 0.08 * s, 0.03 * s),
+                'banana': (0.085 * s, 0.04 * s, 0.017 * s),
+                'car': (0.055 * s, 0.035 * s, 0.034 * s)}[obj.template]
+
+    def _comfortable(self, yaw: float, angle: float) -> float:
+        """Return yaw or yaw + pi (same grasp), whichever is nearer the wrist's neutral."""
+        neutral = angle + self._yaw_offset
+        best = yaw + math.pi * round((neutral - yaw) / math.pi)
+        return best
+
+    def _footprint(self, name: str, grasp: Optional[_Grasp]) -> np.ndarray:
+        """Return the object's outline corners (x, y) relative to the grasp point."""
+        pos, orn = pb.getBasePositionAndOrientation(self._body[name], physicsClientId=self.client)
+        rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        geo = self._geometry[name]
+        lo, hi = self._local_bounds[name]
+        corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                            for z in (lo[2], hi[2])]) - np.array(geo.com)
+        world = (corners @ rot.T + np.array(pos))[:, :2]
+        ref = self._ee_pose()[0] if grasp is None else (grasp.xy[0], grasp.xy[1])
+        return world - np.array(ref[:2])
+
+    def _find_slot(self, rec: ReceptacleSpec, grasp: _Grasp, footprint: np.ndarray,
+                   inside: Sequence[str]) -> Optional[_Slot]:
+        """Choose where the grasp point goes so object, fingers and palm fit in `rec`.
+
+        The object's outline must lie inside the walls, clear of what is already there; the
+        open fingers and the palm only count where they reach down to a wall top or to a
+        neighbour.  A low release is tried first, then one with the palm above the walls.
+        """
+        floor = shapes.floor_top(rec)
+        occupied = []
+        for other in inside:
+            lo, hi = pb.getAABB(self._body[other], physicsClientId=self.client)
+            pts = np.array([receptacle_local(rec, x, y) for x, y in
+                            ((lo[0], lo[1]), (lo[0], hi[1]), (hi[0], lo[1]), (hi[0], hi[1]))])
+            occupied.append((pts.min(axis=0), pts.max(axis=0), hi[2]))
+        low = floor + grasp.bottom + 0.012
+        high = max([floor + rec.wall] + [o[2] for o in occupied]) + 0.008 - HAND_ABOVE
+        heights = [low] + ([high] if high > low and high - grasp.bottom - floor < 0.07 else [])
+        for release_z in heights:
+            slot = self._slot_at(rec, grasp, footprint, occupied, release_z)
+            if slot is not None:
+                return slot
+        return None
+
+    def _slot_at(self, rec: ReceptacleSpec, grasp: _Grasp, footprint: np.ndarray,
+                 occupied, release_z: float) -> Optional[_Slot]:
+        wall_top = shapes.floor_top(rec) + rec.wall
+        finger_z, palm_z = release_z - FINGER_BELOW, release_z + HAND_ABOVE
+        half = np.array(rec.inner) / 2
+        finger_open = min(FINGER_OPEN, grasp.width / 2 + 0.012)
+        step = 0.015
+        grid = [(lx, ly) for lx in np.arange(-half[0] + 0.02, half[0] - 0.019, step)
+                for ly in np.arange(-half[1] + 0.02, half[1] - 0.019, step)]
+
+        def fits(pts: np.ndarray, z: float, margin: float) -> Tuple[bool, float]:
+            lo, hi = pts.min(axis=0), pts.max(axis=0)
+            clearance = 1.0
+            if z < wall_top + 0.005:
+                clearance = float(min(lo[0] + half[0], half[0] - hi[0],
+                                      lo[1] + half[1], half[1] - hi[1]))
+                if clearance < margin:
+                    return False, 0.0
+            for olo, ohi, otop in occupied:
+                if otop < z - 0.005:
+                    continue
+                gap = float(max(olo[0] - hi[0], lo[0] - ohi[0], olo[1] - hi[1], lo[1] - ohi[1]))
+                if gap < margin + 0.006:
+                    return False, 0.0
+                clearance = min(clearance, gap)
+            return True, clearance
+
+        best = []
+        for yaw_choice in (grasp.yaw, rec.yaw, rec.yaw + math.pi / 2):
+            for lxy in grid:
+                wx, wy = receptacle_world(rec, *lxy)
+                yaw = self._comfortable(yaw_choice, math.atan2(wy, wx))
+                delta = yaw - grasp.yaw
+                c, s = math.cos(delta), math.sin(delta)
+                ax = np.array([math.cos(yaw), math.sin(yaw)])
+                ac = np.array([-ax[1], ax[0]])
+                obj = self._to_local(rec, footprint @ np.array([[c, s], [-s, c]]) + [wx, wy])
+                fingers = self._to_local(rec, np.array(
+                    [ax * sx * (finger_open + 0.022) + ac * sy * 0.012 + [wx, wy]
+                     for sx in (-1, 1) for sy in (-1, 1)]))
+                palm = self._to_local(rec, np.array(
+                    [ax * sx * HAND_HALF[0] + ac * sy * HAND_HALF[1] + [wx, wy]
+                     for sx in (-1, 1) for sy in (-1, 1)]))
+                ok_o, clear_o = fits(obj, -1.0, 0.006)
+                if not ok_o:
+                    continue
+                ok_f, _ = fits(fingers, finger_z, 0.0)
+                ok_p, _ = fits(palm, palm_z, 0.0)
+                if not (ok_f and ok_p):
+                    continue
+                # Prefer 1.5 cm of clearance, then fill from one corner.
+                corner = math.hypot(lxy[0] + half[0], lxy[1] + half[1])
+                best.append((-min(clear_o, 0.015), corner, wx, wy, yaw))
+        best.sort()
+        for _, _, wx, wy, yaw in best[:40]:
+            if self._ik((wx, wy, release_z), yaw, self._arm_q()) is not None:
+                return _Slot((wx, wy), yaw, release_z)
+        return None
+
+    @staticmethod
+    def _to_local(rec: ReceptacleSpec, pts: np.ndarray) -> np.ndarray:
+        c, s = math.cos(rec.yaw), math.sin(rec.yaw)
+        d = pts - np.array(rec.position)
+        return np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], axis=1)
+
+    def _carry_plan(self, start, slot: _Slot):
+        above = (slot.xy[0], slot.xy[1], TRAVEL_Z)
+        transit = self._transit(start, (above, slot.yaw), start[2])
+        if transit is None:
+            return None
+        lower = self._line(transit[-1], ((slot.xy[0], slot.xy[1], slot.z), slot.yaw), 0.25)
+        if lower is None:
+            return None
+        return transit, lower
+
+    # Waypoints are (position, yaw, q); a plan is a list of them.
+
+    def _transit(self, start, goal, q_seed=None):
+        """Plan up to travel height, around the base at constant height, and down to goal."""
+        (p0, y0), (p1, y1) = start[:2], goal
+        q = list(q_seed) if q_seed is not None else list(start[2])
+        z_top = max(TRAVEL_Z, p0[2], p1[2])
+        r0, a0 = math.hypot(p0[0], p0[1]), math.atan2(p0[1], p0[0])
+        r1, a1 = math.hypot(p1[0], p1[1]), math.atan2(p1[1], p1[0])
+        pts = []
+        for t in np.linspace(0.0, 1.0, 6)[1:]:
+            pts.append(((p0[0], p0[1], p0[2] + t * (z_top - p0[2])), y0))
+        turn = max(abs(a1 - a0) * max(r0, r1), abs(r1 - r0))
+        n = max(2, int(turn / 0.03), int(abs(_wrap(y1 - y0)) / 0.12))
+        # The wrist turns with the base: interpolate the yaw relative to its neutral.
+        rel0 = _wrap(y0 - a0 - self._yaw_offset)
+        rel1 = _wrap(y1 - a1 - self._yaw_offset)
+        for t in np.linspace(0.0, 1.0, n + 1)[1:]:
+            r, a = r0 + t * (r1 - r0), a0 + t * (a1 - a0)
+            yaw = a + self._yaw_offset + rel0 + t * (rel1 - rel0)
+            pts.append(((r * math.cos(a), r * math.sin(a), z_top), yaw))
+        for t in np.linspace(0.0, 1.0, 6)[1:]:
+            pts.append(((p1[0], p1[1], z_top + t * (p1[2] - z_top)), y1))
+        return self._solve(pts, q, speed=0.9)
+
+    def _line(self, start, goal, speed: float):
+        """Plan a straight line (used for descending, lifting and lowering)."""
+        if start is None:
+            return None
+        (p0, y0), (p1, y1) = start[:2], goal
+        q = start[2] if len(start) > 2 else self._arm_q()
+        y1 = y0 + _wrap(y1 - y0)
+        n = max(2, int(math.dist(p0, p1) / 0.01))
+        pts = [(tuple(np.array(p0) + t * (np.array(p1) - np.array(p0))), y0 + t * (y1 - y0))
+               for t in np.linspace(0.0, 1.0, n + 1)[1:]]
+        return self._solve(pts, q, speed)
+
+    def _solve(self, pts, q, speed: float):
+        plan = []
+        prev_p = None
+        for pos, yaw in pts:
+            q_new = self._ik(pos, yaw, q)
+            if q_new is None:
+                return None
+            if max(abs(a - b) for a, b in zip(q_new, q)) > 0.6:
+                return None     # the solver jumped to another arm configuration
+            dist = 0.0 if prev_p is None else math.dist(pos, prev_p)
+            dur = max(dist / speed, max(abs(a - b) for a, b in zip(q_new, q)) / 1.6, DT)
+            plan.append((pos, yaw, q_new, dur))
+            q, prev_p = q_new, pos
+        return plan
+
+    def _ik(self, pos, yaw: float, q_seed) -> Optional[List[float]]:
+        """Solve IK for the grasp point at `pos` with fingers closing along `yaw`; check it."""
+        c = self._ik_client
+        if math.hypot(pos[0], pos[1]) > 0.86 or abs(math.atan2(pos[1], pos[0])) > ANGLE_MAX + 0.3:
+            return None
+        orn = pb.getQuaternionFromEuler((math.pi, 0.0, yaw + math.pi / 2))
+        rest = list(q_seed)
+        rest[0] = math.atan2(pos[1], pos[0])
+        q = list(q_seed)
+        for _ in range(3):
+            for j in ARM:
+                pb.resetJointState(self._ik_robot, j, q[j], physicsClientId=c)
+            sol = pb.calculateInverseKinematics(
+                self._ik_robot, EE, pos, orn, lowerLimits=self._lower, upperLimits=self._upper,
+                jointRanges=self._ranges, restPoses=rest, maxNumIterations=100,
+                residualThreshold=1e-5, physicsClientId=c)
+            q = [min(max(v, lo + 1e-3), u - 1e-3)
+                 for v, lo, u in zip(sol[:7], self._lower, self._upper)]
+        got_p, got_o = self._fk(q)
+        err = math.dist(got_p, pos)
+        dot = abs(float(np.dot(got_o, orn)))
+        if err > 0.006 or dot < 0.998:
+            return None
+        return q
+
+    def _fk(self, q) -> Tuple[Tuple[float, ...], Tuple[float, ...]]:
+        c = self._ik_client
+        for j in ARM:
+            pb.resetJointState(self._ik_robot, j, q[j], physicsClientId=c)
+        state = pb.getLinkState(self._ik_robot, EE, computeForwardKinematics=True,
+                                physicsClientId=c)
+        return state[4], state[5]
+
+    @staticmethod
+    def _closing_yaw_of(orn) -> float:
+        rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        return math.atan2(rot[1, 1], rot[0, 1])
+
+    # --- execution ---------------------------------------------------------------------------
+
+    def _arm_q(self) -> List[float]:
+        states = pb.getJointStates(self.robot, ARM, physicsClientId=self.client)
+        return [s[0] for s in states]
+
+    def _ee_pose(self):
+        state = pb.getLinkState(self.robot, EE, computeForwardKinematics=True,
+                                physicsClientId=self.client)
+        return state[4], self._closing_yaw_of(state[5]), self._arm_q()
+
+    def _object_pos(self, name: str):
+        return pb.getBasePositionAndOrientation(self._body[name], physicsClientId=self.client)[0]
+
+    def _step(self, phase: str) -> None:
+        c = self.client
+        pb.setJointMotorControlArray(self.robot, ARM, pb.POSITION_CONTROL,
+                                     targetPositions=self._arm_target,
+                                     targetVelocities=self._arm_velocity, forces=ARM_FORCES,
+                                     positionGains=[0.25] * 7, velocityGains=[1.0] * 7,
+                                     physicsClientId=c)
+        pb.setJointMotorControlArray(self.robot, FINGERS, pb.POSITION_CONTROL,
+                                     targetPositions=[self._finger_target] * 2,
+                                     forces=[self._finger_force] * 2,
+                                     positionGains=[0.05] * 2, physicsClientId=c)
+        pb.stepSimulation(physicsClientId=c)
+        self.sim_time += DT
+        self._step_count += 1
+        if self._record_every and self._step_count % self._record_every == 0:
+            from sim_bridge.render import render
+            self._frames.append(render(self, self._record_view, 320, 240, labels=False))
+        for hook in self._hooks:
+            hook(self, phase)
+
+    def _run(self, seconds: float, phase: str) -> None:
+        self._arm_velocity = [0.0] * 7
+        for _ in range(max(1, int(seconds / DT))):
+            self._step(phase)
+
+    def _follow(self, plan, phase: str, watch: Optional[str] = None) -> None:
+        """Track a joint-space plan; with `watch`, stop with 'dropped' if the object slips."""
+        q_prev = self._arm_target
+        lost = 0
+        for _pos, _yaw, q, dur in plan:
+            n = max(1, int(round(dur / DT)))
+            vel = [(b - a) / (n * DT) for a, b in zip(q_prev, q)]
+            for k in range(1, n + 1):
+                self._arm_target = [a + (b - a) * k / n for a, b in zip(q_prev, q)]
+                self._arm_velocity = vel
+                self._step(phase)
+                if watch is not None and self._step_count % 8 == 0:
+                    lost = 0 if self._holding(watch) else lost + 1
+                    if lost >= 3:
+                        self._let_go(watch, 0.06)
+                        self.settle_and_check(watch, '', max_s=0.5)
+                        raise _Abort('dropped')
+            q_prev = q
+        self._arm_velocity = [0.0] * 7
+        for _ in range(int(0.4 / DT)):
+            err = max(abs(a - b) for a, b in zip(self._arm_q(), self._arm_target))
+            if err < 0.004:
+                break
+            self._step(phase)
+
+    def _close_gripper(self) -> None:
+        self._finger_target, self._finger_force = 0.0, FINGER_FORCE
+        self._run(0.3, 'close')
+
+    def _holding(self, name: str) -> bool:
+        body = self._body[name]
+        c = self.client
+        touching = [bool(pb.getContactPoints(self.robot, body, f, -1, physicsClientId=c))
+                    for f in FINGERS]
+        return all(touching)
+
+    def _let_go(self, name: str, width: float) -> None:
+        self._finger_target = min(FINGER_OPEN, width / 2 + 0.015)
+        self._run(0.25, 'release')
+        pos, yaw, q = self._ee_pose()
+        up = self._line((pos, yaw, q), ((pos[0], pos[1], max(pos[2] + 0.08, TRAVEL_Z)), yaw),
+                        0.4)
+        if up is not None:
+            self._follow(up, 'retreat')
+        home = self._transit(self._ee_pose(), (self._home_pos, self._comfortable(
+            yaw, 0.0)), None)
+        if home is not None:
+            self._follow(home, 'retreat')
+        self._finger_target = FINGER_OPEN
+
+    # --- pictures ----------------------------------------------------------------------------
+
+    def snapshot(self, path: str, view: str = 'front') -> str:
+        """Write a labelled PNG of the scene ('front' or 'top' view); return the path."""
+        from sim_bridge.render import save_snapshot
+        return save_snapshot(self, path, view)
+
+    def start_recording(self, view: str = 'front', every_s: float = 0.1) -> None:
+        """Keep a small frame every `every_s` of sim time for an animated GIF."""
+        self._frames = []
+        self._record_view = view
+        self._record_every = max(1, int(every_s / DT))
+
+    def save_gif(self, path: str, fps: int = 10) -> str:
+        """Write the recorded frames as an animated GIF and stop recording; return the path."""
+        from sim_bridge.render import save_gif
+        self._record_every = 0
+        return save_gif(self._frames, path, fps)
