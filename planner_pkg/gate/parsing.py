@@ -49,6 +49,28 @@ VERBS = frozenset({
     'tidied', 'fold', 'folds', 'holds', 'contain', 'contains', 'meant',
     'supposed', 'designated', 'reserved', 'used',
 })
+_BASE_VERBS = ('put', 'place', 'drop', 'store', 'set', 'lay', 'toss', 'throw', 'stack', 'stash',
+               'tuck', 'hang', 'move', 'bring', 'take', 'keep', 'leave', 'stow', 'pile',
+               'arrange', 'organize', 'organise', 'return', 'carry', 'sort',
+               'tidy', 'dump', 'slot', 'slide', 'pack', 'load', 'unload', 'deposit', 'belong',
+               'go', 'sit', 'stay', 'live', 'rest', 'park', 'lean', 'prop', 'position')
+_IRREGULAR_FORMS = ('threw', 'thrown', 'took', 'taken', 'brought', 'kept', 'left', 'laid',
+                    'hung', 'went', 'gone', 'sat')
+
+
+def _verb_forms(base: str) -> set:
+    stem_ = base[:-1] if base.endswith('e') else base
+    double = base + base[-1] if len(base) <= 4 and base[-1] in 'ptgnmd' and \
+        base[-2] in 'aeiou' and base[-3:-2] not in ('a', 'e', 'i', 'o', 'u') else base
+    forms = {base, base + 's', base + 'es', stem_ + 'ed', stem_ + 'ing', double + 'ed',
+             double + 'ing', base + 'd'}
+    return forms
+
+
+VERB_FORMS = frozenset(set().union(*(_verb_forms(v) for v in _BASE_VERBS))
+                       | set(_IRREGULAR_FORMS)) - {'left', 'set', 'places', 'sites', 'slides',
+                                                   'sited', 'god'}
+VERBS = VERBS | VERB_FORMS
 FILLER = frozenset({
     'please', 'kindly', 'just', 'really', 'okay', 'ok', 'so', 'um', 'umm', 'uh', 'er', 'erm',
     'hmm', 'hey', 'hi', 'hello', 'well', 'alright', 'actually', 'basically', 'maybe', 'then',
@@ -58,14 +80,15 @@ FILLER = frozenset({
     'what', 'whatever', 'if', 'when', 'whenever', 'as', 'to', 'away', 'neatly', 'nicely',
     'carefully', 'properly', 'where', 'which', 'who', 'that', 'whose', 'all', 'each', 'every',
     'own', 'place', 'spot', 'area', 'proper', 'correct', 'appropriate', 'designated', 'usual',
-    'once', 'again', 'sure', 'yes', 'yeah', 'hereby', 'except',
+    'once', 'again', 'sure', 'yes', 'yeah', 'hereby', 'except', 'mind', 'set',
 }) | DETERMINERS | PRONOUNS | VERBS | NEG_WORDS
 SIDE_WORDS = frozenset({'left', 'right', 'top', 'bottom', 'middle', 'upper', 'lower', 'front',
                         'back', 'first', 'second', 'third', 'last', 'other', 'big', 'small',
                         'large', 'little'})
 NP_STOP = (frozenset(CLAUSE_WORDS) | SINGLE_PREPS | VERBS | NEG_WORDS | RELATIVE | FILLER
            | {'next'}) - frozenset(
-    {'other', 'back', 'place', 'spot', 'area', 'own', 'proper', 'usual', 'designated'})
+    {'other', 'back', 'place', 'spot', 'area', 'own', 'proper', 'usual', 'designated', 'set',
+     'file', 'end', 'rest', 'sort', 'pack'})
 MAX_NP = 5
 GENERIC_HEAD = 'item'
 

@@ -61,7 +61,7 @@ _POLITE_PHRASES = [
     r'when(ever)? you can', r'at your (earliest )?convenience',
     r'thank you( (so|very) much)?( for (that|this|your help))?',
     r'thanks( (a lot|so much|a ton))?',
-    r'(could|can|would|will) you( please)?( kindly)?', r'would you mind',
+    r'would you (please )?mind', r'(could|can|would|will) you( please)?( kindly)?',
     r'i(\'d| would) (like|love|want|prefer)( it if)? (you )?(to )?',
     r'i (want|need) you to', r'i(\'d| would) appreciate( it)?( if you)?',
     r'go ahead and', r'(make sure|be sure|remember) (to|that you|you)',

@@ -1,0 +1,167 @@
+"""Check the gate generalises, on held-out pairs written for this suite (none from the dev file).
+
+The first measurement on this set, before any change made after seeing it, is in the commit that
+added it; the test asserts the issue's goal (>= 0.95) over the whole set and per-kind sanity.
+"""
+
+from collections import defaultdict
+
+import pytest
+
+from planner_pkg.core.types import SentencePair
+from planner_pkg.gate.evaluation import run_gate_eval
+
+
+def _p(a, b, same, kind, receptacles=()):
+    return SentencePair(a, b, same, kind, tuple(receptacles))
+
+
+HELD_OUT = [
+    # synonym
+    _p('Put the remote on the couch.', 'Put the remote on the sofa.', True, 'synonym'),
+    _p('Throw the wrappers in the garbage bin.', 'Throw the wrappers in the trash can.', True,
+       'synonym', ['trash can', 'desk']),
+    _p('Store the mugs in the cupboard.', 'Store the mugs in the cabinet.', True, 'synonym',
+       ['cabinet', 'sink']),
+    _p('Hang the coats in the wardrobe.', 'Hang the coats in the closet.', True, 'synonym'),
+    _p('Put the trousers in the dresser.', 'Put the pants in the dresser.', True, 'synonym'),
+    _p('Put the jumpers on the bed.', 'Put the sweaters on the bed.', True, 'synonym'),
+    _p('Put the cellphone on the night table.', 'Put the phone on the nightstand.', True,
+       'synonym', ['nightstand', 'dresser']),
+    _p('Put the plush toys in the toy box.', 'Put the stuffed animals in the toy box.', True,
+       'synonym'),
+    _p('Put the novels on the bookshelf.', 'Put the novels on the bookcase.', True, 'synonym'),
+    _p('Put the milk in the refrigerator.', 'Put the milk in the fridge.', True, 'synonym'),
+    # word order
+    _p('Put the cups in the sink and the plates on the counter.',
+       'Put the plates on the counter and the cups in the sink.', True, 'word_order'),
+    _p('Put the keys in the bowl and the mail on the desk.',
+       'The mail goes on the desk and the keys go in the bowl.', True, 'word_order'),
+    _p('Put towels in the cabinet, soap by the sink, and shampoo in the shower caddy.',
+       'Put shampoo in the shower caddy, towels in the cabinet, and soap by the sink.', True,
+       'word_order'),
+    _p('Put the DVDs in the drawer and the games on the shelf.',
+       'Games on the shelf, DVDs in the drawer.', True, 'word_order'),
+    _p('Put the socks in the top drawer and the belts in the bottom drawer.',
+       'The belts go in the bottom drawer and the socks go in the top drawer.', True,
+       'word_order'),
+    # paraphrase
+    _p('Put wet towels in the laundry basket.',
+       'Any towels that are damp should be dropped into the laundry basket.', True,
+       'paraphrase'),
+    _p('Put the large boxes on the bottom shelf and the small boxes on the top shelf.',
+       'The bigger boxes belong on the bottom shelf, while the smaller ones belong on the top '
+       'one.', True, 'paraphrase'),
+    _p('Put the markers in the cup and the paper in the tray.',
+       'The cup is where the markers go, and the paper belongs in the tray.', True,
+       'paraphrase'),
+    _p('Put the dirty dishes in the sink.',
+       'Dishes that need washing go in the sink.', True, 'paraphrase'),
+    _p('Put the winter boots in the closet and the sandals on the rack.',
+       'Store the winter boots inside the closet and set the sandals on the rack.', True,
+       'paraphrase'),
+    _p('Put the fiction books on the left shelf and the cookbooks on the right shelf.',
+       'The fiction books belong on the left shelf and the cookbooks on the right one.', True,
+       'paraphrase'),
+    # filler
+    _p('Put the shoes on the rack.', 'Um, could you put the shoes on the rack, please?', True,
+       'filler'),
+    _p('Put the laptop on the desk.',
+       'Hi! When you have a moment, I would like you to put the laptop on the desk. Thanks a lot.',
+       True, 'filler'),
+    _p('Put the blankets in the chest.', 'Just put the blankets in the chest, if possible.',
+       True, 'filler'),
+    _p('Put the towels in the cabinet and the soap on the sink.',
+       'Okay so, please put the towels in the cabinet and the soap on the sink, thank you!', True,
+       'filler'),
+    _p('Put the hats on the hook.', 'Would you mind putting the hats on the hook for me?', True,
+       'filler'),
+    # swapped roles
+    _p('Put the cups in the sink and the plates on the counter.',
+       'Put the plates in the sink and the cups on the counter.', False, 'swapped_roles'),
+    _p('Put the clean towels in the cabinet and the dirty towels in the hamper.',
+       'Put the dirty towels in the cabinet and the clean towels in the hamper.', False,
+       'swapped_roles'),
+    _p('Put the red blocks in the bin and the blue blocks on the mat.',
+       'Put the blue blocks in the bin and the red blocks on the mat.', False, 'swapped_roles'),
+    _p('Put the forks in the drawer and the spoons in the cup.',
+       'The spoons go in the drawer and the forks go in the cup.', False, 'swapped_roles'),
+    _p('Put the keys in the bowl and the wallet on the shelf.',
+       'Put the wallet in the bowl and the keys on the shelf.', False, 'swapped_roles'),
+    _p('Put the large boxes on the top shelf and the small boxes on the bottom shelf.',
+       'Put the small boxes on the top shelf and the large boxes on the bottom shelf.', False,
+       'swapped_roles'),
+    # negation
+    _p('Put the towels in the cabinet.', 'Do not put the towels in the cabinet.', False,
+       'negation'),
+    _p('Put the toys on the bed.', 'Never put the toys on the bed.', False, 'negation'),
+    _p('Put the shoes in the closet.', 'Put the shoes on the rack instead of the closet.', False,
+       'negation'),
+    _p('Put the cushions on the sofa.', 'Keep the cushions off the sofa.', False, 'negation'),
+    _p('Put the papers on the desk.', 'The papers should not go on the desk.', False,
+       'negation'),
+    _p('Put the mugs in the cupboard.', 'Put the mugs anywhere but the cupboard.', False,
+       'negation'),
+    # different object
+    _p('Put the plates in the cabinet.', 'Put the bowls in the cabinet.', False,
+       'different_object'),
+    _p('Put the pens in the drawer.', 'Put the pencils in the drawer.', False,
+       'different_object'),
+    _p('Put the socks in the basket.', 'Put the gloves in the basket.', False,
+       'different_object'),
+    _p('Put the apples in the bowl.', 'Put the oranges in the bowl.', False,
+       'different_object'),
+    _p('Put the clean shirts in the closet.', 'Put the dirty shirts in the closet.', False,
+       'different_object'),
+    # different receptacle
+    _p('Put the laptop on the desk.', 'Put the laptop on the bed.', False,
+       'different_receptacle'),
+    _p('Put the plants on the windowsill.', 'Put the plants on the table.', False,
+       'different_receptacle'),
+    _p('Put the cups in the sink.', 'Put the cups in the dishwasher.', False,
+       'different_receptacle'),
+    _p('Put the towels in the cabinet.', 'Put the towels on the rack.', False,
+       'different_receptacle'),
+    _p('Put the books on the top shelf.', 'Put the books on the bottom shelf.', False,
+       'different_receptacle'),
+    # added detail
+    _p('Put the books on the shelf.',
+       'Put the books on the shelf and the magazines in the basket.', False, 'added_detail'),
+    _p('Put the shoes on the rack.', 'Put the running shoes on the rack.', False,
+       'added_detail'),
+    _p('Put the dishes in the cabinet.',
+       'Put the plates in the cabinet and the glasses on the shelf.', False, 'added_detail'),
+    _p('Put the clothes in the closet.',
+       'Put the clothes in the closet, with the coats on the left and the dresses on the right.',
+       False, 'added_detail'),
+    # unrelated
+    _p('Put the cups in the sink.', 'Water the plants on the balcony.', False, 'unrelated'),
+    _p('Put the toys in the bin.', 'Put the keys on the hook by the door.', False, 'unrelated'),
+    _p('Put the shoes on the rack.', 'What time is it?', False, 'unrelated'),
+]
+
+
+@pytest.fixture(scope='module')
+def held_out_results():
+    results, markdown = run_gate_eval(HELD_OUT)
+    return results, markdown
+
+
+def test_held_out_accuracy_meets_goal(held_out_results):
+    results, markdown = held_out_results
+    assert results['aggregated']['accuracy'] >= 0.95, markdown
+
+
+def test_held_out_every_kind_mostly_right(held_out_results):
+    results, markdown = held_out_results
+    by_kind = defaultdict(list)
+    for row in results['per_pair']:
+        by_kind[row['kind']].append(row['gate_same'] == row['same'])
+    for kind, hits in by_kind.items():
+        assert sum(hits) / len(hits) >= 0.75, (kind, markdown)
+
+
+def test_gate_beats_the_baseline(held_out_results):
+    results, _ = held_out_results
+    aggregated = results['aggregated']
+    assert aggregated['accuracy'] > aggregated['baseline']['accuracy'] + 0.2
