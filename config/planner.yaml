@@ -17,6 +17,8 @@ semantic_gate:
   ros__parameters:
     # Gate configuration YAML ('' = the calibrated defaults of planner_pkg.gate).
     config_file: ''
+    # Requests per rate window (-1 = the gate config's value, 0 = no limit).
+    rate_limit: -1
     warm_up: true
 
 replanner:

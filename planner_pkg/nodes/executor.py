@@ -110,6 +110,7 @@ class ExecutorNode(Node):
         self.create_subscription(PlanMsg, TOPIC_PLAN, self._on_plan, STATE_QOS)
         self.create_subscription(PlannerStatus, TOPIC_STATUS, self._on_status, STATE_QOS)
         self.steps_done = 0
+        self.busy = False
         self._stopping = threading.Event()
         self._arm = threading.Thread(target=self._arm_loop, name='executor-arm', daemon=True)
         self.publish_scene()
@@ -164,7 +165,11 @@ class ExecutorNode(Node):
             nxt = self.sequencer.next_step(self.world.where, on_skip=self._on_skip)
             if nxt is None:
                 break
-            self._execute(nxt)
+            self.busy = True
+            try:
+                self._execute(nxt)
+            finally:
+                self.busy = False
 
     def _execute(self, nxt: NextStep) -> None:
         step = nxt.step
@@ -196,6 +201,11 @@ class ExecutorNode(Node):
               f'{"ok" if success else "FAILED " + reason} ({wall_time:.2f} s)')
         self._publish_done(nxt, success, reason, sim_time, wall_time)
         self.publish_scene()
+
+    @property
+    def idle(self) -> bool:
+        """Return True when no step runs and every step of the newest plan is done."""
+        return not self.busy and self.sequencer.finished()
 
     def stop(self, timeout: float = 60.0) -> None:
         """Let the step in progress finish, then stop the arm thread."""

@@ -27,6 +27,7 @@ from planner_pkg.nodes.common import (
     TOPIC_PREFERENCE,
     TOPIC_SCENE,
     ParamSpec,
+    at_least,
     declare_parameters,
     spin_node,
     wants_help,
@@ -38,6 +39,8 @@ NODE_NAME = 'semantic_gate'
 PARAMS = [
     ParamSpec('config_file', '', 'Gate configuration YAML (thresholds, safety policy, rate '
               'limit); "" = the calibrated defaults shipped with planner_pkg.gate.'),
+    ParamSpec('rate_limit', -1, 'Requests accepted per rate window; -1 keeps the gate '
+              'config value, 0 turns the limiter off.', at_least(-1)),
     ParamSpec('warm_up', True, 'Load the sentence-embedding model at start-up instead of on '
               'the first request.'),
 ]
@@ -45,12 +48,18 @@ PARAMS = [
 
 def build_gate(values: dict) -> object:
     """Build the `SemanticGate` the parameters describe (imported lazily)."""
-    from planner_pkg import gate as gate_pkg
+    import dataclasses
 
-    config = None
+    from planner_pkg.gate.config import GateConfig, default_config
+    from planner_pkg.gate.gate import SemanticGate
+
     if values['config_file']:
-        config = gate_pkg.GateConfig.from_file(values['config_file'])
-    return gate_pkg.SemanticGate(config=config)
+        config = GateConfig.from_yaml(values['config_file'])
+    else:
+        config = default_config()
+    if values['rate_limit'] >= 0:
+        config = dataclasses.replace(config, rate_limit=int(values['rate_limit']))
+    return SemanticGate(config=config)
 
 
 class SemanticGateNode(Node):

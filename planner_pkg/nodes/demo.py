@@ -1,0 +1,365 @@
+"""`planner-demo`: the offline closed loop end to end, with a scripted user.
+
+The four nodes run in this process on a MultiThreadedExecutor (the embedding backend, no
+network). The executor loads the default scene, the summarizer generalises the example
+placements, the arm tidies, and a scripted user (`DemoUser`, from the `demo:` section of the
+examples file) sends (1) a rephrasing of the current preference, which must cause no replan,
+and (2) a conflicting request mid-task, which must cause a replan that also moves objects
+already put where the new request no longer wants them.
+
+It prints a readable timeline and writes a run folder: `timeline.json`, `steps/*.png` (one
+snapshot after every step), `final_front.png` / `final_top.png`, `summary.json` and
+`summary.md` (where every object ended versus the final preference). The exit code is 0 only
+when every object ends where the final preference wants it and both scripted checks held.
+`--interactive` runs the graph until Ctrl-C instead, for requests sent with `say`.
+"""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import dataclass, field
+import datetime
+import json
+import os
+import sys
+import threading
+import time
+from typing import Any, Callable, Dict, List, Optional
+
+from planner_msgs.msg import ActionDone, GateDecision, PlannerStatus
+from planner_msgs.msg import Plan as PlanMsg
+from planner_msgs.msg import Preference as PreferenceMsg
+import rclpy
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.utilities import remove_ros_args
+from std_msgs.msg import String
+
+from planner_pkg.nodes.bringup import build_nodes, destroy_nodes, graph_args
+from planner_pkg.nodes.common import (
+    ACTION_DONE_QOS,
+    FEEDBACK_QOS,
+    GATE_QOS,
+    STATE_QOS,
+    TOPIC_ACTION_DONE,
+    TOPIC_FEEDBACK,
+    TOPIC_GATE,
+    TOPIC_PLAN,
+    TOPIC_PREFERENCE,
+    TOPIC_STATUS,
+    config_path,
+    load_examples,
+)
+from planner_pkg.nodes.plan_tools import diff_plans, format_diff, format_steps, unsatisfied
+from planner_pkg.ros_conversions import steps_of
+
+NODE_NAME = 'demo_user'
+
+
+@dataclass
+class Timeline:
+    """Events with their time since the start, printed as they happen."""
+
+    started: float = field(default_factory=time.monotonic)
+    events: List[Dict[str, Any]] = field(default_factory=list)
+    echo: bool = True
+    lock: threading.Lock = field(default_factory=threading.Lock)
+
+    def add(self, kind: str, lines: List[str], **data: Any) -> None:
+        """Record one event and print its lines."""
+        t = time.monotonic() - self.started
+        with self.lock:
+            self.events.append({'t': round(t, 3), 'kind': kind, **data})
+            if self.echo:
+                head, *rest = lines
+                print(f'[{t:6.1f} s] {head}', flush=True)
+                for line in rest:
+                    print(f'{"":11}{line}', flush=True)
+
+
+class DemoUser(Node):
+    """Watch the graph's topics into a timeline; publish the scripted user's requests."""
+
+    def __init__(self, timeline: Timeline, **node_kwargs: Any) -> None:
+        super().__init__(NODE_NAME, **node_kwargs)
+        self.timeline = timeline
+        self.cond = threading.Condition()
+        self.plans: List[PlanMsg] = []
+        self.done: List[ActionDone] = []
+        self.decisions: List[GateDecision] = []
+        self.preferences: List[PreferenceMsg] = []
+        self.status: Optional[PlannerStatus] = None
+        self.feedback = self.create_publisher(String, TOPIC_FEEDBACK, FEEDBACK_QOS)
+        self.create_subscription(PlanMsg, TOPIC_PLAN, self._on_plan, STATE_QOS)
+        self.create_subscription(ActionDone, TOPIC_ACTION_DONE, self._on_done, ACTION_DONE_QOS)
+        self.create_subscription(GateDecision, TOPIC_GATE, self._on_decision, GATE_QOS)
+        self.create_subscription(PreferenceMsg, TOPIC_PREFERENCE, self._on_preference,
+                                 STATE_QOS)
+        self.create_subscription(PlannerStatus, TOPIC_STATUS, self._on_status, STATE_QOS)
+
+    def _notify(self) -> None:
+        with self.cond:
+            self.cond.notify_all()
+
+    def _on_plan(self, msg: PlanMsg) -> None:
+        previous = self.plans[-1] if self.plans else None
+        self.plans.append(msg)
+        steps = steps_of(msg)
+        lines = [f'PLAN revision {msg.revision} for preference revision '
+                 f'{msg.preference_revision} ({msg.backend}/{msg.strategy}, {len(steps)} steps)']
+        lines += format_steps(steps)
+        if previous is not None:
+            lines.append(f'changes against revision {previous.revision}:')
+            lines += format_diff(diff_plans(steps_of(previous), steps))
+        lines += [f'  repair: {d}' for d in msg.diagnostics]
+        self.timeline.add('plan', lines, revision=msg.revision,
+                          preference_revision=msg.preference_revision, steps=steps,
+                          diagnostics=list(msg.diagnostics))
+        self._notify()
+
+    def _on_done(self, msg: ActionDone) -> None:
+        self.done.append(msg)
+        outcome = 'ok' if msg.success else f'FAILED ({msg.reason})'
+        if msg.reason == 'already_in_place':
+            outcome = 'already there'
+        self.timeline.add('step', [f'STEP plan {msg.plan_revision} #{msg.step_index}: '
+                                   f'{msg.object_name} -> {msg.receptacle}: {outcome} '
+                                   f'({msg.wall_time:.2f} s)'],
+                          plan_revision=msg.plan_revision, step_index=msg.step_index,
+                          object=msg.object_name, receptacle=msg.receptacle,
+                          success=msg.success, reason=msg.reason, wall_time=msg.wall_time)
+        self._notify()
+
+    def _on_decision(self, msg: GateDecision) -> None:
+        self.decisions.append(msg)
+        matched = f', matched "{msg.matched}"' if msg.matched else ''
+        revision = (f' -> preference revision {msg.preference_revision}'
+                    if msg.preference_revision else '')
+        self.timeline.add('gate', [f'GATE {msg.decision} ({msg.reason}, similarity '
+                                   f'{msg.similarity:.2f}{matched}){revision}'],
+                          text=msg.text, decision=msg.decision, reason=msg.reason,
+                          similarity=round(float(msg.similarity), 4), matched=msg.matched,
+                          preference_revision=msg.preference_revision)
+        self._notify()
+
+    def _on_preference(self, msg: PreferenceMsg) -> None:
+        if self.preferences and msg.revision <= self.preferences[-1].revision:
+            return
+        self.preferences.append(msg)
+        self.timeline.add('preference', [f'PREFERENCE revision {msg.revision} ({msg.source}): '
+                                         f'"{msg.text}"'],
+                          revision=msg.revision, source=msg.source, text=msg.text,
+                          history=list(msg.history))
+        self._notify()
+
+    def _on_status(self, msg: PlannerStatus) -> None:
+        self.status = msg
+        self._notify()
+
+    def say(self, text: str, why: str) -> None:
+        """Publish one request as the scripted user."""
+        self.timeline.add('user', [f'USER ({why}): "{text}"'], text=text, why=why)
+        self.feedback.publish(String(data=text))
+
+    def wait_for(self, predicate: Callable[[], bool], timeout: float, what: str) -> None:
+        """Block until `predicate()` holds; raise TimeoutError naming `what`."""
+        deadline = time.monotonic() + timeout
+        with self.cond:
+            while not predicate():
+                remaining = deadline - time.monotonic()
+                if remaining <= 0:
+                    raise TimeoutError(f'timed out after {timeout:g} s waiting for {what}')
+                self.cond.wait(min(0.1, remaining))
+
+
+def default_run_dir() -> str:
+    """Return runs/demo-<timestamp> under the current directory."""
+    stamp = datetime.datetime.now().strftime('%Y%m%d-%H%M%S')
+    return os.path.join('runs', f'demo-{stamp}')
+
+
+def parse_args(argv: List[str]) -> argparse.Namespace:
+    """Parse the demo's command line (ROS arguments removed)."""
+    parser = argparse.ArgumentParser(
+        prog='planner-demo', description='Run the offline closed-loop tidying demo: the arm '
+        'tidies the default scene, a scripted user sends a rephrasing (ignored) and a '
+        'conflicting request mid-task (replan). Exits 0 only if every object ends where the '
+        'final preference wants it.')
+    parser.add_argument('--examples', default='living_room',
+                        help='examples file (name under config/examples/ or a path) with the '
+                        'example placements and the scripted user (default: living_room)')
+    parser.add_argument('--out', default='',
+                        help='run folder (default: runs/demo-<timestamp>)')
+    parser.add_argument('--backend', default='embedding',
+                        help='planner/summary backend (default: embedding, offline)')
+    parser.add_argument('--interactive', action='store_true',
+                        help='no scripted user: run the graph until Ctrl-C; send requests '
+                        'with `say "..."` from another terminal')
+    parser.add_argument('--gui', action='store_true', help='open the PyBullet GUI')
+    parser.add_argument('--no-snapshots', action='store_true',
+                        help='skip the per-step PNG snapshots (faster)')
+    parser.add_argument('--timeout', type=float, default=600.0,
+                        help='give up after this many seconds (default 600)')
+    return parser.parse_args(argv)
+
+
+def _ros_overrides(options: argparse.Namespace, examples_path: str, scene: str,
+                   steps_dir: str) -> List[str]:
+    args = ['--ros-args', '-p', f'backend:={options.backend}',
+            '-p', f'examples_file:={examples_path}', '-p', f'gui:={str(options.gui).lower()}']
+    if scene:
+        args += ['-p', f'scene_file:={scene}']
+    if steps_dir:
+        args += ['-p', f'snapshot_dir:={steps_dir}']
+    return args
+
+
+def run_script(user: DemoUser, nodes: Dict[str, Node], script: Dict[str, Any],
+               timeout: float) -> Dict[str, Any]:
+    """Drive the scripted user; return the checks it made."""
+    checks: Dict[str, Any] = {}
+    executor = nodes['executor']
+    user.wait_for(lambda: bool(user.plans), timeout, 'the first plan')
+    rephrase = script.get('rephrase', '')
+    if rephrase:
+        after = int(script.get('rephrase_after_steps', 1))
+        user.wait_for(lambda: len(user.done) >= after, timeout, f'{after} steps')
+        revision_before = user.plans[-1].revision
+        seen = len(user.decisions)
+        user.say(rephrase, 'a rephrasing of the current preference')
+        user.wait_for(lambda: len(user.decisions) > seen, 30.0, 'the gate decision')
+        decision = user.decisions[seen]
+        checks['rephrase_decision'] = decision.decision
+        checks['rephrase_ignored'] = decision.decision == 'rephrase'
+    request = script.get('request', '')
+    if request:
+        after = int(script.get('request_after_steps', 3))
+        user.wait_for(lambda: len(user.done) >= after, timeout, f'{after} steps')
+        if rephrase:
+            checks['rephrase_no_new_revision'] = user.plans[-1].revision == revision_before
+        seen = len(user.decisions)
+        user.say(request, 'a conflicting request, mid-task')
+        user.wait_for(lambda: len(user.decisions) > seen, 30.0, 'the gate decision')
+        decision = user.decisions[seen]
+        checks['request_decision'] = decision.decision
+        checks['request_replanned'] = False
+        if decision.decision == 'new':
+            wanted = decision.preference_revision
+            user.wait_for(lambda: any(p.preference_revision >= wanted for p in user.plans),
+                          timeout, 'the new plan')
+            checks['request_replanned'] = True
+    user.wait_for(lambda: executor.idle and not nodes['replanner'].coordinator.busy,
+                  timeout, 'the arm to finish the newest plan')
+    return checks
+
+
+def write_run(folder: str, timeline: Timeline, checks: Dict[str, Any],
+              final: Dict[str, Optional[str]], expected: Dict[str, str],
+              last_plan: Optional[PlanMsg], wall: float) -> bool:
+    """Write timeline.json, summary.json and summary.md; return True when all is well."""
+    planned = dict(steps_of(last_plan)) if last_plan is not None else {}
+    wrong = unsatisfied(final, expected)
+    rows = []
+    for obj in sorted(final):
+        want = expected.get(obj)
+        rows.append({'object': obj, 'final': final[obj], 'expected': want,
+                     'ok': want is None or final[obj] == want})
+    ok = not wrong and all(v for k, v in checks.items() if isinstance(v, bool))
+    summary = {'ok': ok, 'checks': checks, 'wall_time_s': round(wall, 2),
+               'objects': rows, 'wrong': [list(w) for w in wrong],
+               'final_plan_revision': last_plan.revision if last_plan is not None else None,
+               'final_preference': last_plan.preference if last_plan is not None else '',
+               'final_plan_destinations': planned}
+    with open(os.path.join(folder, 'timeline.json'), 'w', encoding='utf-8') as out:
+        json.dump(timeline.events, out, indent=2)
+    with open(os.path.join(folder, 'summary.json'), 'w', encoding='utf-8') as out:
+        json.dump(summary, out, indent=2)
+    lines = ['# Demo run', '', f'Result: **{"PASS" if ok else "FAIL"}** '
+             f'({wall:.1f} s wall)', '', f'Final preference: {summary["final_preference"]}',
+             '', '| object | ended in | final preference wants | ok |', '|---|---|---|---|']
+    for row in rows:
+        lines.append(f'| {row["object"]} | {row["final"] or "(table)"} | '
+                     f'{row["expected"] or "(any)"} | {"yes" if row["ok"] else "NO"} |')
+    lines += ['', '| check | value |', '|---|---|']
+    lines += [f'| {k} | {v} |' for k, v in checks.items()]
+    with open(os.path.join(folder, 'summary.md'), 'w', encoding='utf-8') as out:
+        out.write('\n'.join(lines) + '\n')
+    return ok
+
+
+def main(args=None) -> None:
+    """Run the demo (or the interactive graph); exit 0 only on a satisfied final state."""
+    argv = remove_ros_args(list(sys.argv if args is None else args))
+    options = parse_args(argv[1:] if args is None else argv)
+    examples_path = config_path(options.examples, 'examples')
+    spec = load_examples(examples_path)
+    script = spec['demo']
+    folder = options.out or default_run_dir()
+    steps_dir = '' if options.no_snapshots or options.interactive else os.path.join(folder,
+                                                                                     'steps')
+    os.makedirs(folder, exist_ok=True)
+    ros_args = graph_args(args) + _ros_overrides(options, examples_path, spec['scene'],
+                                                 steps_dir)
+    started = time.monotonic()
+    rclpy.init(args=ros_args)
+    timeline = Timeline()
+    executor = MultiThreadedExecutor(num_threads=4)
+    nodes: Dict[str, Node] = {}
+    code = 1
+    spinner: Optional[threading.Thread] = None
+    try:
+        user = DemoUser(timeline)
+        executor.add_node(user)
+        nodes = build_nodes()
+        for node in nodes.values():
+            executor.add_node(node)
+        if options.interactive:
+            print('interactive: the graph runs until Ctrl-C; try  say "put the toys on the '
+                  'shelf"', flush=True)
+            executor.spin()
+            code = 0
+        else:
+            spinner = threading.Thread(target=executor.spin, name='demo-spin', daemon=True)
+            spinner.start()
+            try:
+                checks = run_script(user, nodes, script, options.timeout)
+            except TimeoutError as exc:
+                print(f'planner-demo: {exc}', file=sys.stderr)
+                checks = {'finished': False}
+            world = nodes['executor'].world
+            nodes['executor'].stop()
+            final = world.placements()
+            for view in ('front', 'top'):
+                try:
+                    world.snapshot(os.path.join(folder, f'final_{view}.png'), view=view)
+                except Exception as exc:  # noqa: BLE001 - a missing picture is not fatal
+                    print(f'planner-demo: final {view} snapshot failed: {exc}',
+                          file=sys.stderr)
+            expected = dict(script.get('expected_final') or {})
+            ok = write_run(folder, timeline, checks, final, expected,
+                           user.plans[-1] if user.plans else None,
+                           time.monotonic() - started)
+            wrong = unsatisfied(final, expected)
+            print(f'\nfinal state ({len(final)} objects), run folder {folder}:')
+            for obj, where in sorted(final.items()):
+                want = expected.get(obj)
+                mark = '' if want is None or want == where else f'   <- wanted {want}'
+                print(f'  {obj}: {where or "(table)"}{mark}')
+            print(f'checks: {checks}')
+            print(f'{"PASS" if ok else "FAIL"}: {len(expected) - len(wrong)}/{len(expected)} '
+                  f'objects where the final preference wants them '
+                  f'({time.monotonic() - started:.1f} s)')
+            code = 0 if ok else 1
+    except (KeyboardInterrupt, ExternalShutdownException):
+        code = 0 if options.interactive else 130
+    finally:
+        executor.shutdown(timeout_sec=1.0)
+        destroy_nodes(nodes)
+        rclpy.try_shutdown()
+        if spinner is not None:
+            spinner.join(2.0)
+    sys.exit(code)
+
+
+if __name__ == '__main__':
+    main()
