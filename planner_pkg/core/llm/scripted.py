@@ -7,6 +7,8 @@ A scripted file (YAML or JSON) looks like::
     rules:                   # the first rule that matches the prompt answers
       - contains: 'objects = ["mug"'    # substring of the prompt
         reply: ' "shelf")'
+      - endswith: 'pick_and_place("cup",'  # how the prompt ends
+        reply: ' "sink")'
       - regex: 'Summary: .*toys'         # re.search over the prompt
         replies: ['one', 'two']          # successive calls cycle through the list
     default: ''              # optional; without it an unmatched prompt is an error
@@ -45,13 +47,14 @@ class _Rule:
         if not isinstance(spec, Mapping):
             raise LLMConfigError(f'{where}: a rule must be a mapping.')
         self.contains = spec.get('contains')
+        self.endswith = spec.get('endswith')
         pattern = spec.get('regex')
         try:
             self.regex = re.compile(pattern, re.S) if pattern else None
         except re.error as exc:
             raise LLMConfigError(f'{where}: bad regex {pattern!r} ({exc}).') from exc
-        if self.contains is None and self.regex is None:
-            raise LLMConfigError(f"{where}: a rule needs 'contains' or 'regex'.")
+        if self.contains is None and self.regex is None and self.endswith is None:
+            raise LLMConfigError(f"{where}: a rule needs 'contains', 'endswith' or 'regex'.")
         replies = spec.get('replies')
         if replies is None:
             if 'reply' not in spec:
@@ -64,6 +67,8 @@ class _Rule:
 
     def matches(self, prompt: str) -> bool:
         if self.contains is not None and str(self.contains) not in prompt:
+            return False
+        if self.endswith is not None and not prompt.endswith(str(self.endswith)):
             return False
         return self.regex is None or bool(self.regex.search(prompt))
 

@@ -1,0 +1,323 @@
+"""The planner facade: `make_planner`, the LLM planner with its prompting strategies, `summarize`.
+
+`make_planner('embedding')` returns the offline planner (no generative model). Any other
+backend gives an `LLMPlanner`: it renders the strategy's prompt, reads the reply with the
+tolerant parser, grounds every name to the scene, asks once more for the objects the reply
+left out, and fills whatever is still missing with the offline planner's constrained choice,
+so the plan is always complete and valid. `plan.diagnostics` records every repair.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+import logging
+import os
+import threading
+import time
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
+
+from planner_pkg.core.grounding import Grounder
+from planner_pkg.core.llm import LLM, LLMConfigError, make_llm
+from planner_pkg.core.parsing import parse_plan, parse_summary
+from planner_pkg.core.prompts import (
+    PLACEMENT_STRATEGIES,
+    Template,
+    calls,
+    load_template,
+    quote_list,
+)
+from planner_pkg.core.types import Placement, Plan, PlanDiagnostics, Preference, Scene
+
+try:  # one cancellation type for every planner
+    from planner_pkg.core.offline.planner import PlanCancelled
+except ImportError:  # pragma: no cover - the offline planner ships with the package
+    class PlanCancelled(Exception):
+        """Planning was cancelled (a newer preference arrived)."""
+
+LOG = logging.getLogger(__name__)
+
+STRATEGIES = PLACEMENT_STRATEGIES
+LLM_BACKENDS = ('gemini', 'openai', 'local', 'scripted', 'replay')
+BACKENDS = ('auto', 'embedding') + LLM_BACKENDS
+_PLANNER_OPTIONS = ('samples', 'sample_temperature', 'temperature', 'reask', 'fallback',
+                    'grounder', 'embedder', 'max_tokens')
+COMMONSENSE = 'Put objects into their appropriate receptacles.'
+
+__all__ = ['BACKENDS', 'LLMPlanner', 'PlanCancelled', 'STRATEGIES', 'make_planner',
+           'resolve_backend', 'summarize']
+
+
+def resolve_backend(backend: str) -> str:
+    """Return the backend to use: 'auto' is gemini when a Gemini key is set, else embedding."""
+    if backend != 'auto':
+        return backend
+    if any(os.environ.get(k, '').strip() for k in ('GEMINI_API_KEY', 'GOOGLE_API_KEY')):
+        LOG.info('backend auto -> gemini (GEMINI_API_KEY/GOOGLE_API_KEY is set)')
+        return 'gemini'
+    LOG.info('backend auto -> embedding (no GEMINI_API_KEY/GOOGLE_API_KEY set)')
+    return 'embedding'
+
+
+def make_planner(backend: str = 'embedding', strategy: str = 'few_shot',
+                 self_repair: bool = False, llm: Optional[LLM] = None, **options: Any):
+    """Return a planner: the offline one for 'embedding', else an `LLMPlanner`.
+
+    Options the planner takes (`samples`, `sample_temperature`, `temperature`, `reask`,
+    `fallback`, `grounder`, `embedder`, `max_tokens`) go to it; the rest build the LLM with
+    `make_llm(backend, **rest)` unless `llm` is given.
+    """
+    backend = resolve_backend(backend)
+    if backend not in BACKENDS:
+        raise LLMConfigError(f'unknown planner backend {backend!r}; choose one of '
+                             f'{", ".join(BACKENDS)}.')
+    if backend == 'embedding' and llm is None:
+        from planner_pkg.core.offline import OfflinePlanner
+        unused = sorted(k for k in options if k != 'embedder')
+        if unused:
+            LOG.debug('the embedding planner ignores options %s', ', '.join(unused))
+        return OfflinePlanner(embedder=options.get('embedder'))
+    if strategy not in STRATEGIES:
+        raise LLMConfigError(f'unknown strategy {strategy!r}; choose one of '
+                             f'{", ".join(STRATEGIES)}.')
+    planner_options = {k: options.pop(k) for k in _PLANNER_OPTIONS if k in options}
+    if llm is None:
+        llm = make_llm(backend, **options)
+    return LLMPlanner(llm, strategy=strategy, self_repair=self_repair, **planner_options)
+
+
+def preference_summary(preference: Preference) -> str:
+    """Return the text to put in the prompt's summary line for a first plan."""
+    if preference.original.strip():
+        return preference.original.strip()
+    if preference.examples:
+        shown = '; '.join(f'{e.object_name} -> {e.receptacle}' for e in preference.examples)
+        return f'Put each object where similar objects went in these examples: {shown}.'
+    return COMMONSENSE
+
+
+class LLMPlanner:
+    """Plan with an LLM and one prompting strategy; the plan is always complete and valid."""
+
+    def __init__(self, llm: LLM, strategy: str = 'few_shot', self_repair: bool = False,
+                 samples: int = 5, sample_temperature: float = 0.7, temperature: float = 0.0,
+                 reask: bool = True, fallback: Any = None, grounder: Optional[Grounder] = None,
+                 embedder: Any = None, max_tokens: Optional[int] = None) -> None:
+        """Use `llm` with `strategy`.
+
+        Self-consistency draws `samples` replies at `sample_temperature` and votes per
+        object; the other strategies make one call at `temperature`. `fallback` is any
+        object with `assign(objects, receptacles, preference)` (default: the offline planner).
+        """
+        if strategy not in STRATEGIES:
+            raise LLMConfigError(f'unknown strategy {strategy!r}; choose one of '
+                                 f'{", ".join(STRATEGIES)}.')
+        self.llm = llm
+        self.name = llm.name
+        self.strategy = strategy + ('+self_repair' if self_repair else '')
+        self.base_strategy = strategy
+        self.self_repair = self_repair
+        self.samples = max(1, int(samples)) if strategy == 'self_consistency' else 1
+        self.sample_temperature = float(sample_temperature)
+        self.temperature = float(temperature)
+        self.reask = reask
+        self.max_tokens = max_tokens
+        self._embedder = embedder
+        self._fallback = fallback
+        self.grounder = grounder or Grounder(embedder=embedder)
+        self.template = load_template(strategy)
+        self._block = load_template('preference')
+        self._replan_block = load_template('replan')
+        self._repair = load_template('self_repair')
+
+    # ------------------------------------------------------------------ public API
+    def plan(self, scene: Scene, preference: Preference,
+             placed: Optional[Mapping[str, str]] = None,
+             cancel: Optional[threading.Event] = None) -> Plan:
+        """Return a step per scene object, plus a move per placed object that should move."""
+        started = time.monotonic()
+        diagnostics = PlanDiagnostics()
+        placed = dict(placed or {})
+        receptacles = list(dict.fromkeys(scene.receptacles))
+        objects = [o for o in dict.fromkeys(scene.objects) if o not in placed]
+        if len(objects) != len(scene.objects):
+            diagnostics.add('dropped_duplicate', 'repeated or already placed scene objects '
+                            'were planned once')
+        decide = objects + [o for o in placed if o not in objects]
+        assignments: Dict[str, str] = {}
+        if decide:
+            if not receptacles:
+                raise ValueError('the scene has no receptacles')
+            block = self.preference_block(preference, placed)
+            assignments, missing = self._ask(decide, decide, receptacles, block, {},
+                                             diagnostics, cancel)
+            if missing and self.reask:
+                diagnostics.add('reasked', f'asked again for {len(missing)} object(s) the '
+                                f'reply left out: {", ".join(missing)}')
+                assignments, missing = self._ask(missing, decide, receptacles, block,
+                                                 assignments, diagnostics, cancel)
+            if missing:
+                assignments.update(self._fill(missing, receptacles, preference, diagnostics,
+                                              cancel))
+            if self.self_repair:
+                assignments = self._self_repair(decide, receptacles, block, assignments,
+                                                diagnostics, cancel)
+        steps = [Placement(o, assignments[o]) for o in objects]
+        steps += [Placement(o, assignments[o]) for o in placed
+                  if o in assignments and assignments[o] != placed[o]]
+        diagnostics.seconds = time.monotonic() - started
+        return Plan(steps=steps, preference_revision=preference.revision,
+                    preference=preference.text, strategy=self.strategy, backend=self.name,
+                    diagnostics=diagnostics)
+
+    def preference_block(self, preference: Preference,
+                         placed: Optional[Mapping[str, str]] = None) -> str:
+        """Return the prompt's preference lines: the summary, or summary + newer requests."""
+        updates = [u.strip() for u in preference.updates if u and u.strip()]
+        if not updates:
+            block = self._block.render(summary=preference_summary(preference))
+        else:
+            if len(updates) == 1:
+                lines = [f'# New request: {updates[0]}']
+            else:
+                lines = [f'# New request {i} of {len(updates)}: {u}'
+                         for i, u in enumerate(updates, 1)]
+                lines.append('# A later request wins over an earlier one where they disagree.')
+            block = self._replan_block.render(original=preference_summary(preference),
+                                              updates_str='\n'.join(lines))
+        if placed:
+            shown = ', '.join(f'"{o}" in the {r}' for o, r in placed.items())
+            block += f'\n# Already put away: {shown} (plan them again; they move if needed)'
+        return block
+
+    # ------------------------------------------------------------------ steps
+    def _render(self, template: Template, objects: Sequence[str], receptacles: Sequence[str],
+                block: str, **extra: str) -> str:
+        return template.render(preference_block=block, objects_str=quote_list(objects),
+                                receptacles_str=quote_list(receptacles),
+                                first_object=objects[0], **extra)
+
+    def _call(self, prompt: str, template: Template, temperature: float,
+              diagnostics: PlanDiagnostics, cancel: Optional[threading.Event]) -> str:
+        _check(cancel)
+        reply = self.llm.generate(prompt, stop=template.stop,
+                                  max_tokens=self.max_tokens or template.max_tokens,
+                                  temperature=temperature)
+        diagnostics.llm_calls += 1
+        diagnostics.raw_outputs.append(reply)
+        _check(cancel)
+        return reply
+
+    def _ask(self, objects: Sequence[str], scope: Sequence[str], receptacles: Sequence[str],
+             block: str, already: Dict[str, str], diagnostics: PlanDiagnostics,
+             cancel: Optional[threading.Event]) -> Tuple[Dict[str, str], List[str]]:
+        """Ask the strategy's prompt about `objects`; return assignments and the missing.
+
+        Names are grounded against `scope` (every object of the plan), so a re-ask reply
+        that repeats an object decided before is not taken for an unknown name.
+        """
+        template = self.template
+        prompt = self._render(template, objects, receptacles, block)
+        first = objects[0] if template.output == 'continuation' else None
+        sampled = self.samples > 1 and self.sample_temperature > 0
+        count = self.samples if sampled else 1
+        temperature = self.sample_temperature if sampled else self.temperature
+        votes: Dict[str, Counter] = {}
+        first_vote: Dict[Tuple[str, str], int] = {}
+        for k in range(count):
+            reply = self._call(prompt, template, temperature, diagnostics, cancel)
+            parsed = parse_plan(reply, first_object=first)
+            for kind, detail in parsed.notes:
+                diagnostics.add(f'parse_{kind}', detail)
+            grounded = self.grounder.ground(parsed.placements, scope, receptacles)
+            diagnostics.repairs.extend(grounded.repairs)
+            for obj, rec in grounded.assignments.items():
+                if obj not in objects:
+                    continue
+                votes.setdefault(obj, Counter())[rec] += 1
+                first_vote.setdefault((obj, rec), k)
+        result = dict(already)
+        for obj, counter in votes.items():
+            if obj in result:
+                continue
+            # most votes; on a tie the receptacle an earlier sample chose
+            ranked = sorted(counter.items(), key=lambda rv: (-rv[1], first_vote[(obj, rv[0])]))
+            result[obj] = ranked[0][0]
+            if len(ranked) > 1:
+                tally = ', '.join(f'{r}: {v}' for r, v in ranked)
+                diagnostics.add('voted', f'"{obj}" samples disagreed ({tally}); '
+                                f'took "{result[obj]}"')
+        missing = [o for o in objects if o not in result]
+        return result, missing
+
+    def _fill(self, missing: Sequence[str], receptacles: Sequence[str], preference: Preference,
+              diagnostics: PlanDiagnostics,
+              cancel: Optional[threading.Event]) -> Dict[str, str]:
+        """Choose a receptacle for each object the LLM never placed (constrained choice)."""
+        _check(cancel)
+        if self._fallback is None:
+            from planner_pkg.core.offline import OfflinePlanner
+            self._fallback = OfflinePlanner(embedder=self._embedder)
+        choice = self._fallback.assign(list(missing), list(receptacles), preference)
+        for obj in missing:
+            diagnostics.add('filled', f'"{obj}" -> "{choice[obj]}" by the offline planner')
+        return {o: choice[o] for o in missing}
+
+    def _self_repair(self, objects: Sequence[str], receptacles: Sequence[str], block: str,
+                     assignments: Dict[str, str], diagnostics: PlanDiagnostics,
+                     cancel: Optional[threading.Event]) -> Dict[str, str]:
+        """Show the plan to the LLM, ask it to fix wrong calls, keep the valid fixes."""
+        current = [Placement(o, assignments[o]) for o in objects]
+        prompt = self._render(self._repair, objects, receptacles, block,
+                              placements_str=calls(current))
+        reply = self._call(prompt, self._repair, self.temperature, diagnostics, cancel)
+        parsed = parse_plan(reply)
+        if parsed.section != 'fixed plan':
+            diagnostics.add('self_repair', 'the self-check gave no fixed plan; plan kept')
+            return assignments
+        grounded = self.grounder.ground(parsed.placements, objects, receptacles)
+        diagnostics.repairs.extend(grounded.repairs)
+        fixed = dict(assignments)
+        for obj, rec in grounded.assignments.items():
+            if rec != fixed[obj]:
+                diagnostics.add('self_repair', f'"{obj}": "{fixed[obj]}" -> "{rec}"')
+                fixed[obj] = rec
+        return fixed
+
+
+def _check(cancel: Optional[threading.Event]) -> None:
+    if cancel is not None and cancel.is_set():
+        raise PlanCancelled('planning was cancelled')
+
+
+def summarize(examples: Sequence[Placement], receptacles: Sequence[str],
+              backend: str = 'embedding', llm: Optional[LLM] = None, **options: Any) -> str:
+    """Return a one-sentence preference summarising the example placements (TidyBot-style).
+
+    'embedding' uses the offline summariser; other backends ask the LLM with the
+    `summary` template (or `template=<name>`). The other options build the LLM.
+    """
+    backend = resolve_backend(backend)
+    examples = list(examples)
+    if not examples:
+        return ''
+    template = load_template(options.pop('template', 'summary'))
+    embedder = options.pop('embedder', None)
+    if backend == 'embedding' and llm is None:
+        from planner_pkg.core.offline import offline_summary
+        return offline_summary(examples, receptacles, embedder=embedder)
+    for key in _PLANNER_OPTIONS:
+        options.pop(key, None)
+    if llm is None:
+        llm = make_llm(backend, **options)
+    objects = list(dict.fromkeys(e.object_name for e in examples))
+    prompt = template.render(objects_str=quote_list(objects),
+                             receptacles_str=quote_list(receptacles),
+                             placements_str=calls(examples))
+    reply = llm.generate(prompt, stop=template.stop, max_tokens=template.max_tokens,
+                         temperature=0.0)
+    summary = parse_summary(reply)
+    if not summary:
+        LOG.warning('the %s summary reply was empty; using the offline summary', llm.name)
+        from planner_pkg.core.offline import offline_summary
+        return offline_summary(examples, receptacles, embedder=embedder)
+    return summary

@@ -1,0 +1,1 @@
+"""The `planner-eval` harness: single-preference, dynamic, gate and TidyBot replay evaluations."""

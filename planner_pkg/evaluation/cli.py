@@ -1,0 +1,290 @@
+"""`planner-eval`: measure the planners the way the paper and TidyBot did.
+
+Subcommands (each writes DIR/results.json, DIR/report.md and DIR/report.png):
+  single   plan the unseen objects of TidyBot-format scenarios under one preference
+  dynamic  interrupt after a seeded number of steps with a new request, replan, score
+  gate     the semantic gate on sentence pairs (rephrasing or new request)
+  replay   TidyBot's summarisation pipeline through its recorded davinci replies
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import logging
+import os
+import sys
+from typing import Any, Dict, Optional, Sequence
+
+from planner_pkg.core.data import DataError, dataset_path, load_pairs, load_scenarios
+from planner_pkg.core.llm import LLMError
+from planner_pkg.evaluation.report import gate_chart, markdown_table, write_report
+from planner_pkg.evaluation.runner import PREFERENCE_MODES, run_dynamic, run_replay, run_single
+
+LOG = logging.getLogger('planner_eval')
+
+STRATEGIES = ('few_shot', 'self_consistency', 'cot', 'iterative_cot', 'least_to_most')
+BACKENDS = ('embedding', 'auto', 'gemini', 'openai', 'local', 'scripted', 'replay')
+
+
+def _default_out(command: str) -> str:
+    stamp = datetime.datetime.now().strftime('%Y%m%d-%H%M%S')
+    return os.path.join('eval_results', f'{command}-{stamp}')
+
+
+def _add_common(parser: argparse.ArgumentParser, command: str) -> None:
+    parser.add_argument('--out', default=None, metavar='DIR',
+                        help='folder for results.json, report.md and report.png '
+                             f'(default: eval_results/{command}-<timestamp>)')
+    parser.add_argument('--limit', type=int, default=None, metavar='N',
+                        help='evaluate only the first N entries (quick checks)')
+    parser.add_argument('--no-progress', action='store_true',
+                        help='do not draw the progress bar')
+    parser.add_argument('-v', '--verbose', action='store_true', help='log at DEBUG level')
+
+
+def _add_planner(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument('--backend', default='embedding', choices=BACKENDS,
+                        help='planner backend: embedding (offline, default), auto (gemini when '
+                             'GEMINI_API_KEY/GOOGLE_API_KEY is set, else embedding), gemini, '
+                             'openai, local, scripted, replay')
+    parser.add_argument('--strategy', default='few_shot', choices=STRATEGIES,
+                        help='prompting strategy of an LLM backend (default few_shot)')
+    parser.add_argument('--self-repair', action='store_true',
+                        help='run the self-repair post-pass on every LLM plan')
+    parser.add_argument('--preference', default='human', choices=PREFERENCE_MODES,
+                        help='the preference planned under: human (the annotator notes, '
+                             'default), summary (summarised from the seen examples by the '
+                             'same backend), examples (the seen examples only)')
+    parser.add_argument('--model', default=None,
+                        help='model name (gemini, openai) or model path (local)')
+    parser.add_argument('--base-url', default=None,
+                        help='server URL of the openai backend (Ollama, vLLM, llama.cpp, ...)')
+    parser.add_argument('--api-key-env', default=None,
+                        help='environment variable holding the openai key (OPENAI_API_KEY)')
+    parser.add_argument('--mode', default=None, choices=('chat', 'completion'),
+                        help='openai call style (default chat)')
+    parser.add_argument('--llm-file', default=None, metavar='PATH',
+                        help='replies file of the scripted backend, recordings of replay')
+    parser.add_argument('--cache', default=None, metavar='SQLITE',
+                        help='persistent reply cache: a rerun costs no LLM calls')
+    parser.add_argument('--samples', type=int, default=None,
+                        help='self-consistency samples (default 5)')
+    parser.add_argument('--timeout', type=float, default=None,
+                        help='seconds per LLM call (gemini, openai)')
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Return the argument parser of `planner-eval`."""
+    parser = argparse.ArgumentParser(
+        prog='planner-eval', description=__doc__.split('\n\n')[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog='Run `planner-eval <subcommand> --help` for the options of each.')
+    sub = parser.add_subparsers(dest='command', required=True, metavar='subcommand')
+
+    single = sub.add_parser('single', help='single-preference accuracy (TidyBot benchmark)',
+                            description='Plan the unseen objects of each scenario and score '
+                                        'them against unseen_placements (mean over scenarios).')
+    single.add_argument('--scenarios', default=None, metavar='PATH',
+                        help='TidyBot-format scenarios (default: the shipped benchmark)')
+    _add_planner(single)
+    _add_common(single, 'single')
+
+    dynamic = sub.add_parser('dynamic', help='a new request mid-task: closed vs open loop',
+                             description='Plan, execute a seeded random number k of steps '
+                                         '(1 <= k < n), apply updated_annotator_notes, replan '
+                                         'the rest with what is placed, and score every '
+                                         'unseen object against updated_placements; the '
+                                         'open-loop baseline keeps the first plan.')
+    dynamic.add_argument('--scenarios', default=None, metavar='PATH',
+                         help='dynamic-format scenarios (default: the shipped dynamic_dev)')
+    dynamic.add_argument('--seed', type=int, default=0,
+                         help='seed of the interruption points (default 0)')
+    _add_planner(dynamic)
+    _add_common(dynamic, 'dynamic')
+
+    gate = sub.add_parser('gate', help='semantic-gate accuracy on sentence pairs',
+                          description='Decide for each pair whether the second sentence only '
+                                      'rephrases the first; compare with the cosine baseline.')
+    gate.add_argument('--pairs', default=None, metavar='PATH',
+                      help='sentence-pair file (default: the shipped semantic_pairs_dev)')
+    _add_common(gate, 'gate')
+
+    replay = sub.add_parser('replay', help="TidyBot's pipeline on its recorded replies",
+                            description="Replay TidyBot's summarisation pipeline through the "
+                                        'replay backend (exact prompts); it should give '
+                                        "TidyBot's published 0.912 unseen accuracy.")
+    replay.add_argument('--completions', default=None, metavar='PATH',
+                        help='recorded replies (default: the shipped davinci_completions.json)')
+    replay.add_argument('--scenarios', default=None, metavar='PATH',
+                        help='TidyBot scenarios (default: the shipped benchmark)')
+    _add_common(replay, 'replay')
+    return parser
+
+
+def _llm_options(args: argparse.Namespace) -> Dict[str, Any]:
+    options: Dict[str, Any] = {}
+    backend = args.backend
+    if args.model:
+        options['path' if backend == 'local' else 'model'] = args.model
+    if args.llm_file:
+        options['path'] = args.llm_file
+    if backend == 'replay' and 'path' not in options:
+        options['path'] = dataset_path('davinci')
+    if args.base_url:
+        options['base_url'] = args.base_url
+    if args.api_key_env:
+        options['api_key_env'] = args.api_key_env
+    if args.mode:
+        options['mode'] = args.mode
+    if args.timeout:
+        options['timeout'] = args.timeout
+    if args.cache:
+        options['cache'] = args.cache
+    return options
+
+
+def _planner_and_summarizer(args: argparse.Namespace):
+    from planner_pkg.core.llm import make_llm
+    from planner_pkg.core.planner import make_planner, resolve_backend, summarize
+
+    backend = resolve_backend(args.backend)
+    args.backend = backend
+    llm = None
+    planner_options: Dict[str, Any] = {}
+    if args.samples:
+        planner_options['samples'] = args.samples
+    if backend != 'embedding':
+        llm = make_llm(backend, **_llm_options(args))
+    planner = make_planner(backend, strategy=args.strategy, self_repair=args.self_repair,
+                           llm=llm, **planner_options)
+
+    def summarizer(examples, receptacles):
+        return summarize(examples, receptacles, backend=backend, llm=llm)
+
+    return planner, summarizer
+
+
+def _scenarios(path: Optional[str], default: str, limit: Optional[int]):
+    scenarios = load_scenarios(path or dataset_path(default))
+    return scenarios[:limit] if limit else scenarios
+
+
+def _label(args: argparse.Namespace) -> str:
+    if args.backend == 'embedding':
+        return 'embedding (offline)'
+    return f'{args.backend} {args.strategy}' + (' + self-repair' if args.self_repair else '')
+
+
+def cmd_single(args: argparse.Namespace) -> Dict[str, Any]:
+    """Run `planner-eval single`."""
+    scenarios = _scenarios(args.scenarios, 'tidybot', args.limit)
+    planner, summarizer = _planner_and_summarizer(args)
+    results = run_single(scenarios, planner, preference=args.preference,
+                         summarizer=summarizer, progress=not args.no_progress)
+    agg = results['aggregated']
+    label = _label(args)
+    markdown = (f'Single-preference placement accuracy, unseen objects, {agg["scenarios"]} '
+                f'scenarios ({args.preference} preference)\n\n')
+    markdown += markdown_table(['method', 'preference', 'accuracy', 'object accuracy'],
+                               [[label, args.preference, agg['accuracy'],
+                                 agg['object_accuracy']]])
+    markdown += '\nBy tag\n\n' + markdown_table(
+        ['tag', 'n', 'accuracy'],
+        [[t, v['n'], v['accuracy']] for t, v in agg['by_tag'].items()])
+    chart = {t: {label: v['accuracy']} for t, v in agg['by_tag'].items()}
+    chart['all'] = {label: agg['accuracy']}
+    return _finish(args, 'single', results, markdown, chart,
+                   f'single preference ({args.preference}): {label}')
+
+
+def cmd_dynamic(args: argparse.Namespace) -> Dict[str, Any]:
+    """Run `planner-eval dynamic`."""
+    scenarios = _scenarios(args.scenarios, 'dynamic_dev', args.limit)
+    planner, summarizer = _planner_and_summarizer(args)
+    results = run_dynamic(scenarios, planner, seed=args.seed, preference=args.preference,
+                          summarizer=summarizer, progress=not args.no_progress)
+    agg = results['aggregated']
+    kinds = list(agg['by_kind'])
+    label = _label(args)
+    markdown = (f'Dynamic preference (new request mid-task), {agg["scenarios"]} scenarios, '
+                f'seed {args.seed}\n\n')
+    markdown += markdown_table(
+        ['method'] + kinds + ['all'],
+        [['open loop (ignores the update)'] + [agg['by_kind'][k]['open_loop_accuracy']
+                                              for k in kinds] + [agg['open_loop_accuracy']],
+         [f'closed loop, {label}'] + [agg['by_kind'][k]['accuracy'] for k in kinds]
+         + [agg['accuracy']]])
+    chart = {k: {'open loop': agg['by_kind'][k]['open_loop_accuracy'],
+                 'closed loop': agg['by_kind'][k]['accuracy']} for k in kinds}
+    chart['all'] = {'open loop': agg['open_loop_accuracy'], 'closed loop': agg['accuracy']}
+    return _finish(args, 'dynamic', results, markdown, chart, f'dynamic: {label}')
+
+
+def cmd_gate(args: argparse.Namespace) -> Dict[str, Any]:
+    """Run `planner-eval gate` (the gate's own evaluation, written through the report)."""
+    from planner_pkg.gate.evaluation import run_gate_eval
+
+    pairs = load_pairs(args.pairs or dataset_path('semantic_pairs_dev'))
+    if args.limit:
+        pairs = pairs[:args.limit]
+    results, markdown = run_gate_eval(pairs)
+    return _finish(args, 'gate', results, markdown, gate_chart(results), 'semantic gate')
+
+
+def cmd_replay(args: argparse.Namespace) -> Dict[str, Any]:
+    """Run `planner-eval replay`."""
+    from planner_pkg.core.grounding import Grounder
+    from planner_pkg.core.llm import make_llm
+
+    scenarios = _scenarios(args.scenarios, 'tidybot', args.limit)
+    llm = make_llm('replay', path=args.completions or dataset_path('davinci'))
+    results = run_replay(scenarios, llm, grounder=Grounder(), progress=not args.no_progress)
+    agg = results['aggregated']
+    markdown = (f"TidyBot summarisation pipeline replayed from {llm.model} recordings, "
+                f"unseen objects, {agg['scenarios']} scenarios\n\n")
+    markdown += markdown_table(
+        ['method', 'accuracy', 'published'],
+        [['TidyBot summarisation (replay, as parsed)', agg['accuracy'], 0.912],
+         ['same replies, grounded to scene names', agg['grounded_accuracy'], None]])
+    if agg['errors']:
+        markdown += f"\n{agg['errors']} scenario(s) had no recorded reply (scored 0).\n"
+    chart = {'replay': {'accuracy': agg['accuracy']},
+             'grounded': {'accuracy': agg['grounded_accuracy']},
+             'published': {'accuracy': 0.912}}
+    return _finish(args, 'replay', results, markdown, chart, 'TidyBot replay')
+
+
+def _finish(args: argparse.Namespace, command: str, results: Dict[str, Any], markdown: str,
+            chart: Dict[str, Dict[str, float]], title: str) -> Dict[str, Any]:
+    config = {k: v for k, v in vars(args).items() if k not in ('func',)}
+    results = {'command': command, 'config': config, **results}
+    out = args.out or _default_out(command)
+    paths = write_report(out, results, markdown, chart, title)
+    print(markdown, end='')
+    print(f'\nwrote {paths["results"]}')
+    return results
+
+
+COMMANDS = {'single': cmd_single, 'dynamic': cmd_dynamic, 'gate': cmd_gate,
+            'replay': cmd_replay}
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    """Run `planner-eval`; return the exit status (0 ok, 2 bad input, 3 LLM failure)."""
+    args = build_parser().parse_args(list(argv) if argv is not None else None)
+    logging.basicConfig(level=logging.DEBUG if args.verbose else logging.WARNING,
+                        format='%(levelname)s %(name)s: %(message)s')
+    try:
+        COMMANDS[args.command](args)
+    except (DataError, ValueError) as exc:
+        print(f'planner-eval {args.command}: {exc}', file=sys.stderr)
+        return 2
+    except LLMError as exc:
+        print(f'planner-eval {args.command}: {exc}', file=sys.stderr)
+        return 3
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
