@@ -1,6 +1,8 @@
 # Semantic-gate thresholds (cosines of MiniLM all-MiniLM-L6-v2), fitted on a development pair
 # file. Regenerate with:
-#   python -m planner_pkg.gate.calibrate --pairs planner_pkg/data/semantic_pairs_dev.yml #       --out config/gate_calibration.yaml
+#   python -m planner_pkg.gate.calibrate --pairs planner_pkg/data/semantic_pairs_dev.yml
+#     --out config/gate_calibration.yaml
+#       --out config/gate_calibration.yaml
 # (or the console script `planner-gate-calibrate`). Keys under `gate:` are GateConfig fields;
 # `calibration:` records how they were fitted and is ignored when loading.
 gate:
