@@ -414,7 +414,10 @@ def _example_names(part: Sequence[str]) -> List[str]:
     else:
         words = words[1:]
     names, current = [], []
+    fillers = load_vocabulary().fillers
     for word in words:
+        if word in fillers:
+            continue
         if word in ('and', 'or') or word in DETERMINERS:
             if current:
                 names.append(' '.join(current))

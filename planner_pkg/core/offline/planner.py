@@ -48,6 +48,7 @@ class Options:
     other_margin: float = 0.08     # "other X" yields this much to a specific rule
     else_score: float = 0.25       # score of an "everything else" rule
     non_weight: float = 1.0        # how hard "non-X" pushes away objects like X
+    else_margin: float = 0.1       # "everything else" beats an object's mean fit by this
     missing_text: float = 0.15     # text score of a receptacle the text never names
     example_weight: float = 1.0    # weight of the example evidence against the text
     centroid_share: float = 0.4    # example score = (1 - s) * nearest + s * centroid
@@ -200,6 +201,19 @@ class OfflinePlanner:
 
     def _rule_scores(self, objects, rules: Sequence[Rule], ctx) -> np.ndarray:
         scores = np.array([[self._rule_score(o, r, ctx) for r in rules] for o in objects])
+        # "Everything else" and "non-X" stand above the noise of an object's fit to the named
+        # categories: an object that belongs to none fits them all about equally.
+        plain = [k for k, r in enumerate(rules) if r.kind in ('plain', 'other')]
+        if plain:
+            level = np.maximum(self.options.else_score,
+                               scores[:, plain].mean(axis=1) + self.options.else_margin)
+            for k, rule in enumerate(rules):
+                if rule.kind == 'else':
+                    scores[:, k] = level
+                elif rule.kind == 'non':
+                    sim = np.array([max((ctx.sim(o, p) for p in rule.phrases), default=0.0)
+                                    for o in objects])
+                    scores[:, k] = level - self.options.non_weight * np.maximum(0.0, sim - level)
         # Attribute axes on which rival rules differ: decide by the attribute, not the noun.
         # The object's best-fitting pole keeps the noun's score; the others lose by how much
         # worse they fit, so an attribute never lifts an object into a rule of another noun.

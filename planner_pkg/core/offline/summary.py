@@ -34,11 +34,14 @@ def offline_summary(examples: Sequence[Placement], receptacles: Sequence[str],
     vocabulary = load_vocabulary()
     words = list(vocabulary.categories)
     word_vectors = embedder.encode(words)
-    centroids = []
+    # Plain words read better and generalise further than narrow compounds.
+    length_cost = np.array([0.04 * (len(w.split()) - 1) for w in words])
+    centroids, weakest = [], []
     for r in order:
         vectors = embedder.encode(groups[r])
         centroid = vectors.mean(axis=0)
         centroids.append(centroid / (np.linalg.norm(centroid) or 1.0))
+        weakest.append((word_vectors @ vectors.T).min(axis=1))
     centroids = np.stack(centroids)
     sims = word_vectors @ centroids.T  # words x groups
     names: List[str] = []
@@ -46,7 +49,9 @@ def offline_summary(examples: Sequence[Placement], receptacles: Sequence[str],
     for j, r in enumerate(order):
         others = np.delete(sims, j, axis=1)
         rival = others.max(axis=1) if others.shape[1] else np.zeros(len(words))
-        score = sims[:, j] - 0.5 * rival
+        # The word must fit the whole group (its weakest member too), not only its centre,
+        # and must not fit another group as well.
+        score = 0.5 * sims[:, j] + 0.5 * weakest[j] - 0.5 * rival - length_cost
         attribute = _shared_attribute(groups, r)
         for k in np.argsort(-score):
             if words[k] not in used:
@@ -56,13 +61,18 @@ def offline_summary(examples: Sequence[Placement], receptacles: Sequence[str],
             word = f'{attribute} {_noun_of(word)}'
         used.add(word)
         names.append(word)
-    clauses = [f'{name} {_preposition(r)} the {r}' for name, r in zip(names, order)]
+    clauses = [f'{name} {_preposition(r)} {_article(r)}{r}' for name, r in zip(names, order)]
     if len(clauses) == 1:
         body = clauses[0]
     else:
         body = ', '.join(clauses[:-1]) + (',' if len(clauses) > 2 else '') + ' and ' + \
             clauses[-1]
     return f'Put {body}.'
+
+
+def _article(receptacle: str) -> str:
+    """Return 'the ' except before a numbered name ("cabinet 1")."""
+    return '' if tokenize(receptacle)[-1:] and tokenize(receptacle)[-1].isdigit() else 'the '
 
 
 def _preposition(receptacle: str) -> str:
@@ -98,9 +108,16 @@ def _shared_attribute(groups: Dict[str, List[str]], receptacle: str) -> Optional
         if r != receptacle:
             for o in names:
                 others |= poles_of(o)
+    rival_groups = [[poles_of(o) for o in names] for r, names in groups.items()
+                    if r != receptacle]
     for axis, name in sorted(shared):
+        if axis not in ('colour', 'cleanliness', 'material', 'size'):
+            continue
+        # Named only when another whole group sits on another pole of the same axis.
         rivals = {n for a, n in others if a == axis}
-        if rivals and name not in rivals:
+        opposed = any(members and all(any(a == axis and n != name for a, n in m)
+                                      for m in members) for members in rival_groups)
+        if opposed and name not in rivals:
             return {'light': 'light-colored', 'dark': 'dark-colored'}.get(name, name) \
                 if axis == 'colour' else name
     return None
