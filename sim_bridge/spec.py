@@ -199,6 +199,9 @@ def load_scene(path: str) -> SceneSpec:
         name=str(data.get('name', 'scene')),
     )
     spec.validate()
+    # A file that gives no positions at all is laid out like a scene built from names.
+    if not any('position' in e for e in objects + receptacles):
+        layout(spec, int(data.get('layout_seed', 0)))
     return spec
 
 
@@ -251,14 +254,14 @@ def guess_receptacle(name: str, index: int = 0) -> ReceptacleSpec:
     colour = RECEPTACLE_COLOURS[index % len(RECEPTACLE_COLOURS)]
     if _has_word(name, ('shelf', 'rack', 'shelves', 'cabinet', 'cupboard', 'counter',
                         'nightstand', 'dresser', 'desk')):
-        return ReceptacleSpec(name, 'shelf', colour, inner=(0.36, 0.22), wall=0.015, floor=0.10)
+        return ReceptacleSpec(name, 'shelf', colour, inner=(0.42, 0.24), wall=0.015, floor=0.10)
     if _has_word(name, ('bin', 'trash', 'basket', 'hamper', 'bucket', 'can', 'sink',
                         'backpack')):
-        return ReceptacleSpec(name, 'bin', colour, inner=(0.32, 0.26), wall=0.08)
+        return ReceptacleSpec(name, 'bin', colour, inner=(0.38, 0.28), wall=0.08)
     if _has_word(name, ('box', 'chest', 'container', 'drawer', 'closet', 'storage',
                         'fridge', 'oven')):
-        return ReceptacleSpec(name, 'box', colour, inner=(0.34, 0.26), wall=0.06)
-    return ReceptacleSpec(name, 'tray', colour, inner=(0.34, 0.26), wall=0.025)
+        return ReceptacleSpec(name, 'box', colour, inner=(0.40, 0.28), wall=0.06)
+    return ReceptacleSpec(name, 'tray', colour, inner=(0.40, 0.28), wall=0.025)
 
 
 # --- Layout -----------------------------------------------------------------------------------

@@ -42,8 +42,8 @@ FINGER_FORCE = 40.0
 FINGER_OPEN = 0.04
 HOME_Q = [0.0, -0.55, 0.0, -2.35, 0.0, 1.85, math.pi / 4]
 TRAVEL_Z = 0.27              # grasp-point height for carrying over walls
-FINGER_BELOW = 0.014         # fingertips reach this far below the grasp point
-HAND_ABOVE = 0.031           # the palm starts this far above the grasp point
+FINGER_BELOW = 0.013         # fingertips reach this far below the grasp point
+HAND_ABOVE = 0.035           # the palm starts this far above the grasp point
 HAND_HALF = (0.107, 0.032)   # palm half extents: along the closing axis, across it
 MAX_WIDTH = 0.074            # widest thing the 8 cm gripper can close on safely
 REASONS = ('unknown_object', 'unknown_receptacle', 'unreachable', 'grasp_failed', 'dropped',
@@ -362,7 +362,11 @@ class World:
             xy = (centre[0], centre[1])
             width = 2 * half[narrow]
         yaw = self._comfortable(yaw, math.atan2(xy[1], xy[0]))
-        z = max(bottom + FINGER_BELOW, min((top + bottom) / 2, top - 0.022))
+        # Close at mid height, but high enough that the palm stays above the object's top
+        # (spheres always at the equator: squeezing above it would push them out downwards).
+        mid = (top + bottom) / 2
+        z = max(bottom + FINGER_BELOW, mid if obj.shape == 'sphere' else max(
+            mid, top - HAND_ABOVE + 0.006))
         return _Grasp(xy, z, yaw, width, z - bottom)
 
     @staticmethod
@@ -458,7 +462,7 @@ class World:
                 ac = np.array([-ax[1], ax[0]])
                 obj = self._to_local(rec, footprint @ np.array([[c, s], [-s, c]]) + [wx, wy])
                 fingers = self._to_local(rec, np.array(
-                    [ax * sx * (finger_open + 0.022) + ac * sy * 0.012 + [wx, wy]
+                    [ax * sx * (finger_open + 0.026) + ac * sy * 0.014 + [wx, wy]
                      for sx in (-1, 1) for sy in (-1, 1)]))
                 palm = self._to_local(rec, np.array(
                     [ax * sx * HAND_HALF[0] + ac * sy * HAND_HALF[1] + [wx, wy]
