@@ -36,7 +36,6 @@ HEADER = """\
 # file. Regenerate with:
 #   python -m planner_pkg.gate.calibrate --pairs planner_pkg/data/semantic_pairs_dev.yml
 #     --out config/gate_calibration.yaml
-#       --out config/gate_calibration.yaml
 # (or the console script `planner-gate-calibrate`). Keys under `gate:` are GateConfig fields;
 # `calibration:` records how they were fitted and is ignored when loading.
 """
