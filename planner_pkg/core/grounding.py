@@ -32,7 +32,8 @@ def normalise(name: str) -> str:
         words = words[1:]
     if words:
         last = words[-1]
-        if len(last) > 3 and last.endswith('es') and last[-3] in 'sxz':
+        if len(last) > 3 and (last.endswith(('ches', 'shes')) or
+                              last.endswith('es') and last[-3] in 'sxz'):
             words[-1] = last[:-2]
         elif len(last) > 3 and last.endswith('s') and not last.endswith('ss'):
             words[-1] = last[:-1]

@@ -141,7 +141,8 @@ class LocalLLM:
             options.update(do_sample=False, temperature=None, top_p=None, top_k=None)
         stops = [s for s in (stop or []) if s]
         if stops:
-            options.update(stop_strings=stops, tokenizer=self._tokenizer)
+            options['stopping_criteria'] = [_StopOnText(self._tokenizer, stops,
+                                                        inputs['input_ids'].shape[1])]
         try:
             with torch.inference_mode():
                 out = self._model.generate(**inputs, **options)
@@ -177,6 +178,26 @@ class LocalLLM:
                 logprobs = torch.log_softmax(logits, dim=-1)
                 scores.append(float(logprobs.gather(1, target[0].unsqueeze(1)).sum()))
         return scores
+
+
+class _StopOnText:
+    """Stop generating once the decoded new text holds a stop sequence.
+
+    (transformers' own `stop_strings` builds tables over the whole vocabulary first, which
+    is slow for Gemma's 262k tokens.)
+    """
+
+    def __init__(self, tokenizer: Any, stops: Sequence[str], start: int) -> None:
+        self.tokenizer = tokenizer
+        self.stops = list(stops)
+        self.start = start
+
+    def __call__(self, input_ids: Any, scores: Any, **kwargs: Any) -> Any:
+        import torch
+        text = self.tokenizer.decode(input_ids[0, self.start:], skip_special_tokens=True)
+        done = any(s in text for s in self.stops)
+        return torch.full((input_ids.shape[0],), done, dtype=torch.bool,
+                          device=input_ids.device)
 
 
 def _cache_of(output: Any) -> Any:
