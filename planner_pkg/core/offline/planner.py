@@ -51,7 +51,7 @@ class Options:
     else_margin: float = 0.1       # "everything else" beats an object's mean fit by this
     missing_text: float = 0.15     # text score of a receptacle the text never names
     example_weight: float = 1.0    # weight of the example evidence against the text
-    centroid_share: float = 0.4    # example score = (1 - s) * nearest + s * centroid
+    centroid_share: float = 0.7    # example score = (1 - s) * nearest + s * centroid
     attribute_weight: float = 0.5  # weight of an attribute axis between rival rules
     cue_strength: float = 1.0      # affinity of an explicit cue word in an object's name
     attribute_scale: float = 8.0   # scale of embedding affinity to a pole description
