@@ -37,21 +37,15 @@ class Comparison:
     structural: bool = True
 
 
-def _has(seq: Sequence[str], phrase: Key) -> bool:
-    n = len(phrase)
-    return any(tuple(seq[i:i + n]) == phrase for i in range(len(seq) - n + 1))
+def _ngrams(seq: Sequence[str], longest: int = 3) -> set:
+    return {tuple(seq[i:i + n]) for n in range(1, longest + 1) for i in range(len(seq) - n + 1)}
 
 
 def opposite(a: Sequence[str], b: Sequence[str], lexicon: Lexicon) -> bool:
     """Return True when `a` and `b` carry opposite modifiers (clean/dirty, left/right, ...)."""
-    for pair in lexicon.antonyms:
-        if len(pair) != 2:
-            continue
-        p, q = tuple(pair)
-        for x, y in ((p, q), (q, p)):
-            if _has(a, x) and _has(b, y) and not _has(a, y) and not _has(b, x):
-                return True
-    return False
+    grams_a, grams_b = _ngrams(a), _ngrams(b)
+    return any(x in grams_a and y in grams_b and y not in grams_a and x not in grams_b
+               for x, y in lexicon.antonym_pairs)
 
 
 def receptacle_stems(words: Sequence[str]) -> Key:

@@ -138,10 +138,8 @@ class SemanticGate:
                 return GateResult(REJECTED, 'unsafe', 0.0, '', cleaned, flags, violation.rule)
         if not history:
             return GateResult(NEW, 'no_history', 0.0, '', cleaned, flags)
-        sim = self._vectors
-        sim.fetch([cleaned] + history)
-        cosines = [sim(cleaned, h) for h in history]
-        comparisons = self._compare_all(old_parses, request, cosines, receptacles)
+        comparisons, cosines = self._compare_all(old_parses, request, cleaned, history,
+                                                 receptacles)
         best = int(np.argmax(cosines))
         same = [i for i, c in enumerate(comparisons) if c.same]
         if same:
@@ -152,11 +150,15 @@ class SemanticGate:
         return GateResult(NEW, 'new_assignment', cosines[best], '', cleaned, flags,
                           comparisons[best].detail)
 
-    def _compare_all(self, old_parses: Sequence[Request], request: Request,
-                     cosines: Sequence[float], receptacles: Sequence[str]) -> List[Comparison]:
+    def _compare_all(self, old_parses: Sequence[Request], request: Request, cleaned: str,
+                     history: Sequence[str], receptacles: Sequence[str]
+                     ) -> Tuple[List[Comparison], List[float]]:
+        """Compare with every history text; all vectors needed are fetched in one batch."""
         th = self.config.thresholds
         sim = self._vectors
+        sim.missing = set()
         for _ in range(4):
+            cosines = [sim(cleaned, h) for h in history]
             out = []
             for parse, cosine in zip(old_parses, cosines):
                 result = compare(parse, request, sim, th, self.lexicon, receptacles)
@@ -166,9 +168,9 @@ class SemanticGate:
                                         structural=False)
                 out.append(result)
             if not sim.missing:
-                return out
+                return out, cosines
             sim.fetch()
-        return out
+        return out, cosines
 
     def baseline(self, text: str, preference: Preference) -> GateResult:
         """Return the paper's decision: a rephrasing when raw cosine >= baseline_threshold."""

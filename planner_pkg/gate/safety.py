@@ -34,8 +34,8 @@ def _phrase(text: str) -> Phrase:
 
 
 def _contains(words: Sequence[str], phrases: Sequence[Phrase]) -> bool:
-    return any(tuple(words[i:i + len(p)]) == p
-               for p in phrases for i in range(len(words) - len(p) + 1))
+    grams = {tuple(words[i:i + n]) for n in range(1, 5) for i in range(len(words) - n + 1)}
+    return any(p in grams for p in phrases)
 
 
 @dataclass

@@ -163,11 +163,17 @@ class Lexicon:
     antonyms: FrozenSet[FrozenSet[Tuple[str, ...]]]
     receptacle_nouns: FrozenSet[str]
 
-    @property
+    @functools.cached_property
     def max_phrase(self) -> int:
         """Return the longest synonym variant length in tokens."""
         lengths = [len(k) for k in self.synonyms] + [len(k) for k in self.receptacle_synonyms]
         return max(lengths, default=1)
+
+    @functools.cached_property
+    def antonym_pairs(self) -> Tuple[Tuple[Tuple[str, ...], Tuple[str, ...]], ...]:
+        """Return the antonym pairs as ordered tuples, both directions."""
+        pairs = [tuple(p) for p in self.antonyms if len(p) == 2]
+        return tuple(pairs + [(q, p) for p, q in pairs])
 
 
 def stem_phrase(phrase: str) -> Tuple[str, ...]:
