@@ -43,6 +43,7 @@ class Action:
     reason: str
     sim_time: float
     wall_time: float
+    cpu_time: float
 
 
 def random_object(shape_class: str, index: int, rng: random.Random) -> ObjectSpec:
@@ -104,9 +105,10 @@ def run_trial(trial: int, seed: int) -> List[Action]:
 
 
 def _act(world: World, trial: int, obj: ObjectSpec, rec: str, repick: bool) -> Action:
+    cpu0 = time.process_time()
     result = world.pick_and_place(obj.name, rec)
     return Action(trial, obj.name, obj.shape_class, rec, repick, result.success, result.reason,
-                  result.sim_time, result.wall_time)
+                  result.sim_time, result.wall_time, time.process_time() - cpu0)
 
 
 def aggregate(actions: Sequence[Action]) -> Dict:
@@ -135,6 +137,7 @@ def aggregate(actions: Sequence[Action]) -> Dict:
         'wall_s_per_action': statistics.fmean(walls) if walls else 0.0,
         'wall_s_per_action_p95': (sorted(walls)[int(0.95 * (len(walls) - 1))]
                                   if walls else 0.0),
+        'cpu_s_per_action': statistics.fmean(a.cpu_time for a in actions) if actions else 0.0,
         'sim_s_per_action': statistics.fmean(a.sim_time for a in actions) if actions else 0.0,
     }
     return {'aggregated': aggregated, 'by_shape': by_shape}
@@ -174,7 +177,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                          'machine': platform.platform(), 'cpus': os.cpu_count()}
     results['actions'] = [asdict(a) for a in actions]
     print(table(results))
-    print(f"total wall {results['config']['total_wall_s']:.1f} s for {len(actions)} actions")
+    agg = results['aggregated']
+    print(f"total wall {results['config']['total_wall_s']:.1f} s for {len(actions)} actions; "
+          f"per action: wall {agg['wall_s_per_action']:.2f} s, "
+          f"process cpu {agg['cpu_s_per_action']:.2f} s, sim {agg['sim_s_per_action']:.1f} s")
     if args.out:
         os.makedirs(args.out, exist_ok=True)
         path = os.path.join(args.out, 'results.json')

@@ -20,7 +20,7 @@ TEMPLATES = ('airplane', 'banana', 'car')
 RECEPTACLE_KINDS = ('tray', 'box', 'bin', 'shelf')
 
 # Reachable annulus for top-down grasps on the table (metres from the base, radians).
-REACH_MIN = 0.36
+REACH_MIN = 0.39
 REACH_MAX = 0.70
 ANGLE_MAX = math.radians(150.0)
 

@@ -274,6 +274,7 @@ class World:
             raise _Abort('receptacle_full')
         grasp = self._plan_grasp(name)
         if grasp is None:
+            LOG.info('%r: off the table', name)
             raise _Abort('unreachable')
         if grasp.width > MAX_WIDTH:
             LOG.info('%r is %.3f m wide: the gripper cannot close on it', name, grasp.width)
@@ -287,13 +288,16 @@ class World:
         at = (grasp.xy[0], grasp.xy[1], grasp.z)
         approach = self._transit(self._ee_pose(), (pre, grasp.yaw), q_now)
         if approach is None:
+            LOG.info('%r: no path to above the grasp', name)
             raise _Abort('unreachable')
         descend = self._line(approach[-1], (at, grasp.yaw), 0.25)
         if descend is None:
+            LOG.info('%r: cannot descend to the grasp', name)
             raise _Abort('unreachable')
         lift = self._line(descend[-1], ((at[0], at[1], TRAVEL_Z), grasp.yaw), 0.35)
         carry = None if lift is None else self._carry_plan(lift[-1], slot)
-        if None in (approach, descend, lift, carry):
+        if lift is None or carry is None:
+            LOG.info('%r: no carry path to %r (lift ok: %s)', name, receptacle, lift is not None)
             raise _Abort('unreachable')
         opening = min(FINGER_OPEN, grasp.width / 2 + 0.016)
         self._finger_target, self._finger_force = opening, FINGER_FORCE
@@ -478,7 +482,13 @@ class World:
                 corner = math.hypot(lxy[0] + half[0], lxy[1] + half[1])
                 best.append((-min(clear_o, 0.015), corner, wx, wy, yaw))
         best.sort()
-        for _, _, wx, wy, yaw in best[:40]:
+        tried = 0
+        for _, _, wx, wy, yaw in best:
+            if math.hypot(wx, wy) > 0.78:
+                continue
+            tried += 1
+            if tried > 120:
+                break
             if self._ik((wx, wy, release_z), yaw, self._arm_q()) is not None:
                 return _Slot((wx, wy), yaw, release_z)
         return None
