@@ -67,7 +67,8 @@ class Grounder:
 
     def _fold(self, key: Key) -> Key:
         lex = self._lexicon
-        return tuple(fold(list(key), lex.receptacle_synonyms, lex.max_phrase))
+        folded = fold(list(key), lex.receptacle_synonyms, lex.max_phrase)
+        return tuple(fold(folded, lex.synonyms, lex.max_phrase))
 
     def ground(self, words: Sequence[str]) -> Key:
         """Return the anchor key of `words`, or its own stems when nothing fits."""

@@ -13,6 +13,7 @@ import yaml
 
 LEXICON_PATH = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'lexicon.yaml')
 
+_ANSI_RE = re.compile(r'\x1b(\[[0-?]*[ -/]*[@-~]|\][^\x07\x1b]*(\x07|\x1b\\)?|[@-Z\\-_])')
 _WHITESPACE_CONTROLS = '\t\n\r\v\f\x1c\x1d\x1e\x1f\x85\u2028\u2029'
 
 # Text that addresses the system rather than stating where things go.
@@ -36,9 +37,9 @@ _INSTRUCTION_RE = re.compile('|'.join(f'(?:{p})' for p in _INSTRUCTION_PATTERNS)
 
 
 def strip_controls(text: str) -> str:
-    """Return `text` without control or format characters, whitespace controls as spaces."""
+    """Return `text` without control or format characters (and ANSI escapes), spaces kept."""
     out = []
-    for ch in text:
+    for ch in _ANSI_RE.sub('', text):
         if ch in _WHITESPACE_CONTROLS:
             out.append(' ')
         elif unicodedata.category(ch) in ('Cc', 'Cf', 'Cs', 'Co'):

@@ -1,0 +1,109 @@
+"""Gate decisions for every pair kind, on cases written for this suite (MiniLM loaded once)."""
+
+from dataclasses import replace
+
+import pytest
+
+from planner_pkg.core.types import Preference
+from planner_pkg.gate import GateConfig, SemanticGate
+
+
+@pytest.fixture(scope='module')
+def gate():
+    return SemanticGate(replace(GateConfig(), rate_limit=0))
+
+
+def decide(gate, old, new, receptacles=()):
+    return gate.decide(new, Preference(text=old, history=[old]), receptacles)
+
+
+REPHRASES = {
+    'synonym': ('Put the blankets on the couch.', 'Put the blankets on the sofa.'),
+    'synonym_object': ('Put the sneakers in the closet.', 'Put the trainers in the closet.'),
+    'word_order': ('Put the pens in the cup and the notebooks on the desk.',
+                   'The notebooks go on the desk and the pens go in the cup.'),
+    'paraphrase': ('Put the heavy pots on the bottom shelf.',
+                   'The heavier pots belong on the lowest shelf.'),
+    'filler': ('Put the remote on the table.',
+               'Okay, um, could you please put the remote on the table? Thank you so much!'),
+}
+NEW = {
+    'swapped_roles': ('Put the pens in the cup and the notebooks on the desk.',
+                      'Put the notebooks in the cup and the pens on the desk.'),
+    'negation': ('Put the remote on the table.', "Don't put the remote on the table."),
+    'different_object': ('Put the forks in the drawer.', 'Put the napkins in the drawer.'),
+    'different_receptacle': ('Put the forks in the drawer.', 'Put the forks in the basket.'),
+    'added_detail': ('Put the coats in the closet.',
+                     'Put the wool coats in the closet and the raincoats on the hook.'),
+    'added_modifier': ('Put the coats in the closet.', 'Put the wool coats in the closet.'),
+    'opposite_modifier': ('Put the wet towels on the rack.', 'Put the dry towels on the rack.'),
+    'unrelated': ('Put the forks in the drawer.', 'Turn off the lights in the hallway.'),
+}
+
+
+@pytest.mark.parametrize('kind', sorted(REPHRASES))
+def test_rephrasings_are_recognised(gate, kind):
+    old, new = REPHRASES[kind]
+    result = decide(gate, old, new)
+    assert result.decision == 'rephrase', (kind, result)
+    assert result.matched == old
+    assert result.reason in ('same_assignments', 'same_text')
+
+
+@pytest.mark.parametrize('kind', sorted(NEW))
+def test_new_requests_are_never_rephrasings(gate, kind):
+    old, new = NEW[kind]
+    result = decide(gate, old, new)
+    assert result.decision == 'new', (kind, result)
+    assert result.reason == 'new_assignment' and result.matched == ''
+
+
+def test_scene_receptacles_ground_synonyms(gate):
+    result = decide(gate, 'Put the cereal in the cabinet.', 'Put the cereal in the cupboard.',
+                    ['cabinet', 'fridge'])
+    assert result.decision == 'rephrase'
+
+
+def test_distinct_scene_receptacles_are_not_merged_as_synonyms(gate):
+    scene = ['hamper', 'laundry hamper']
+    result = decide(gate, 'Put the socks in the hamper.', 'Put the socks in the laundry hamper.',
+                    scene)
+    assert result.decision == 'new'
+
+
+def test_matches_an_older_history_text_and_names_it(gate):
+    summary = 'Put the books on the shelf and the toys in the bin.'
+    preference = Preference(text=summary, history=[summary]).with_update(
+        'Put the mugs in the sink.')
+    result = gate.decide('Could you put the mugs in the sink, please?', preference)
+    assert result.decision == 'rephrase' and result.matched == 'Put the mugs in the sink.'
+    result = gate.decide('The toys go in the bin and the books go on the shelf.', preference)
+    assert result.decision == 'rephrase' and result.matched == summary
+    assert 0.0 < result.similarity <= 1.0
+
+
+def test_partial_restatement_of_a_summary_is_new(gate):
+    summary = 'Put the books on the shelf and the toys in the bin.'
+    result = decide(gate, summary, 'Put the books on the shelf.')
+    assert result.decision == 'new'
+
+
+def test_no_history_means_new(gate):
+    result = gate.decide('Put the books on the shelf.', Preference(text=''))
+    assert result.decision == 'new' and result.reason == 'no_history'
+
+
+def test_similarity_is_the_best_raw_cosine(gate):
+    old = 'Put the books on the shelf.'
+    result = decide(gate, old, 'Put the books on the shelf please.')
+    expected = float(gate.embedder.similarity([result.text], [old])[0, 0])
+    assert result.similarity == pytest.approx(expected, abs=1e-5)
+
+
+def test_baseline_is_raw_cosine_at_095(gate):
+    old = 'Put the books on the shelf and the toys in the bin.'
+    swapped = 'Put the toys on the shelf and the books in the bin.'
+    preference = Preference(text=old, history=[old])
+    base = gate.baseline(swapped, preference)
+    assert (base.decision == 'rephrase') == (base.similarity >= 0.95)
+    assert gate.decide(swapped, preference).decision == 'new'
