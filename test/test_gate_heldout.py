@@ -1,7 +1,8 @@
 """Check the gate generalises, on held-out pairs written for this suite (none from the dev file).
 
-The first measurement on this set, before any change made after seeing it, is in the commit that
-added it; the test asserts the issue's goal (>= 0.95) over the whole set and per-kind sanity.
+First runs, before any change made after seeing a set: set A 0.945 (52/55), set B 0.911 (41/45).
+Both sets were then used for development, so they are regression tests now, not unseen sets.
+The test asserts the issue's goal (>= 0.95) over each set and per-kind sanity.
 """
 
 from collections import defaultdict
@@ -140,10 +141,115 @@ HELD_OUT = [
     _p('Put the shoes on the rack.', 'What time is it?', False, 'unrelated'),
 ]
 
+# A second set, written after the first had been used for development; its first run was
+# 0.911 (41/45: every error a missed rephrasing, no false "rephrase").
+HELD_OUT_B = [
+    # synonym
+    _p('Put the cushions on the settee.', 'Put the cushions on the couch.', True, 'synonym'),
+    _p('Put the empty bottles in the recycling bin.', 'Put the empty bottles in the recycling.',
+       True, 'synonym'),
+    _p('Put the hoodies in the wardrobe.', 'Put the sweatshirts in the closet.', True, 'synonym'),
+    _p('Put the tools in the cupboard.', 'Put the tools in the cabinet.', True, 'synonym',
+       ['cabinet', 'workbench']),
+    _p('Put the teddy bears on the bed.', 'Put the stuffed animals on the bed.', True, 'synonym'),
+    _p('Put the wastepaper in the wastebasket.', 'Put the wastepaper in the trash can.', True,
+       'synonym', ['trash can', 'desk', 'shelf']),
+    # word order
+    _p('Put the spices in the rack and the flour in the pantry.',
+       'Put the flour in the pantry and the spices in the rack.', True, 'word_order'),
+    _p('Put the hammers on the pegboard, the nails in the jar, and the tape in the drawer.',
+       'The tape goes in the drawer, the nails in the jar, and the hammers on the pegboard.',
+       True, 'word_order'),
+    _p('Put the soap on the sink and the towels on the hook.',
+       'Towels on the hook, soap on the sink.', True, 'word_order'),
+    _p('Put the mail on the counter and the keys in the tray.',
+       'The keys go in the tray while the mail goes on the counter.', True, 'word_order'),
+    # paraphrase
+    _p('Put the used cups in the dishwasher.',
+       'Cups that are dirty should be loaded into the dishwasher.', True, 'paraphrase'),
+    _p('Put the big pots in the bottom cabinet and the small pots in the top cabinet.',
+       'The large pots belong in the bottom cabinet, and the little ones go in the top one.',
+       True, 'paraphrase'),
+    _p('Put the folders in the filing cabinet.',
+       'The filing cabinet is where the folders should be kept.', True, 'paraphrase'),
+    _p('Put the clean mugs in the cupboard.',
+       'Mugs that have been washed go back in the cupboard.', True, 'paraphrase'),
+    _p('Put the laptops on the desk and the chargers in the drawer.',
+       'The desk is for the laptops; the chargers belong in the drawer.', True, 'paraphrase'),
+    # filler
+    _p('Put the groceries in the fridge.',
+       'Hey there, would you kindly put the groceries in the fridge? Much appreciated.', True,
+       'filler'),
+    _p('Put the vase on the table.', 'So, uh, basically just put the vase on the table, okay?',
+       True, 'filler'),
+    _p('Put the boots by the door.', 'Please put the boots by the door, thanks.', True,
+       'filler'),
+    _p('Put the newspapers in the recycling bin and the cans in the trash.',
+       'If you could, please put the newspapers in the recycling bin and the cans in the trash. '
+       'Thank you!', True, 'filler'),
+    # swapped roles
+    _p('Put the spices in the rack and the flour in the pantry.',
+       'Put the flour in the rack and the spices in the pantry.', False, 'swapped_roles'),
+    _p('Put the glass jars on the top shelf and the plastic jars on the bottom shelf.',
+       'Put the plastic jars on the top shelf and the glass jars on the bottom shelf.', False,
+       'swapped_roles'),
+    _p('Put the hats on the hook and the scarves in the basket.',
+       'The scarves go on the hook and the hats go in the basket.', False, 'swapped_roles'),
+    _p('Put the adult books on the high shelf and the kids books on the low shelf.',
+       'Put the kids books on the high shelf and the adult books on the low shelf.', False,
+       'swapped_roles'),
+    _p('Put the wine in the fridge and the water on the counter.',
+       'Put the water in the fridge and the wine on the counter.', False, 'swapped_roles'),
+    # negation
+    _p('Put the shoes on the mat.', "Please don't leave the shoes on the mat.", False,
+       'negation'),
+    _p('Put the batteries in the drawer.', 'Batteries should never go in the drawer.', False,
+       'negation'),
+    _p('Put the coats on the chair.', 'Hang the coats in the closet rather than on the chair.',
+       False, 'negation'),
+    _p('Put the magazines on the coffee table.',
+       'Keep the magazines away from the coffee table.', False, 'negation'),
+    _p('Put the dog toys in the basket.',
+       'The dog toys can go anywhere other than the basket.', False, 'negation'),
+    # different object
+    _p('Put the forks in the drawer.', 'Put the knives in the drawer.', False,
+       'different_object'),
+    _p('Put the sheets in the closet.', 'Put the towels in the closet.', False,
+       'different_object'),
+    _p('Put the jeans on the shelf.', 'Put the shorts on the shelf.', False,
+       'different_object'),
+    _p('Put the paperbacks on the shelf.', 'Put the hardcovers on the shelf.', False,
+       'different_object'),
+    _p('Put the winter coats in the closet.', 'Put the summer coats in the closet.', False,
+       'different_object'),
+    # different receptacle
+    _p('Put the mail on the counter.', 'Put the mail on the desk.', False,
+       'different_receptacle'),
+    _p('Put the blankets in the chest.', 'Put the blankets in the closet.', False,
+       'different_receptacle'),
+    _p('Put the laundry in the hamper.', 'Put the laundry in the washing machine.', False,
+       'different_receptacle'),
+    _p('Put the plates on the left shelf.', 'Put the plates on the right shelf.', False,
+       'different_receptacle'),
+    # added detail
+    _p('Put the shoes in the closet.', 'Put the shoes in the closet and the boots by the door.',
+       False, 'added_detail'),
+    _p('Put the toys in the bin.', 'Put the toys in the bin, except the puzzles, which go on '
+       'the shelf.', False, 'added_detail'),
+    _p('Put the cups in the cabinet.', 'Put the cups in the cabinet with the handles facing out.',
+       False, 'added_detail'),
+    _p('Put the pens in the drawer.', 'Put the blue pens in the drawer.', False, 'added_detail'),
+    # unrelated
+    _p('Put the cups in the cabinet.', 'Vacuum the living room carpet.', False, 'unrelated'),
+    _p('Put the towels on the rack.', 'Put the groceries in the fridge.', False, 'unrelated'),
+    _p('Put the toys in the bin.', 'Open the window please.', False, 'unrelated'),
+]
 
-@pytest.fixture(scope='module')
-def held_out_results():
-    results, markdown = run_gate_eval(HELD_OUT)
+
+@pytest.fixture(scope='module', params=['A', 'B'])
+def held_out_results(request):
+    pairs = HELD_OUT if request.param == 'A' else HELD_OUT_B
+    results, markdown = run_gate_eval(pairs)
     return results, markdown
 
 

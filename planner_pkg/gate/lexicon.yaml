@@ -83,7 +83,7 @@ synonyms:
   # modifiers
   - [formal, dressy, fancy, smart]
   - [casual, everyday, informal, daily, relaxed]
-  - [dirty, soiled, unwashed, need washing, need to be washed, to be washed,
+  - [dirty, soiled, unwashed, used, need washing, need to be washed, to be washed,
      need a wash, not clean, need cleaning]
   - [clean, freshly washed, washed, laundered, fresh, just washed, newly washed]
   - [big, large, huge, bigger, larger, oversized]

@@ -47,7 +47,7 @@ VERBS = frozenset({
     'shove', 'make', 'need', 'needs', 'needed', 'ought', 'slide',
     'reside', 'resides', 'rest', 'rests', 'lies', 'relocate',
     'tidied', 'fold', 'folds', 'holds', 'contain', 'contains', 'meant',
-    'supposed', 'designated', 'reserved', 'used',
+    'supposed', 'designated', 'reserved',
 })
 _BASE_VERBS = ('put', 'place', 'drop', 'store', 'set', 'lay', 'toss', 'throw', 'stack', 'stash',
                'tuck', 'hang', 'move', 'bring', 'take', 'keep', 'leave', 'stow', 'pile',
@@ -90,6 +90,10 @@ NP_STOP = (frozenset(CLAUSE_WORDS) | SINGLE_PREPS | VERBS | NEG_WORDS | RELATIVE
     {'other', 'back', 'place', 'spot', 'area', 'own', 'proper', 'usual', 'designated', 'set',
      'file', 'end', 'rest', 'sort', 'pack'})
 MAX_NP = 5
+# Nouns after 'by' that do not name a place ("sort them by colour").
+NOT_PLACES = frozenset({'hand', 'color', 'colour', 'size', 'type', 'kind', 'name', 'date',
+                        'shape', 'height', 'weight', 'owner', 'person', 'room', 'day', 'week',
+                        'category', 'brand', 'length', 'default', 'mistake', 'accident'})
 GENERIC_HEAD = 'item'
 
 
@@ -226,7 +230,9 @@ def _find_mentions(toks: Sequence[str], known: FrozenSet[Tuple[str, ...]],
         end, words = _noun_phrase(toks, j)
         if words and all(w in PRONOUNS for w in words):
             words = ()
-        if prep[0] in ('except', 'to', 'by') and not _is_receptacle_like(words, known, lexicon):
+        if prep[0] in ('except', 'to') and not _is_receptacle_like(words, known, lexicon):
+            words = ()
+        if prep[0] == 'by' and words and stem(words[-1]) in NOT_PLACES:
             words = ()
         if words:
             mentions.append(_Mention(i, end, words, negated))

@@ -66,7 +66,9 @@ _POLITE_PHRASES = [
     r'i(\'d| would) (like|love|want|prefer)( it if)? (you )?(to )?',
     r'i (want|need) you to', r'i(\'d| would) appreciate( it)?( if you)?',
     r'go ahead and', r'(make sure|be sure|remember) (to|that you|you)',
-    r"(do not|don't) forget to", r'(let\'s|let us)', r'try to', r'for me', r'you know',
+    r"(do not|don't) forget to", r'(that would be |it is |it\'s )?(much|greatly) appreciated',
+    r'i (would )?appreciate (it|that)', r'cheers', r'hey there', r'hi there',
+    r'(let\'s|let us)', r'try to', r'for me', r'you know',
     r'i (think|guess|suppose)', r'from now on', r'(in|at) the end',
 ]
 _POLITE_RE = re.compile(r'\b(?:' + '|'.join(_POLITE_PHRASES) + r')\b')
@@ -148,6 +150,8 @@ def stem(word: str) -> str:
                 return base + 'e'
     if word.endswith('ies') and len(word) > 4:
         return word[:-3] + 'y'
+    if word.endswith('ie') and len(word) > 4:
+        return word[:-2] + 'y'
     if word.endswith(('sses', 'shes', 'ches', 'xes', 'zes')):
         return word[:-2]
     if word.endswith('s') and not word.endswith(('ss', 'us', 'is')):
