@@ -1,7 +1,7 @@
 """Check the gate generalises, on held-out pairs written for this suite (none from the dev file).
 
-First runs, before any change made after seeing a set: set A 0.945 (52/55), set B 0.911 (41/45).
-Both sets were then used for development, so they are regression tests now, not unseen sets.
+First runs, before any change made after seeing a set: set A 0.945 (52/55), set B 0.911 (41/45),
+set C 1.000 (38/38). A and B were then used for development, so they are regression tests now.
 The test asserts the issue's goal (>= 0.95) over each set and per-kind sanity.
 """
 
@@ -245,10 +245,104 @@ HELD_OUT_B = [
     _p('Put the toys in the bin.', 'Open the window please.', False, 'unrelated'),
 ]
 
+# A third set, written after the fixes prompted by set B; its first run was 1.000 (38/38).
+HELD_OUT_C = [
+    # synonym
+    _p('Put the slacks in the bureau.', 'Put the trousers in the dresser.', True, 'synonym'),
+    _p('Put the mobile phone on the bedside table.', 'Put the cell phone on the nightstand.',
+       True, 'synonym'),
+    _p('Put the soda cans in the bin.', 'Put the soda cans in the garbage can.', True,
+       'synonym', ['garbage can', 'counter']),
+    _p('Put the throw pillows on the loveseat.', 'Put the throw pillows on the sofa.', True,
+       'synonym'),
+    _p('Put the kids toys in the toy box.', 'Put the children toys in the toy chest.', True,
+       'synonym'),
+    # word order
+    _p('Put the apples in the fruit bowl and the bread in the bread box.',
+       'Put the bread in the bread box and the apples in the fruit bowl.', True, 'word_order'),
+    _p('Put the sheets on the bed, the towels in the closet and the soap on the shelf.',
+       'The soap goes on the shelf, the sheets on the bed, and the towels in the closet.', True,
+       'word_order'),
+    _p('Put the rulers in the pencil case and the erasers in the tray.',
+       'Erasers in the tray and rulers in the pencil case.', True, 'word_order'),
+    # paraphrase
+    _p('Put the dirty socks in the hamper.', 'Socks that need a wash go in the hamper.', True,
+       'paraphrase'),
+    _p('Put the large plates on the bottom shelf and the small plates on the top shelf.',
+       'The small plates belong on the top shelf; the large ones go on the bottom shelf.', True,
+       'paraphrase'),
+    _p('Put the remote controls in the basket.',
+       'The basket is the place for the remote controls.', True, 'paraphrase'),
+    _p('Put the wet umbrellas in the stand.', 'Umbrellas that are damp go in the stand.', True,
+       'paraphrase'),
+    _p('Put the casual shoes on the rack and the formal shoes in the closet.',
+       'Everyday shoes belong on the rack, while dressy shoes belong in the closet.', True,
+       'paraphrase'),
+    # filler
+    _p('Put the cereal in the pantry.', 'Alright, go ahead and put the cereal in the pantry.',
+       True, 'filler'),
+    _p('Put the magazines on the table.',
+       'I would like you to put the magazines on the table, if that is okay.', True, 'filler'),
+    _p('Put the chargers in the drawer.',
+       'Could you please, when you have a minute, put the chargers in the drawer? Cheers.',
+       True, 'filler'),
+    _p('Put the blankets on the sofa.', 'Just put the blankets on the sofa, please and thanks.',
+       True, 'filler'),
+    # swapped roles
+    _p('Put the apples in the fruit bowl and the bread in the bread box.',
+       'Put the bread in the fruit bowl and the apples in the bread box.', False,
+       'swapped_roles'),
+    _p('Put the wet towels on the rack and the dry towels in the cabinet.',
+       'Put the dry towels on the rack and the wet towels in the cabinet.', False,
+       'swapped_roles'),
+    _p('Put the DVDs on the left shelf and the CDs on the right shelf.',
+       'The CDs belong on the left shelf and the DVDs on the right shelf.', False,
+       'swapped_roles'),
+    _p('Put the glasses in the cabinet and the mugs on the hooks.',
+       'Put the mugs in the cabinet and the glasses on the hooks.', False, 'swapped_roles'),
+    # negation
+    _p('Put the plants on the windowsill.', 'Do not put the plants on the windowsill.', False,
+       'negation'),
+    _p('Put the laptop on the bed.', 'The laptop must not be left on the bed.', False,
+       'negation'),
+    _p('Put the boxes in the garage.', 'Put the boxes in the attic, not the garage.', False,
+       'negation'),
+    _p('Put the shoes on the rug.', 'No shoes on the rug.', False, 'negation'),
+    # different object
+    _p('Put the spoons in the drawer.', 'Put the ladles in the drawer.', False,
+       'different_object'),
+    _p('Put the towels in the cabinet.', 'Put the washcloths in the cabinet.', False,
+       'different_object'),
+    _p('Put the comics on the shelf.', 'Put the photo albums on the shelf.', False,
+       'different_object'),
+    _p('Put the red shirts in the drawer.', 'Put the blue shirts in the drawer.', False,
+       'different_object'),
+    # different receptacle
+    _p('Put the jackets on the hook.', 'Put the jackets on the bed.', False,
+       'different_receptacle'),
+    _p('Put the bowls in the sink.', 'Put the bowls in the cupboard.', False,
+       'different_receptacle'),
+    _p('Put the files in the top drawer.', 'Put the files in the bottom drawer.', False,
+       'different_receptacle'),
+    _p('Put the tea in the pantry.', 'Put the tea in the cabinet.', False,
+       'different_receptacle', ['pantry', 'cabinet']),
+    # added detail
+    _p('Put the clothes in the dresser.',
+       'Put the clothes in the dresser, socks in the top drawer and shirts in the middle one.',
+       False, 'added_detail'),
+    _p('Put the games on the shelf.', 'Put the board games on the shelf.', False,
+       'added_detail'),
+    _p('Put the cups in the cupboard.',
+       'Put the cups in the cupboard and the saucers beside them.', False, 'added_detail'),
+    # unrelated
+    _p('Put the cups in the cupboard.', 'Feed the cat at six.', False, 'unrelated'),
+    _p('Put the books on the shelf.', 'Put the bikes in the garage.', False, 'unrelated'),
+]
 
-@pytest.fixture(scope='module', params=['A', 'B'])
+
+@pytest.fixture(scope='module', params=['A', 'B', 'C'])
 def held_out_results(request):
-    pairs = HELD_OUT if request.param == 'A' else HELD_OUT_B
+    pairs = {'A': HELD_OUT, 'B': HELD_OUT_B, 'C': HELD_OUT_C}[request.param]
     results, markdown = run_gate_eval(pairs)
     return results, markdown
 
