@@ -20,12 +20,18 @@ from planner_pkg.nodes.common import default_params_file, wants_help
 NODE_ORDER = ('executor', 'replanner', 'semantic_gate', 'summarizer')
 
 
-def graph_args(args: Optional[Sequence[str]], params_file: Optional[str] = None) -> List[str]:
-    """Return rclpy.init arguments: the default params file first, then the caller's."""
+def graph_args(args: Optional[Sequence[str]], params_file: Optional[str] = None,
+               extra: Sequence[str] = ()) -> List[str]:
+    """Return rclpy.init arguments: the default params file, `extra`, then the caller's.
+
+    Later ROS arguments win, so the caller's own `--ros-args` override both.
+    """
     argv = list(sys.argv if args is None else args)
     program, rest = (argv[:1], argv[1:]) if args is None else ([], argv)
-    return program + ['--ros-args', '--params-file', params_file or default_params_file(),
-                      '--'] + rest
+    head = ['--ros-args', '--params-file', params_file or default_params_file(), '--']
+    if extra:
+        head += list(extra) + (['--'] if extra[0] == '--ros-args' else [])
+    return program + head + rest
 
 
 def build_nodes(context=None, include: Sequence[str] = NODE_ORDER,

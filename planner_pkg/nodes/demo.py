@@ -50,7 +50,14 @@ from planner_pkg.nodes.common import (
     config_path,
     load_examples,
 )
-from planner_pkg.nodes.plan_tools import diff_plans, format_diff, format_steps, unsatisfied
+from planner_pkg.nodes.plan_tools import (
+    acceptable,
+    diff_plans,
+    format_diff,
+    format_steps,
+    reworded,
+    unsatisfied,
+)
 from planner_pkg.ros_conversions import steps_of
 
 NODE_NAME = 'demo_user'
@@ -89,6 +96,7 @@ class DemoUser(Node):
         self.decisions: List[GateDecision] = []
         self.preferences: List[PreferenceMsg] = []
         self.status: Optional[PlannerStatus] = None
+        self.healthy: Callable[[], bool] = lambda: True
         self.feedback = self.create_publisher(String, TOPIC_FEEDBACK, FEEDBACK_QOS)
         self.create_subscription(PlanMsg, TOPIC_PLAN, self._on_plan, STATE_QOS)
         self.create_subscription(ActionDone, TOPIC_ACTION_DONE, self._on_done, ACTION_DONE_QOS)
@@ -166,6 +174,8 @@ class DemoUser(Node):
         deadline = time.monotonic() + timeout
         with self.cond:
             while not predicate():
+                if not self.healthy():
+                    raise TimeoutError(f'the arm thread stopped while waiting for {what}')
                 remaining = deadline - time.monotonic()
                 if remaining <= 0:
                     raise TimeoutError(f'timed out after {timeout:g} s waiting for {what}')
@@ -219,12 +229,15 @@ def run_script(user: DemoUser, nodes: Dict[str, Node], script: Dict[str, Any],
     """Drive the scripted user; return the checks it made."""
     checks: Dict[str, Any] = {}
     executor = nodes['executor']
+    user.healthy = lambda: executor.arm_alive
     user.wait_for(lambda: bool(user.plans), timeout, 'the first plan')
     rephrase = script.get('rephrase', '')
     if rephrase:
         after = int(script.get('rephrase_after_steps', 1))
         user.wait_for(lambda: len(user.done) >= after, timeout, f'{after} steps')
         revision_before = user.plans[-1].revision
+        if rephrase == 'auto':
+            rephrase = reworded(user.preferences[-1].text)
         seen = len(user.decisions)
         user.say(rephrase, 'a rephrasing of the current preference')
         user.wait_for(lambda: len(user.decisions) > seen, 30.0, 'the gate decision')
@@ -263,7 +276,7 @@ def write_run(folder: str, timeline: Timeline, checks: Dict[str, Any],
     for obj in sorted(final):
         want = expected.get(obj)
         rows.append({'object': obj, 'final': final[obj], 'expected': want,
-                     'ok': want is None or final[obj] == want})
+                     'ok': want is None or final[obj] in acceptable(want)})
     ok = not wrong and all(v for k, v in checks.items() if isinstance(v, bool))
     summary = {'ok': ok, 'checks': checks, 'wall_time_s': round(wall, 2),
                'objects': rows, 'wrong': [list(w) for w in wrong],
@@ -278,8 +291,9 @@ def write_run(folder: str, timeline: Timeline, checks: Dict[str, Any],
              f'({wall:.1f} s wall)', '', f'Final preference: {summary["final_preference"]}',
              '', '| object | ended in | final preference wants | ok |', '|---|---|---|---|']
     for row in rows:
-        lines.append(f'| {row["object"]} | {row["final"] or "(table)"} | '
-                     f'{row["expected"] or "(any)"} | {"yes" if row["ok"] else "NO"} |')
+        wants = ' or '.join(acceptable(row['expected'])) if row['expected'] else '(any)'
+        lines.append(f'| {row["object"]} | {row["final"] or "(table)"} | {wants} | '
+                     f'{"yes" if row["ok"] else "NO"} |')
     lines += ['', '| check | value |', '|---|---|']
     lines += [f'| {k} | {v} |' for k, v in checks.items()]
     with open(os.path.join(folder, 'summary.md'), 'w', encoding='utf-8') as out:
@@ -298,8 +312,8 @@ def main(args=None) -> None:
     steps_dir = '' if options.no_snapshots or options.interactive else os.path.join(folder,
                                                                                      'steps')
     os.makedirs(folder, exist_ok=True)
-    ros_args = graph_args(args) + _ros_overrides(options, examples_path, spec['scene'],
-                                                 steps_dir)
+    ros_args = graph_args(args, extra=_ros_overrides(options, examples_path, spec['scene'],
+                                                     steps_dir))
     started = time.monotonic()
     rclpy.init(args=ros_args)
     timeline = Timeline()
@@ -343,7 +357,8 @@ def main(args=None) -> None:
             print(f'\nfinal state ({len(final)} objects), run folder {folder}:')
             for obj, where in sorted(final.items()):
                 want = expected.get(obj)
-                mark = '' if want is None or want == where else f'   <- wanted {want}'
+                mark = ('' if want is None or where in acceptable(want)
+                        else f'   <- wanted {" or ".join(acceptable(want))}')
                 print(f'  {obj}: {where or "(table)"}{mark}')
             print(f'checks: {checks}')
             print(f'{"PASS" if ok else "FAIL"}: {len(expected) - len(wrong)}/{len(expected)} '

@@ -168,6 +168,10 @@ class ExecutorNode(Node):
             self.busy = True
             try:
                 self._execute(nxt)
+            except Exception as exc:  # noqa: BLE001 - keep the arm alive, report the step
+                self.get_logger().error(f'step {nxt.index} of plan {nxt.plan_revision} '
+                                        f'raised: {exc!r}')
+                self.sequencer.report(False)
             finally:
                 self.busy = False
 
@@ -196,11 +200,19 @@ class ExecutorNode(Node):
                 self.get_logger().warning(f'snapshot failed: {exc}')
         wall_time = time.monotonic() - started
         self.sequencer.report(success)
-        level = self.get_logger().info if success else self.get_logger().warning
-        level(f'plan {nxt.plan_revision} step {nxt.index} done: '
-              f'{"ok" if success else "FAILED " + reason} ({wall_time:.2f} s)')
+        if success:
+            self.get_logger().info(f'plan {nxt.plan_revision} step {nxt.index} done: ok '
+                                   f'({wall_time:.2f} s)')
+        else:
+            self.get_logger().warning(f'plan {nxt.plan_revision} step {nxt.index} FAILED: '
+                                      f'{reason} ({wall_time:.2f} s)')
         self._publish_done(nxt, success, reason, sim_time, wall_time)
         self.publish_scene()
+
+    @property
+    def arm_alive(self) -> bool:
+        """Return True while the arm thread runs."""
+        return self._arm.is_alive()
 
     @property
     def idle(self) -> bool:

@@ -63,8 +63,33 @@ def format_steps(steps: Sequence[Step], indent: str = '  ') -> List[str]:
     return [f'{indent}{i}. {obj} -> {r}' for i, (obj, r) in enumerate(steps)]
 
 
+def acceptable(want: object) -> List[str]:
+    """Return the receptacles an expectation accepts (a name, or a list of names)."""
+    return [str(w) for w in want] if isinstance(want, (list, tuple)) else [str(want)]
+
+
 def unsatisfied(final: Mapping[str, Optional[str]],
-                expected: Mapping[str, str]) -> List[Tuple[str, str, Optional[str]]]:
-    """Return (object, expected, actual) for every object not where `expected` wants it."""
+                expected: Mapping[str, object]) -> List[Tuple[str, object, Optional[str]]]:
+    """Return (object, expected, actual) for every object not where `expected` wants it.
+
+    An expected value is a receptacle name or a list of acceptable names.
+    """
     return [(obj, want, final.get(obj)) for obj, want in expected.items()
-            if final.get(obj) != want]
+            if final.get(obj) not in acceptable(want)]
+
+
+def reworded(summary: str) -> str:
+    """Restate a 'Put A in X, B on Y, and C in Z.' preference as a question, clauses reversed.
+
+    The meaning is unchanged (same objects, same receptacles): only the order and the framing
+    differ, which is what a rephrasing is. Text without a clause list comes back as a question.
+    """
+    import re
+
+    body = summary.strip().rstrip('.!?').strip()
+    body = re.sub(r'^(please\s+)?put\s+', '', body, flags=re.I)
+    clauses = [c.strip() for c in re.split(r',\s*(?:and\s+)?|\s+and\s+', body) if c.strip()]
+    if len(clauses) > 1:
+        clauses.reverse()
+        body = ', '.join(clauses[:-1]) + ', and ' + clauses[-1]
+    return f'Could you put {body}?'
