@@ -276,3 +276,17 @@ def test_summarize_with_an_llm_and_offline():
     assert llm.calls[0][1] == ['\n']
     offline = summarize(examples, ['toy chest', 'fruit bowl'], backend='embedding')
     assert isinstance(offline, str) and offline
+
+
+def test_score_choice_picks_the_likeliest_call():
+    def scores(prompt, continuations):
+        first = prompt.rsplit('pick_and_place("', 1)[1].split('"', 1)[0]
+        return [0.0 if f'"{TRUTH[first]}"' in c else -5.0 for c in continuations]
+
+    llm = make_llm('scripted', default='', scores=scores)
+    plan = make_planner('scripted', llm=llm, choice='score').plan(SCENE, PREF)
+    assert plan.as_dict() == TRUTH and plan.diagnostics.llm_calls == len(SCENE.objects)
+    with pytest.raises(LLMConfigError, match='few_shot'):
+        make_planner('scripted', strategy='cot', llm=llm, choice='score')
+    with pytest.raises(LLMConfigError, match='score'):
+        make_planner('replay', choice='score')

@@ -17,7 +17,7 @@ import time
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 from planner_pkg.core.grounding import Grounder
-from planner_pkg.core.llm import LLM, LLMConfigError, make_llm
+from planner_pkg.core.llm import LLM, LLMConfigError, can_score, make_llm
 from planner_pkg.core.parsing import parse_plan, parse_summary
 from planner_pkg.core.prompts import (
     PLACEMENT_STRATEGIES,
@@ -40,7 +40,7 @@ STRATEGIES = PLACEMENT_STRATEGIES
 LLM_BACKENDS = ('gemini', 'openai', 'local', 'scripted', 'replay')
 BACKENDS = ('auto', 'embedding') + LLM_BACKENDS
 _PLANNER_OPTIONS = ('samples', 'sample_temperature', 'temperature', 'reask', 'fallback',
-                    'grounder', 'embedder', 'max_tokens')
+                    'grounder', 'embedder', 'max_tokens', 'choice')
 COMMONSENSE = 'Put objects into their appropriate receptacles.'
 
 __all__ = ['BACKENDS', 'LLMPlanner', 'PlanCancelled', 'STRATEGIES', 'make_planner',
@@ -101,16 +101,25 @@ class LLMPlanner:
     def __init__(self, llm: LLM, strategy: str = 'few_shot', self_repair: bool = False,
                  samples: int = 5, sample_temperature: float = 0.7, temperature: float = 0.0,
                  reask: bool = True, fallback: Any = None, grounder: Optional[Grounder] = None,
-                 embedder: Any = None, max_tokens: Optional[int] = None) -> None:
+                 embedder: Any = None, max_tokens: Optional[int] = None,
+                 choice: str = 'generate') -> None:
         """Use `llm` with `strategy`.
 
         Self-consistency draws `samples` replies at `sample_temperature` and votes per
         object; the other strategies make one call at `temperature`. `fallback` is any
         object with `assign(objects, receptacles, preference)` (default: the offline planner).
+        `choice='score'` (few_shot only, for backends that can score, such as a small local
+        model) picks each object's receptacle by the log-probability of its call instead.
         """
         if strategy not in STRATEGIES:
             raise LLMConfigError(f'unknown strategy {strategy!r}; choose one of '
                                  f'{", ".join(STRATEGIES)}.')
+        if choice not in ('generate', 'score'):
+            raise LLMConfigError(f"choice must be 'generate' or 'score', not {choice!r}.")
+        if choice == 'score' and (strategy != 'few_shot' or not can_score(llm)):
+            raise LLMConfigError(f"choice='score' needs the few_shot strategy and a backend "
+                                 f'that can score continuations ({llm.name} with {strategy}).')
+        self.choice = choice
         self.llm = llm
         self.name = llm.name
         self.strategy = strategy + ('+self_repair' if self_repair else '')
@@ -148,6 +157,10 @@ class LLMPlanner:
             if not receptacles:
                 raise ValueError('the scene has no receptacles')
             block = self.preference_block(preference, placed)
+            if self.choice == 'score':
+                return self._finish(objects, placed, self._scored(decide, receptacles, block,
+                                                                  diagnostics, cancel),
+                                    preference, diagnostics, started)
             assignments, missing = self._ask(decide, decide, receptacles, block, {},
                                              diagnostics, cancel)
             if missing and self.reask:
@@ -161,6 +174,11 @@ class LLMPlanner:
             if self.self_repair:
                 assignments = self._self_repair(decide, receptacles, block, assignments,
                                                 diagnostics, cancel)
+        return self._finish(objects, placed, assignments, preference, diagnostics, started)
+
+    def _finish(self, objects: Sequence[str], placed: Mapping[str, str],
+                assignments: Mapping[str, str], preference: Preference,
+                diagnostics: PlanDiagnostics, started: float) -> Plan:
         steps = [Placement(o, assignments[o]) for o in objects]
         steps += [Placement(o, assignments[o]) for o in placed
                   if o in assignments and assignments[o] != placed[o]]
@@ -248,6 +266,24 @@ class LLMPlanner:
                                 f'took "{result[obj]}"')
         missing = [o for o in objects if o not in result]
         return result, missing
+
+    def _scored(self, objects: Sequence[str], receptacles: Sequence[str], block: str,
+                diagnostics: PlanDiagnostics,
+                cancel: Optional[threading.Event]) -> Dict[str, str]:
+        """Choose each object's receptacle by the score of `"<receptacle>")` after its call."""
+        result = {}
+        options = [f' "{r}")' for r in receptacles]
+        for obj in objects:
+            _check(cancel)
+            prompt = self.template.render(
+                preference_block=block, objects_str=quote_list(objects),
+                receptacles_str=quote_list(receptacles), first_object=obj)
+            scores = self.llm.score(prompt, options)  # type: ignore[attr-defined]
+            diagnostics.llm_calls += 1
+            best = max(range(len(receptacles)), key=lambda i: scores[i])
+            result[obj] = receptacles[best]
+        _check(cancel)
+        return result
 
     def _fill(self, missing: Sequence[str], receptacles: Sequence[str], preference: Preference,
               diagnostics: PlanDiagnostics,

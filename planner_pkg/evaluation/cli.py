@@ -70,6 +70,10 @@ def _add_planner(parser: argparse.ArgumentParser) -> None:
                         help='persistent reply cache: a rerun costs no LLM calls')
     parser.add_argument('--samples', type=int, default=None,
                         help='self-consistency samples (default 5)')
+    parser.add_argument('--choice', default='generate', choices=('generate', 'score'),
+                        help='generate (default): parse the reply; score: pick each '
+                             "receptacle by the model's log-probability of the call "
+                             '(few_shot with a backend that scores, e.g. local)')
     parser.add_argument('--timeout', type=float, default=None,
                         help='seconds per LLM call (gemini, openai)')
 
@@ -154,6 +158,8 @@ def _planner_and_summarizer(args: argparse.Namespace):
     planner_options: Dict[str, Any] = {}
     if args.samples:
         planner_options['samples'] = args.samples
+    if args.choice != 'generate':
+        planner_options['choice'] = args.choice
     if backend != 'embedding':
         llm = make_llm(backend, **_llm_options(args))
     planner = make_planner(backend, strategy=args.strategy, self_repair=args.self_repair,
