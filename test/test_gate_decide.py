@@ -107,3 +107,14 @@ def test_baseline_is_raw_cosine_at_095(gate):
     base = gate.baseline(swapped, preference)
     assert (base.decision == 'rephrase') == (base.similarity >= 0.95)
     assert gate.decide(swapped, preference).decision == 'new'
+
+
+def test_sided_phrases_are_not_collapsed_onto_one_scene_receptacle(gate):
+    scene = ['storage box', 'shelf']
+    old = 'Put the plastic cups in the left storage box and the metal cups in the right one.'
+    new = 'Put the metal cups in the left storage box and the plastic cups in the right one.'
+    assert decide(gate, old, new, scene).decision == 'new'
+    assert decide(gate, 'Put the cups in the big storage box.', 'Put the cups in the storage box.',
+                  scene).decision == 'new'
+    assert decide(gate, 'Put the cups in the storage box.', 'Put the cups in the box.',
+                  scene).decision == 'rephrase'

@@ -83,7 +83,9 @@ class Grounder:
             return hits[0]
         if hits:
             return key
-        candidates = [k for k, _ in self._anchors if not opposite(k, key, self._lexicon)]
+        sided = self._lexicon.antonym_words
+        candidates = [k for k, _ in self._anchors if not opposite(k, key, self._lexicon)
+                      and not (set(self._fold(key)) ^ set(self._canon[k])) & sided]
         if self._scene:
             shared = [k for k in candidates if k[-1] == key[-1]
                       and (set(k) <= set(key) or set(key) <= set(k))]

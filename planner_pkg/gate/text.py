@@ -175,6 +175,11 @@ class Lexicon:
         return max(lengths, default=1)
 
     @functools.cached_property
+    def antonym_words(self) -> FrozenSet[str]:
+        """Return every word that takes part in an antonym pair."""
+        return frozenset(w for pair in self.antonyms for phrase in pair for w in phrase)
+
+    @functools.cached_property
     def antonym_pairs(self) -> Tuple[Tuple[Tuple[str, ...], Tuple[str, ...]], ...]:
         """Return the antonym pairs as ordered tuples, both directions."""
         pairs = [tuple(p) for p in self.antonyms if len(p) == 2]
