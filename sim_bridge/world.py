@@ -45,6 +45,7 @@ TRAVEL_Z = 0.27              # grasp-point height for carrying over walls
 FINGER_BELOW = 0.013         # fingertips reach this far below the grasp point
 HAND_ABOVE = 0.035           # the palm starts this far above the grasp point
 HAND_HALF = (0.107, 0.032)   # palm half extents: along the closing axis, across it
+MAX_JUMP = 0.6               # rad: a larger step between waypoints is a configuration switch
 MAX_WIDTH = 0.074            # widest thing the 8 cm gripper can close on safely
 REASONS = ('unknown_object', 'unknown_receptacle', 'unreachable', 'grasp_failed', 'dropped',
            'receptacle_full')
@@ -512,9 +513,49 @@ class World:
     # Waypoints are (position, yaw, q); a plan is a list of them.
 
     def _transit(self, start, goal, q_seed=None):
-        """Plan up to travel height, around the base at constant height, and down to goal."""
+        """Plan up to travel height, over to above the goal, and down to it.
+
+        The move at travel height is a straight line in joint space into the home posture
+        turned to the goal, so that a long carry never drifts into an odd arm configuration;
+        if that swing would dip or tilt the hand, the hand is led around the base instead.
+        """
         (p0, y0), (p1, y1) = start[:2], goal
         q = list(q_seed) if q_seed is not None else list(start[2])
+        z_top = max(TRAVEL_Z, p0[2], p1[2])
+        up = self._solve([((p0[0], p0[1], p0[2] + t * (z_top - p0[2])), y0)
+                          for t in np.linspace(0.0, 1.0, 6)[1:]], q, speed=0.9)
+        if up is not None:
+            posture = list(HOME_Q)
+            posture[0] = math.atan2(p1[1], p1[0])
+            q_goal = self._ik((p1[0], p1[1], z_top), y1, posture)
+            swing = None if q_goal is None else self._swing(up[-1][2], q_goal, z_top - 0.03)
+            if swing is not None:
+                down = self._solve([((p1[0], p1[1], z_top + t * (p1[2] - z_top)), y1)
+                                    for t in np.linspace(0.0, 1.0, 6)[1:]], q_goal, speed=0.9)
+                if down is not None:
+                    return up + swing + down
+        return self._transit_around(start, goal, q)
+
+    def _swing(self, q0, q1, z_min: float):
+        """Plan a joint-space move; None if the hand would go below `z_min` or tilt."""
+        delta = max(abs(a - b) for a, b in zip(q0, q1))
+        n = max(2, int(delta / 0.04))
+        plan = []
+        prev = self._fk(q0)[0]
+        for t in np.linspace(0.0, 1.0, n + 1)[1:]:
+            q = [a + t * (b - a) for a, b in zip(q0, q1)]
+            pos, orn = self._fk(q)
+            rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
+            if pos[2] < z_min or rot[2, 2] > -0.97:
+                return None
+            dur = max(math.dist(pos, prev) / 0.9, delta / n / 1.6, DT)
+            plan.append((pos, self._closing_yaw_of(orn), q, dur))
+            prev = pos
+        return plan
+
+    def _transit_around(self, start, goal, q):
+        """Plan up, around the base at constant height in the Cartesian space, and down."""
+        (p0, y0), (p1, y1) = start[:2], goal
         z_top = max(TRAVEL_Z, p0[2], p1[2])
         r0, a0 = math.hypot(p0[0], p0[1]), math.atan2(p0[1], p0[0])
         r1, a1 = math.hypot(p1[0], p1[1]), math.atan2(p1[1], p1[0])
@@ -553,23 +594,65 @@ class World:
             q_new = self._ik(pos, yaw, q)
             if q_new is None:
                 return None
-            if max(abs(a - b) for a, b in zip(q_new, q)) > 0.6:
-                return None     # the solver jumped to another arm configuration
+            jump = max(abs(a - b) for a, b in zip(q_new, q))
+            if jump > MAX_JUMP and not self._smooth_between(q, q_new, pos, yaw):
+                return None     # another arm configuration, not reachable without a detour
             dist = 0.0 if prev_p is None else math.dist(pos, prev_p)
-            dur = max(dist / speed, max(abs(a - b) for a, b in zip(q_new, q)) / 1.6, DT)
+            dur = max(dist / speed, jump / 1.6, DT)
             plan.append((pos, yaw, q_new, dur))
             q, prev_p = q_new, pos
         return plan
 
+    def _smooth_between(self, q0, q1, pos, yaw: float) -> bool:
+        """Return True if moving straight in joint space from q0 to q1 keeps the hand in place.
+
+        A solver switching arm configuration between two close waypoints is harmless when the
+        hand stays near the path and pointing down while the joints swing over.
+        """
+        p0 = self._fk(q0)[0]
+        orn = pb.getQuaternionFromEuler((math.pi, 0.0, yaw + math.pi / 2))
+        n = max(4, int(max(abs(a - b) for a, b in zip(q0, q1)) / 0.1))
+        for t in np.linspace(0.0, 1.0, n + 1)[1:-1]:
+            q = [a + t * (b - a) for a, b in zip(q0, q1)]
+            got_p, got_o = self._fk(q)
+            ref = np.array(p0) + t * (np.array(pos) - np.array(p0))
+            tilt = abs(float(np.dot(got_o, orn)))
+            if math.dist(got_p, ref) > 0.02 or got_p[2] < pos[2] - 0.005 or tilt < 0.95:
+                return False
+        return True
+
     def _ik(self, pos, yaw: float, q_seed) -> Optional[List[float]]:
-        """Solve IK for the grasp point at `pos` with fingers closing along `yaw`; check it."""
-        c = self._ik_client
+        """Solve IK for the grasp point at `pos` with fingers closing along `yaw`; check it.
+
+        The solver starts from `q_seed` and is pulled in the null space towards the home
+        posture turned to face the target (so a long path does not drift to the joint limits);
+        if that fails it starts again from that posture itself and from a folded variant.
+        """
         if math.hypot(pos[0], pos[1]) > 0.86 or abs(math.atan2(pos[1], pos[0])) > ANGLE_MAX + 0.3:
             return None
         orn = pb.getQuaternionFromEuler((math.pi, 0.0, yaw + math.pi / 2))
-        rest = list(q_seed)
-        rest[0] = math.atan2(pos[1], pos[0])
-        q = list(q_seed)
+        azimuth = math.atan2(pos[1], pos[0])
+        rest = list(HOME_Q)
+        rest[0] = azimuth
+        rest[6] = q_seed[6]
+        near = list(q_seed)
+        near[0] = azimuth
+        folded = list(rest)
+        folded[1], folded[3] = 0.3, -2.6
+        best = None
+        for seed, pull in ((q_seed, rest), (q_seed, near), (rest, rest), (folded, rest)):
+            q = self._ik_from(pos, orn, seed, pull)
+            if q is not None:
+                jump = max(abs(a - b) for a, b in zip(q, q_seed))
+                if best is None or jump < best[0]:
+                    best = (jump, q)
+                if jump <= MAX_JUMP:
+                    break
+        return None if best is None else best[1]
+
+    def _ik_from(self, pos, orn, seed, rest) -> Optional[List[float]]:
+        c = self._ik_client
+        q = list(seed)
         for _ in range(3):
             for j in ARM:
                 pb.resetJointState(self._ik_robot, j, q[j], physicsClientId=c)
@@ -579,10 +662,11 @@ class World:
                 residualThreshold=1e-5, physicsClientId=c)
             q = [min(max(v, lo + 1e-3), u - 1e-3)
                  for v, lo, u in zip(sol[:7], self._lower, self._upper)]
+            got_p, got_o = self._fk(q)
+            if math.dist(got_p, pos) <= 0.002 and abs(float(np.dot(got_o, orn))) >= 0.9995:
+                return q
         got_p, got_o = self._fk(q)
-        err = math.dist(got_p, pos)
-        dot = abs(float(np.dot(got_o, orn)))
-        if err > 0.006 or dot < 0.998:
+        if math.dist(got_p, pos) > 0.006 or abs(float(np.dot(got_o, orn))) < 0.998:
             return None
         return q
 
