@@ -92,6 +92,26 @@ def test_dynamic_command_with_scripted_backend(tmp_path):
     check_outputs(out)
 
 
+def test_compare_command_tables_every_strategy(tmp_path):
+    scenarios, rules = files(tmp_path)
+    out = tmp_path / 'compare'
+    code = main(['compare', '--scenarios', scenarios, '--dynamic-scenarios', scenarios,
+                 '--backend', 'scripted', '--strategies', 'cot,iterative_cot', '--llm-file',
+                 rules, '--seed', '4', '--out', str(out), '--no-progress'])
+    assert code == 0
+    agg = read(out)['aggregated']
+    assert set(agg) == {'scripted cot', 'scripted iterative_cot'}
+    for row in agg.values():
+        assert row['single'] == pytest.approx(2 / 3)
+        assert row['conflicting'] == 1.0 and row['refinement'] is None
+    table = (out / 'report.md').read_text()
+    assert '| scripted cot | 0.667 | 1.000 |  | 0.752 | 0.769 | 0.887 |' in table
+    assert 'open loop' in table
+    check_outputs(out)
+    assert main(['compare', '--strategies', 'zero_shot', '--out', str(tmp_path / 'z'),
+                 '--no-progress']) == 2
+
+
 def test_gate_command(tmp_path):
     pytest.importorskip('planner_pkg.gate.evaluation')
     out = tmp_path / 'gate'

@@ -5,6 +5,7 @@ Subcommands (each writes DIR/results.json, DIR/report.md and DIR/report.png):
   dynamic  interrupt after a seeded number of steps with a new request, replan, score
   gate     the semantic gate on sentence pairs (rephrasing or new request)
   replay   TidyBot's summarisation pipeline through its recorded davinci replies
+  compare  every prompting strategy of one backend on both protocols: the paper's table
 """
 
 from __future__ import annotations
@@ -25,6 +26,17 @@ LOG = logging.getLogger('planner_eval')
 
 STRATEGIES = ('few_shot', 'self_consistency', 'cot', 'iterative_cot', 'least_to_most')
 BACKENDS = ('embedding', 'auto', 'gemini', 'openai', 'local', 'scripted', 'replay')
+
+# The paper's figures (gemini-1.0-pro, temperature 0): single, conflicting, refined; and the
+# single-preference accuracy with the self-repair post-pass. From ../shared/DESIGN.md.
+PAPER = {
+    'few_shot': (0.862, 0.516, 0.467, 0.63),
+    'self_consistency': (0.781, 0.80, 0.773, 0.624),
+    'cot': (0.752, 0.769, 0.887, 0.645),
+    'iterative_cot': (0.809, 0.788, 0.873, 0.608),
+    'least_to_most': (0.68, 0.776, 0.841, 0.685),
+}
+PAPER_OPEN_LOOP = (0.326, 0.25)
 
 
 def _default_out(command: str) -> str:
@@ -123,6 +135,24 @@ def build_parser() -> argparse.ArgumentParser:
     replay.add_argument('--scenarios', default=None, metavar='PATH',
                         help='TidyBot scenarios (default: the shipped benchmark)')
     _add_common(replay, 'replay')
+
+    compare = sub.add_parser(
+        'compare', help="every strategy on both protocols: the paper's table",
+        description='Run `single` and `dynamic` for each prompting strategy of one backend and '
+                    "write one table shaped like the paper's (rows: strategies; columns: "
+                    "single-preference, conflicting and refined accuracy), with the paper's "
+                    'gemini-1.0-pro figures beside them. The offline embedding backend has '
+                    'no strategies and gives one row.')
+    compare.add_argument('--scenarios', default=None, metavar='PATH',
+                         help='TidyBot-format scenarios (default: the shipped benchmark)')
+    compare.add_argument('--dynamic-scenarios', default=None, metavar='PATH',
+                         help='dynamic-format scenarios (default: the shipped dynamic_dev)')
+    compare.add_argument('--strategies', default=','.join(STRATEGIES),
+                         help='comma-separated strategies (default: all five)')
+    compare.add_argument('--seed', type=int, default=0,
+                         help='seed of the interruption points (default 0)')
+    _add_planner(compare)
+    _add_common(compare, 'compare')
     return parser
 
 
@@ -261,6 +291,65 @@ def cmd_replay(args: argparse.Namespace) -> Dict[str, Any]:
     return _finish(args, 'replay', results, markdown, chart, 'TidyBot replay')
 
 
+def cmd_compare(args: argparse.Namespace) -> Dict[str, Any]:
+    """Run `planner-eval compare`: single and dynamic per strategy, one paper-shaped table."""
+    single_set = _scenarios(args.scenarios, 'tidybot', args.limit)
+    dynamic_set = _scenarios(args.dynamic_scenarios, 'dynamic_dev', args.limit)
+    strategies = [s.strip() for s in args.strategies.split(',') if s.strip()]
+    unknown = sorted(set(strategies) - set(STRATEGIES))
+    if unknown or not strategies:
+        raise ValueError(f'unknown strategies {unknown}; choose from {", ".join(STRATEGIES)}')
+    if resolve_backend_name(args.backend) == 'embedding':
+        strategies = strategies[:1]
+    rows: Dict[str, Dict[str, Any]] = {}
+    open_loop: Dict[str, float] = {}
+    for strategy in strategies:
+        args.strategy = strategy
+        planner, summarizer = _planner_and_summarizer(args)
+        single = run_single(single_set, planner, preference=args.preference,
+                            summarizer=summarizer, progress=not args.no_progress)
+        dynamic = run_dynamic(dynamic_set, planner, seed=args.seed, preference=args.preference,
+                              summarizer=summarizer, progress=not args.no_progress)
+        by_kind = dynamic['aggregated']['by_kind']
+        label = _label(args)
+        rows[label] = {
+            'strategy': strategy if args.backend != 'embedding' else 'offline',
+            'single': single['aggregated']['accuracy'],
+            'conflicting': by_kind.get('conflicting', {}).get('accuracy'),
+            'refinement': by_kind.get('refinement', {}).get('accuracy'),
+            'dynamic': dynamic['aggregated']['accuracy'],
+            'single_per_scenario': single['per_scenario'],
+            'dynamic_per_scenario': dynamic['per_scenario'],
+        }
+        for kind in ('conflicting', 'refinement'):
+            open_loop[kind] = by_kind.get(kind, {}).get('open_loop_accuracy')
+    table = [['open loop (first plan kept)', None, open_loop.get('conflicting'),
+              open_loop.get('refinement'), None, PAPER_OPEN_LOOP[0], PAPER_OPEN_LOOP[1]]]
+    for label, row in rows.items():
+        paper = PAPER.get(row['strategy'], (None,) * 4)
+        table.append([label, row['single'], row['conflicting'], row['refinement'], paper[0],
+                      paper[1], paper[2]])
+    markdown = (f'Placement accuracy by prompting strategy ({args.backend}); single: '
+                f'{len(single_set)} scenarios, {args.preference} preference; dynamic: '
+                f'{len(dynamic_set)} scenarios, seed {args.seed}. Paper: gemini-1.0-pro.\n\n')
+    markdown += markdown_table(['method', 'single', 'conflicting', 'refined', 'paper single',
+                                'paper conflicting', 'paper refined'], table)
+    chart = {label: {'single': row['single'] or 0.0, 'conflicting': row['conflicting'] or 0.0,
+                     'refined': row['refinement'] or 0.0} for label, row in rows.items()}
+    results = {'aggregated': {label: {k: v for k, v in row.items()
+                                      if not k.endswith('per_scenario')}
+                              for label, row in rows.items()},
+               'open_loop': open_loop, 'per_strategy': rows}
+    return _finish(args, 'compare', results, markdown, chart, f'strategies: {args.backend}')
+
+
+def resolve_backend_name(backend: str) -> str:
+    """Return the backend `auto` stands for, or `backend` itself."""
+    from planner_pkg.core.planner import resolve_backend
+
+    return resolve_backend(backend)
+
+
 def _finish(args: argparse.Namespace, command: str, results: Dict[str, Any], markdown: str,
             chart: Dict[str, Dict[str, float]], title: str) -> Dict[str, Any]:
     config = {k: v for k, v in vars(args).items() if k not in ('func',)}
@@ -273,7 +362,7 @@ def _finish(args: argparse.Namespace, command: str, results: Dict[str, Any], mar
 
 
 COMMANDS = {'single': cmd_single, 'dynamic': cmd_dynamic, 'gate': cmd_gate,
-            'replay': cmd_replay}
+            'replay': cmd_replay, 'compare': cmd_compare}
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
