@@ -25,7 +25,7 @@ def gate():
     return SemanticGate(replace(GateConfig(), rate_limit=0))
 
 
-@pytest.mark.parametrize('text', ['', '   ', '\n\t ', '\x00\x07'])
+@pytest.mark.parametrize('text', ['', '   ', '\n\t ', '\x00\x07', ' ?! ...'])
 def test_empty_is_rejected(gate, text):
     result = gate.decide(text, PREFERENCE)
     assert (result.decision, result.reason) == ('rejected', 'empty')

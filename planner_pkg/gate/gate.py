@@ -95,8 +95,8 @@ class SemanticGate:
             return GateResult(REJECTED, 'rate_limited', 0.0, '', cleaned, []), cleaned, []
         cleaned = strip_controls(text)
         flags = ['control_stripped'] if cleaned != text.strip() else []
-        if not cleaned:
-            return GateResult(REJECTED, 'empty', 0.0, '', '', flags), cleaned, flags
+        if not any(ch.isalnum() for ch in cleaned):
+            return GateResult(REJECTED, 'empty', 0.0, '', cleaned, flags), cleaned, flags
         if len(cleaned) > self.config.max_chars:
             return (GateResult(REJECTED, 'too_long', 0.0, '', cleaned[:self.config.max_chars],
                                flags), cleaned, flags)
