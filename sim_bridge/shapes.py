@@ -128,6 +128,37 @@ def local_bounds(parts: Sequence[Part]) -> Tuple[np.ndarray, np.ndarray]:
     return pts.min(axis=0), pts.max(axis=0)
 
 
+def point_cloud(geo: ObjectGeometry, step: float = 0.005) -> np.ndarray:
+    """Return points filling the parts' true shapes, in the body (centre of mass) frame.
+
+    Boxes are filled, spheres, cylinders and capsules are cut to their round outline, so an
+    outline built from the points is the shape itself rather than its bounding box.
+    """
+    clouds = []
+    for part in geo.parts:
+        if part.geom == pb.GEOM_BOX:
+            half = part.dims
+        elif part.geom == pb.GEOM_SPHERE:
+            half = (part.dims[0],) * 3
+        else:
+            r, length = part.dims
+            half = (r, r, length / 2 + (r if part.geom == pb.GEOM_CAPSULE else 0.0))
+        axes = [np.linspace(-h, h, max(2, int(math.ceil(2 * h / step)) + 1)) for h in half]
+        pts = np.stack(np.meshgrid(*axes, indexing='ij'), axis=-1).reshape(-1, 3)
+        if part.geom == pb.GEOM_SPHERE:
+            pts = pts[np.linalg.norm(pts, axis=1) <= part.dims[0] + 1e-9]
+        elif part.geom == pb.GEOM_CYLINDER:
+            pts = pts[np.hypot(pts[:, 0], pts[:, 1]) <= part.dims[0] + 1e-9]
+        elif part.geom == pb.GEOM_CAPSULE:
+            r, length = part.dims
+            along = np.clip(pts[:, 2], -length / 2, length / 2)
+            pts = pts[np.linalg.norm(pts - np.stack([0 * along, 0 * along, along], 1),
+                                     axis=1) <= r + 1e-9]
+        rot = np.array(pb.getMatrixFromQuaternion(part.orn)).reshape(3, 3)
+        clouds.append(pts @ rot.T + np.array(part.pos) - np.array(geo.com))
+    return np.vstack(clouds)
+
+
 def _shape_arrays(client: int, parts: Sequence[Part], offset: Vec3 = (0.0, 0.0, 0.0)):
     kwargs_c = dict(shapeTypes=[], halfExtents=[], radii=[], lengths=[],
                     collisionFramePositions=[], collisionFrameOrientations=[])

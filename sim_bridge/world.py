@@ -18,6 +18,7 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple
 import numpy as np
 import pybullet as pb
 import pybullet_data
+from scipy import ndimage
 
 from sim_bridge import shapes
 from sim_bridge.spec import (
@@ -47,6 +48,11 @@ HAND_ABOVE = 0.035           # the palm starts this far above the grasp point
 HAND_HALF = (0.107, 0.032)   # palm half extents: along the closing axis, across it
 MAX_JUMP = 0.6               # rad: a larger step between waypoints is a configuration switch
 MAX_WIDTH = 0.074            # widest thing the 8 cm gripper can close on safely
+CELL = 0.005                 # height-map cell for the slot search
+MAP_BORDER = 0.13            # the map reaches this far beyond the inner walls (palm overhang)
+FOOT_STEP = 0.006            # spacing of an outline's points
+SLOT_STEP = 0.01             # spacing of the release positions tried
+SLOT_MARGIN = 0.007          # gap kept between a released object and walls or neighbours
 REASONS = ('unknown_object', 'unknown_receptacle', 'unreachable', 'grasp_failed', 'dropped',
            'receptacle_full')
 
@@ -83,6 +89,25 @@ class _Abort(Exception):
     def __init__(self, reason: str):
         super().__init__(reason)
         self.reason = reason
+
+
+def _grid_rect(xs: Tuple[float, float], ys: Tuple[float, float], step: float) -> np.ndarray:
+    """Return points filling the rectangle xs x ys (edges included) at about `step`."""
+    gx = np.linspace(xs[0], xs[1], max(2, int(math.ceil((xs[1] - xs[0]) / step)) + 1))
+    gy = np.linspace(ys[0], ys[1], max(2, int(math.ceil((ys[1] - ys[0]) / step)) + 1))
+    return np.array([(x, y) for x in gx for y in gy])
+
+
+def _hand_points(width: float) -> Tuple[np.ndarray, np.ndarray]:
+    """Return points of the open finger pads and of the palm in the hand frame.
+
+    Columns are (along the closing axis, across it); the fingers are open for an object of
+    `width`, as when releasing it or closing on it.
+    """
+    opening = min(FINGER_OPEN, width / 2 + 0.015)
+    pad = _grid_rect((max(width / 2 - 0.004, 0.0), opening + 0.030), (-0.018, 0.018), FOOT_STEP)
+    palm = _grid_rect((-HAND_HALF[0], HAND_HALF[0]), (-HAND_HALF[1], HAND_HALF[1]), 0.01)
+    return np.vstack([pad, pad * [-1, 1]]), palm
 
 
 def _wrap(a: float) -> float:
@@ -169,6 +194,7 @@ class World:
                     surface = shapes.floor_top(rec)
             self._body[obj.name] = shapes.build_object(c, obj, surface)
         self._geometry = {o.name: shapes.object_geometry(o) for o in self.spec.objects}
+        self._clouds = {n: shapes.point_cloud(g) for n, g in self._geometry.items()}
         self._local_bounds = {n: shapes.local_bounds(g.parts) for n, g in self._geometry.items()}
         self.object_names: List[str] = [o.name for o in self.spec.objects]
         self.receptacle_names: List[str] = [r.name for r in self.spec.receptacles]
@@ -204,16 +230,26 @@ class World:
         self._hooks.append(hook)
 
     def where(self, object_name: str) -> Optional[str]:
-        """Return the receptacle the object lies in now, or None."""
+        """Return the receptacle the object lies in now, or None.
+
+        Read from the object's true shape: its centre of mass over the floor between the
+        walls, no part of it beyond the outer walls, and nothing hanging down below the floor.
+        """
         if object_name not in self._body:
             return None
-        lo, hi = pb.getAABB(self._body[object_name], physicsClientId=self.client)
-        cx, cy, cz = ((a + b) / 2 for a, b in zip(lo, hi))
+        pts = self._world_cloud(object_name)
+        com = self._object_pos(object_name)
         for rec in self.spec.receptacles:
-            lx, ly = receptacle_local(rec, cx, cy)
+            lx, ly = receptacle_local(rec, com[0], com[1])
             floor = shapes.floor_top(rec)
-            if (abs(lx) <= rec.inner[0] / 2 + 0.004 and abs(ly) <= rec.inner[1] / 2 + 0.004
-                    and lo[2] >= floor - 0.02 and cz <= floor + 0.3):
+            if (abs(lx) > rec.inner[0] / 2 or abs(ly) > rec.inner[1] / 2
+                    or com[2] > floor + 0.3):
+                continue
+            local = np.abs(self._to_local(rec, pts[:, :2]))
+            rim = shapes.WALL_THICKNESS + 0.004
+            if ((local[:, 0] <= rec.inner[0] / 2 + rim).all()
+                    and (local[:, 1] <= rec.inner[1] / 2 + rim).all()
+                    and pts[:, 2].min() >= floor - 0.005):
                 return rec.name
         return None
 
@@ -281,8 +317,8 @@ class World:
             LOG.info('%r is %.3f m wide: the gripper cannot close on it', name, grasp.width)
             raise _Abort('grasp_failed')
         footprint = self._footprint(name, grasp)
-        slot = self._find_slot(rec, grasp, footprint, inside)
-        if slot is None:
+        slots = self._find_slots(rec, grasp, footprint, name)
+        if not slots:
             raise _Abort('receptacle_full')
         q_now = self._arm_q()
         pre = (grasp.xy[0], grasp.xy[1], grasp.z + 0.10)
@@ -296,7 +332,7 @@ class World:
             LOG.info('%r: cannot descend to the grasp', name)
             raise _Abort('unreachable')
         lift = self._line(descend[-1], ((at[0], at[1], TRAVEL_Z), grasp.yaw), 0.35)
-        carry = None if lift is None else self._carry_plan(lift[-1], slot)
+        carry = None if lift is None else self._first_carry(lift[-1], slots)
         if lift is None or carry is None:
             LOG.info('%r: no carry path to %r (lift ok: %s)', name, receptacle, lift is not None)
             raise _Abort('unreachable')
@@ -317,12 +353,12 @@ class World:
                                                            physicsClientId=self.client)[0][2]
         grasp.bottom = max(held_bottom, FINGER_BELOW)
         footprint = self._footprint(name, None)
-        better = self._find_slot(rec, grasp, footprint, inside)
+        better = self._find_slots(rec, grasp, footprint, name)
         rest = self._line(self._ee_pose(), ((at[0], at[1], TRAVEL_Z), grasp.yaw), 0.35)
-        if better is not None and rest is not None:
-            new_carry = self._carry_plan(rest[-1], better)
+        if better and rest is not None:
+            new_carry = self._first_carry(rest[-1], better)
             if new_carry is not None:
-                carry, slot = new_carry, better
+                carry = new_carry
         if rest is None:
             rest = lift
         self._follow(rest, 'lift', watch=name)
@@ -367,12 +403,45 @@ class World:
             xy = (centre[0], centre[1])
             width = 2 * half[narrow]
         yaw = self._comfortable(yaw, math.atan2(xy[1], xy[0]))
+        round_top = obj.shape == 'sphere' or (obj.shape == 'cylinder' and abs(rot[2, 2]) > 0.9)
         # Close at mid height, but high enough that the palm stays above the object's top
         # (spheres always at the equator: squeezing above it would push them out downwards).
         mid = (top + bottom) / 2
         z = max(bottom + FINGER_BELOW, mid if obj.shape == 'sphere' else max(
             mid, top - HAND_ABOVE + 0.006))
-        return _Grasp(xy, z, yaw, width, z - bottom)
+        grasp = _Grasp(xy, z, yaw, width, z - bottom)
+        if round_top:
+            grasp.yaw = self._free_grasp_yaw(name, grasp)
+        return grasp
+
+    def _free_grasp_yaw(self, name: str, grasp: _Grasp) -> float:
+        """Turn the hand about a round object until fingers and palm clear walls and neighbours.
+
+        Matters in a high-walled bin, where the neutral yaw can put the palm onto a wall.
+        """
+        rec_name = self.where(name)
+        if rec_name is None:
+            return grasp.yaw
+        rec = self.receptacles[rec_name]
+        heights, _, origin, _ = self._height_map(rec, name)
+        n = np.array(heights.shape)
+        fingers, palm = _hand_points(grasp.width)
+        centre = self._to_local(rec, np.array([grasp.xy]))[0]
+        neutral = math.atan2(grasp.xy[1], grasp.xy[0]) + self._yaw_offset
+        for turn in sorted(np.linspace(-math.pi / 2, math.pi / 2, 17), key=abs):
+            yaw = grasp.yaw + float(turn)
+            ax = np.array([math.cos(yaw - rec.yaw), math.sin(yaw - rec.yaw)])
+            hand = np.stack([ax, [-ax[1], ax[0]]])
+            fits = True
+            for pts, z in ((fingers, grasp.z - FINGER_BELOW), (palm, grasp.z + HAND_ABOVE)):
+                idx = np.floor((centre + pts @ hand - origin) / CELL).astype(int)
+                idx = np.clip(idx, 0, n - 1)
+                if heights[idx[:, 0], idx[:, 1]].max() >= z - 0.002:
+                    fits = False
+                    break
+            if fits:
+                return self._comfortable(yaw, neutral - self._yaw_offset)
+        return grasp.yaw
 
     @staticmethod
     def _local_half_extents(obj: ObjectSpec) -> Tuple[float, float, float]:
@@ -394,111 +463,148 @@ class World:
         return best
 
     def _footprint(self, name: str, grasp: Optional[_Grasp]) -> np.ndarray:
-        """Return the object's outline corners (x, y) relative to the grasp point."""
+        """Return the object's outline as (x, y) points relative to the grasp point."""
+        pts = self._world_cloud(name)[:, :2]
+        ref = self._ee_pose()[0] if grasp is None else (grasp.xy[0], grasp.xy[1])
+        rel = pts - np.array(ref[:2])
+        return np.unique(np.round(rel / FOOT_STEP), axis=0) * FOOT_STEP
+
+    def _world_cloud(self, name: str) -> np.ndarray:
+        """Return points filling the object's true shape, in the world, as it lies now."""
         pos, orn = pb.getBasePositionAndOrientation(self._body[name], physicsClientId=self.client)
         rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
-        geo = self._geometry[name]
-        lo, hi = self._local_bounds[name]
-        corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
-                            for z in (lo[2], hi[2])]) - np.array(geo.com)
-        world = (corners @ rot.T + np.array(pos))[:, :2]
-        ref = self._ee_pose()[0] if grasp is None else (grasp.xy[0], grasp.xy[1])
-        return world - np.array(ref[:2])
+        return self._clouds[name] @ rot.T + np.array(pos)
 
-    def _find_slot(self, rec: ReceptacleSpec, grasp: _Grasp, footprint: np.ndarray,
-                   inside: Sequence[str]) -> Optional[_Slot]:
-        """Choose where the grasp point goes so object, fingers and palm fit in `rec`.
+    def _height_map(self, rec: ReceptacleSpec, moving: str):
+        """Rasterise the receptacle and everything around it in the receptacle's frame.
 
-        The object's outline must lie inside the walls, clear of what is already there; the
-        open fingers and the palm only count where they reach down to a wall top or to a
-        neighbour.  A low release is tried first, then one with the palm above the walls.
+        Returns (heights, clearance, origin, inner): the top height of whatever occupies each cell
+        (table, floor, walls, objects), and for each cell the distance to the nearest wall or
+        object, so that an outline fits wherever all its cells have enough clearance; `inner`
+        marks the cells of the floor between the walls.
         """
-        floor = shapes.floor_top(rec)
-        occupied = []
-        for other in inside:
-            lo, hi = pb.getAABB(self._body[other], physicsClientId=self.client)
-            pts = np.array([receptacle_local(rec, x, y) for x, y in
-                            ((lo[0], lo[1]), (lo[0], hi[1]), (hi[0], lo[1]), (hi[0], hi[1]))])
-            occupied.append((pts.min(axis=0), pts.max(axis=0), hi[2]))
-        low = floor + grasp.bottom + 0.012
-        high = max([floor + rec.wall] + [o[2] for o in occupied]) + 0.008 - HAND_ABOVE
-        heights = [low] + ([high] if high > low and high - grasp.bottom - floor < 0.07 else [])
-        for release_z in heights:
-            slot = self._slot_at(rec, grasp, footprint, occupied, release_z)
-            if slot is not None:
-                return slot
-        return None
-
-    def _slot_at(self, rec: ReceptacleSpec, grasp: _Grasp, footprint: np.ndarray,
-                 occupied, release_z: float) -> Optional[_Slot]:
-        wall_top = shapes.floor_top(rec) + rec.wall
-        finger_z, palm_z = release_z - FINGER_BELOW, release_z + HAND_ABOVE
         half = np.array(rec.inner) / 2
-        finger_open = min(FINGER_OPEN, grasp.width / 2 + 0.012)
-        step = 0.015
-        grid = [(lx, ly) for lx in np.arange(-half[0] + 0.02, half[0] - 0.019, step)
-                for ly in np.arange(-half[1] + 0.02, half[1] - 0.019, step)]
+        origin = -half - MAP_BORDER
+        n = np.ceil(2 * (half + MAP_BORDER) / CELL).astype(int)
+        centres = [origin[i] + (np.arange(n[i]) + 0.5) * CELL for i in (0, 1)]
+        lx, ly = np.meshgrid(centres[0], centres[1], indexing='ij')
+        floor = shapes.floor_top(rec)
+        rim = shapes.WALL_THICKNESS
+        heights = np.zeros(n)
+        heights[(np.abs(lx) <= half[0] + rim) & (np.abs(ly) <= half[1] + rim)] = floor + rec.wall
+        inner = (np.abs(lx) < half[0]) & (np.abs(ly) < half[1])
+        heights[inner] = floor
+        blocked = ~inner
+        for other in self.object_names:
+            if other == moving:
+                continue
+            pts = self._world_cloud(other)
+            local = self._to_local(rec, pts[:, :2])
+            idx = np.floor((local - origin) / CELL).astype(int)
+            keep = (idx[:, 0] >= 0) & (idx[:, 0] < n[0]) & (idx[:, 1] >= 0) & (idx[:, 1] < n[1])
+            if not keep.any():
+                continue
+            idx, z = idx[keep], pts[keep, 2]
+            np.maximum.at(heights, (idx[:, 0], idx[:, 1]), z)
+            blocked[idx[:, 0], idx[:, 1]] = True
+        clearance = ndimage.distance_transform_edt(~blocked) * CELL
+        return heights, clearance, origin, inner
 
-        def fits(pts: np.ndarray, z: float, margin: float) -> Tuple[bool, float]:
-            lo, hi = pts.min(axis=0), pts.max(axis=0)
-            clearance = 1.0
-            if z < wall_top + 0.005:
-                clearance = float(min(lo[0] + half[0], half[0] - hi[0],
-                                      lo[1] + half[1], half[1] - hi[1]))
-                if clearance < margin:
-                    return False, 0.0
-            for olo, ohi, otop in occupied:
-                if otop < z - 0.005:
+    def _find_slots(self, rec: ReceptacleSpec, grasp: _Grasp, footprint: np.ndarray,
+                    moving: str) -> List[_Slot]:
+        """Return release poses, best first, where object, fingers and palm all fit in `rec`.
+
+        The object's true outline must keep clear of the walls and of what already lies there;
+        the opening fingers and the palm only count where something reaches up to their
+        height.  A low release is tried first, then one with the palm above the walls.
+        """
+        heights, clearance, origin, inner = self._height_map(rec, moving)
+        floor = shapes.floor_top(rec)
+        tallest = float(heights[inner].max())
+        low = floor + grasp.bottom + 0.012
+        high = max(floor + rec.wall, tallest) + 0.008 - HAND_ABOVE
+        releases = [low] + ([high] if high > low and high - grasp.bottom - floor < 0.07 else [])
+        for release_z in releases:
+            slots = self._slots_at(rec, grasp, footprint, heights, clearance, origin, release_z)
+            if slots:
+                return slots
+        return []
+    def _slots_at(self, rec: ReceptacleSpec, grasp: _Grasp, footprint: np.ndarray, heights,
+                  clearance, origin, release_z: float) -> List[_Slot]:
+        n = np.array(heights.shape)
+        half = np.array(rec.inner) / 2
+        finger_z, palm_z = release_z - FINGER_BELOW, release_z + HAND_ABOVE
+        # The hand must fit here again 12 mm lower, where it will grasp the object next time.
+        finger_z, palm_z = finger_z - 0.012, palm_z - 0.012
+        fingers, palm = _hand_points(grasp.width)
+        steps = [np.arange(-half[i] + 0.015, half[i] - 0.014, SLOT_STEP) for i in (0, 1)]
+        cand = np.array([(x, y) for x in steps[0] for y in steps[1]])
+        if not len(cand):
+            return []
+        world = np.array([receptacle_world(rec, x, y) for x, y in cand])
+        azimuth = np.arctan2(world[:, 1], world[:, 0])
+        corner = np.hypot(cand[:, 0] + half[0], cand[:, 1] + half[1])
+        c_rec, s_rec = math.cos(rec.yaw), math.sin(rec.yaw)
+        to_local = np.array([[c_rec, -s_rec], [s_rec, c_rec]])   # row vectors: world -> local
+
+        def lookup(table, offsets, fill):
+            idx = np.floor((cand[:, None, :] + offsets[None, :, :] - origin) / CELL).astype(int)
+            ok = (idx[..., 0] >= 0) & (idx[..., 0] < n[0]) & (idx[..., 1] >= 0) & (
+                idx[..., 1] < n[1])
+            vals = table[np.clip(idx[..., 0], 0, n[0] - 1), np.clip(idx[..., 1], 0, n[1] - 1)]
+            return np.where(ok, vals, fill)
+
+        found = []
+        choices = {grasp.yaw, rec.yaw, rec.yaw + math.pi / 2, rec.yaw + math.pi / 4,
+                   rec.yaw - math.pi / 4}
+        for base in choices:
+            for flip in (0.0, math.pi):
+                yaw = base + flip
+                # Keep only the positions where this yaw is the wrist's comfortable one.
+                near = np.abs((yaw - azimuth - self._yaw_offset + math.pi) % (2 * math.pi)
+                              - math.pi) <= math.pi / 2
+                if not near.any():
                     continue
-                gap = float(max(olo[0] - hi[0], lo[0] - ohi[0], olo[1] - hi[1], lo[1] - ohi[1]))
-                if gap < margin + 0.006:
-                    return False, 0.0
-                clearance = min(clearance, gap)
-            return True, clearance
-
-        best = []
-        for yaw_choice in (grasp.yaw, rec.yaw, rec.yaw + math.pi / 2):
-            for lxy in grid:
-                wx, wy = receptacle_world(rec, *lxy)
-                yaw = self._comfortable(yaw_choice, math.atan2(wy, wx))
                 delta = yaw - grasp.yaw
                 c, s = math.cos(delta), math.sin(delta)
+                obj = footprint @ np.array([[c, s], [-s, c]]) @ to_local
+                clear = lookup(clearance, obj, 0.0).min(axis=1)
                 ax = np.array([math.cos(yaw), math.sin(yaw)])
-                ac = np.array([-ax[1], ax[0]])
-                obj = self._to_local(rec, footprint @ np.array([[c, s], [-s, c]]) + [wx, wy])
-                fingers = self._to_local(rec, np.array(
-                    [ax * sx * (finger_open + 0.026) + ac * sy * 0.014 + [wx, wy]
-                     for sx in (-1, 1) for sy in (-1, 1)]))
-                palm = self._to_local(rec, np.array(
-                    [ax * sx * HAND_HALF[0] + ac * sy * HAND_HALF[1] + [wx, wy]
-                     for sx in (-1, 1) for sy in (-1, 1)]))
-                ok_o, clear_o = fits(obj, -1.0, 0.006)
-                if not ok_o:
-                    continue
-                ok_f, _ = fits(fingers, finger_z, 0.0)
-                ok_p, _ = fits(palm, palm_z, 0.0)
-                if not (ok_f and ok_p):
-                    continue
-                # Prefer 1.5 cm of clearance, then fill from one corner.
-                corner = math.hypot(lxy[0] + half[0], lxy[1] + half[1])
-                best.append((-min(clear_o, 0.015), corner, wx, wy, yaw))
-        best.sort()
+                hand = np.stack([ax, [-ax[1], ax[0]]])          # rows: closing axis, across
+                f_top = lookup(heights, fingers @ hand @ to_local, 0.0).max(axis=1)
+                p_top = lookup(heights, palm @ hand @ to_local, 0.0).max(axis=1)
+                ok = near & (clear >= SLOT_MARGIN) & (f_top < finger_z - 0.002) & (
+                    p_top < palm_z - 0.003)
+                for i in np.flatnonzero(ok):
+                    found.append((-min(float(clear[i]), 0.015), float(corner[i]), i, yaw))
+        found.sort()
+        slots: List[_Slot] = []
         tried = 0
-        for _, _, wx, wy, yaw in best:
+        for _, _, i, yaw in found:
+            wx, wy = world[i]
             if math.hypot(wx, wy) > 0.78:
                 continue
             tried += 1
-            if tried > 120:
+            if tried > 60 or len(slots) >= 4:
                 break
+            if any(math.dist(sl.xy, (wx, wy)) < 0.03 for sl in slots):
+                continue
             if self._ik((wx, wy, release_z), yaw, self._arm_q()) is not None:
-                return _Slot((wx, wy), yaw, release_z)
-        return None
+                slots.append(_Slot((float(wx), float(wy)), yaw, release_z))
+        return slots
 
     @staticmethod
     def _to_local(rec: ReceptacleSpec, pts: np.ndarray) -> np.ndarray:
         c, s = math.cos(rec.yaw), math.sin(rec.yaw)
         d = pts - np.array(rec.position)
         return np.stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]], axis=1)
+
+    def _first_carry(self, start, slots: Sequence[_Slot]):
+        for slot in slots:
+            plan = self._carry_plan(start, slot)
+            if plan is not None:
+                return plan
+        return None
 
     def _carry_plan(self, start, slot: _Slot):
         above = (slot.xy[0], slot.xy[1], TRAVEL_Z)
