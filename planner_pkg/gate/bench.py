@@ -1,9 +1,11 @@
 """Benchmark the gate: model load time and per-decision latency after warm-up.
 
-    python -m planner_pkg.gate.bench [--requests 300] [--warmup 30]
+    python -m planner_pkg.gate.bench [--requests 300] [--warmup 30] [--threads N]
 
 Every timed request is a distinct text (no embedding cache hits for the new text), decided
 against a preference with a summary and two accepted updates, in a five-receptacle scene.
+Wall-clock latency depends on what else runs on the machine, so the CPU time per decision
+(all threads of this process) and the load average are printed too.
 """
 
 from __future__ import annotations
@@ -11,6 +13,7 @@ from __future__ import annotations
 import argparse
 from dataclasses import replace
 import itertools
+import os
 import random
 import time
 from typing import List, Optional, Sequence
@@ -73,18 +76,23 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     texts = requests(args.warmup + args.requests)
     for text in texts[:args.warmup]:
         gate.decide(text, preference, RECEPTACLES)
-    latencies = []
+    latencies, cpu = [], []
     for text in texts[args.warmup:]:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         gate.decide(text, preference, RECEPTACLES)
         latencies.append((time.perf_counter() - t0) * 1000.0)
-    lat = np.array(latencies)
+        cpu.append((time.process_time() - c0) * 1000.0)
+    lat, cpu_ms = np.array(latencies), np.array(cpu)
     print(f'model load: {load:.2f} s (tokenizer + MiniLM encoder, incl. torch import)')
     print(f'decisions: {len(lat)} after {args.warmup} warm-up, history of '
           f'{len(gate.history_texts(preference))} texts, torch threads '
           f'{torch.get_num_threads()}')
     print(f'latency ms: p50 {np.percentile(lat, 50):.2f}  p95 {np.percentile(lat, 95):.2f}  '
           f'max {lat.max():.2f}  mean {lat.mean():.2f}')
+    print(f'cpu ms per decision (all threads): p50 {np.percentile(cpu_ms, 50):.2f}  '
+          f'p95 {np.percentile(cpu_ms, 95):.2f}')
+    if hasattr(os, 'getloadavg'):
+        print('load average while measuring: %.2f %.2f %.2f' % os.getloadavg())
     return 0
 
 
