@@ -3,8 +3,9 @@
     python -m sim_bridge.bench --trials N --seed S [--out DIR] [--objects K]
 
 Each trial builds a fresh table (its own seed) with one random object of each shape class and
-three or four random receptacles, puts every object into a random receptacle, then moves one
-placed object to another receptacle (re-picking).  Prints success by shape class and wall time
+three or four random receptacles, puts every object into a random receptacle that has been sent
+fewer than `PER_RECEPTACLE` objects, then moves one placed object to another such receptacle
+(re-picking).  Prints success by shape class and wall time
 per action; with `--out DIR` writes `DIR/results.json` with per-trial and aggregated results.
 """
 
@@ -27,6 +28,9 @@ from sim_bridge.spec import PALETTE, ObjectSpec, SceneSpec, guess_receptacle, la
 from sim_bridge.world import World
 
 SHAPE_CLASSES = ('box', 'cylinder', 'sphere', 'airplane', 'banana', 'car')
+# A trial sends at most this many objects to one receptacle (the re-pick included): three of
+# the largest shapes (toy airplane, toy car, paperback) fill a 0.40 x 0.28 m tray.
+PER_RECEPTACLE = 3
 RECEPTACLE_NAMES = ('tray', 'storage box', 'recycling bin', 'shelf', 'plastic box', 'basket')
 
 
@@ -91,14 +95,18 @@ def run_trial(trial: int, seed: int) -> List[Action]:
     rng = random.Random(seed * 7919 + trial)
     spec = trial_scene(seed * 1000 + trial)
     actions = []
+    sent: Dict[str, int] = defaultdict(int)
     with World(spec, seed=seed) as world:
         for obj in spec.objects:
-            rec = rng.choice(world.receptacle_names)
+            rec = rng.choice([r for r in world.receptacle_names if sent[r] < PER_RECEPTACLE])
+            sent[rec] += 1
             actions.append(_act(world, trial, obj, rec, False))
         placed = [a for a in actions if a.success]
         if placed:
             a = rng.choice(placed)
-            other = rng.choice([r for r in world.receptacle_names if r != a.receptacle])
+            other = rng.choice([r for r in world.receptacle_names
+                                if r != a.receptacle and sent[r] < PER_RECEPTACLE]
+                               or [r for r in world.receptacle_names if r != a.receptacle])
             obj = next(o for o in spec.objects if o.name == a.object_name)
             actions.append(_act(world, trial, obj, other, True))
     return actions
@@ -168,19 +176,23 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING)
     t0 = time.perf_counter()
+    load0 = os.getloadavg()[0] if hasattr(os, 'getloadavg') else None
     actions: List[Action] = []
     for trial in range(args.trials):
         actions.extend(run_trial(trial, args.seed))
     results = aggregate(actions)
+    load = os.getloadavg()[0] if hasattr(os, 'getloadavg') else None
     results['config'] = {'trials': args.trials, 'seed': args.seed, 'mode': 'DIRECT',
-                         'total_wall_s': time.perf_counter() - t0,
+                         'per_receptacle': PER_RECEPTACLE, 'load_before': load0,
+                         'load_after': load, 'total_wall_s': time.perf_counter() - t0,
                          'machine': platform.platform(), 'cpus': os.cpu_count()}
     results['actions'] = [asdict(a) for a in actions]
     print(table(results))
     agg = results['aggregated']
     print(f"total wall {results['config']['total_wall_s']:.1f} s for {len(actions)} actions; "
           f"per action: wall {agg['wall_s_per_action']:.2f} s, "
-          f"process cpu {agg['cpu_s_per_action']:.2f} s, sim {agg['sim_s_per_action']:.1f} s")
+          f"process cpu {agg['cpu_s_per_action']:.2f} s, sim {agg['sim_s_per_action']:.1f} s; "
+          f"load average {load0} before, {load} after on {os.cpu_count()} cpus")
     if args.out:
         os.makedirs(args.out, exist_ok=True)
         path = os.path.join(args.out, 'results.json')

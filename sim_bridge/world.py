@@ -42,6 +42,8 @@ ARM_FORCES = [87.0] * 4 + [12.0] * 3
 FINGER_FORCE = 40.0
 FINGER_OPEN = 0.04
 HOME_Q = [0.0, -0.55, 0.0, -2.35, 0.0, 1.85, math.pi / 4]
+# Tucked over the back of the base, clear of every receptacle the layout makes (for pictures).
+PARK_Q = [2.8, -0.6, 0.0, -2.9, 0.0, 2.3, 0.8]
 TRAVEL_Z = 0.27              # grasp-point height for carrying over walls
 FINGER_BELOW = 0.013         # fingertips reach this far below the grasp point
 HAND_ABOVE = 0.035           # the palm starts this far above the grasp point
@@ -176,6 +178,7 @@ class World:
         self._finger_target = FINGER_OPEN
         self._finger_force = FINGER_FORCE
         self._arm_target = list(HOME_Q)
+        self._parked = False
         self._arm_velocity = [0.0] * 7
         # The palm's yaw at the home pose fixes where the wrist is comfortable (its neutral).
         home = self._fk(HOME_Q)
@@ -320,10 +323,10 @@ class World:
         slots = self._find_slots(rec, grasp, footprint, name)
         if not slots:
             raise _Abort('receptacle_full')
-        q_now = self._arm_q()
+        start = self._home_pose() if self._parked else self._ee_pose()
         pre = (grasp.xy[0], grasp.xy[1], grasp.z + 0.10)
         at = (grasp.xy[0], grasp.xy[1], grasp.z)
-        approach = self._transit(self._ee_pose(), (pre, grasp.yaw), q_now)
+        approach = self._transit(start, (pre, grasp.yaw), start[2])
         if approach is None:
             LOG.info('%r: no path to above the grasp', name)
             raise _Abort('unreachable')
@@ -336,6 +339,7 @@ class World:
         if lift is None or carry is None:
             LOG.info('%r: no carry path to %r (lift ok: %s)', name, receptacle, lift is not None)
             raise _Abort('unreachable')
+        self._unpark()
         opening = min(FINGER_OPEN, grasp.width / 2 + 0.016)
         self._finger_target, self._finger_force = opening, FINGER_FORCE
         self._follow(approach, 'approach')
@@ -878,11 +882,38 @@ class World:
             self._follow(home, 'retreat')
         self._finger_target = FINGER_OPEN
 
+    def _home_pose(self):
+        return self._home_pos, self._closing_yaw_of(self._fk(HOME_Q)[1]), list(HOME_Q)
+
+    def _move_joints(self, q_goal: Sequence[float], phase: str) -> None:
+        """Drive the arm in a straight joint-space line to `q_goal` (hand kept high)."""
+        q0 = self._arm_q()
+        delta = max(abs(a - b) for a, b in zip(q0, q_goal))
+        n = max(2, int(delta / 0.05))
+        plan = [(None, None, [a + t * (b - a) for a, b in zip(q0, q_goal)], delta / n / 1.2)
+                for t in np.linspace(0.0, 1.0, n + 1)[1:]]
+        self._follow(plan, phase)
+
+    def park(self) -> None:
+        """Move the arm over the back of its base, out of the pictures' way (physically)."""
+        if not self._parked:
+            self._move_joints(PARK_Q, 'park')
+            self._parked = True
+
+    def _unpark(self) -> None:
+        if self._parked:
+            self._move_joints(HOME_Q, 'unpark')
+            self._parked = False
+
     # --- pictures ----------------------------------------------------------------------------
 
     def snapshot(self, path: str, view: str = 'front') -> str:
-        """Write a labelled PNG of the scene ('front' or 'top' view); return the path."""
+        """Write a labelled PNG of the scene ('front' or 'top' view); return the path.
+
+        The arm is parked over the back of its base first, so that it hides no receptacle.
+        """
         from sim_bridge.render import save_snapshot
+        self.park()
         return save_snapshot(self, path, view)
 
     def start_recording(self, view: str = 'front', every_s: float = 0.1) -> None:
