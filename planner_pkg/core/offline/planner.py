@@ -17,6 +17,7 @@ keeps its place.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+import functools
 import logging
 import threading
 import time
@@ -29,6 +30,7 @@ from planner_pkg.core.offline.language import (
     Rule,
     mentions_object,
     read_preference,
+    singular,
     tokenize,
 )
 from planner_pkg.core.offline.vocabulary import AttributePole, load_vocabulary
@@ -61,6 +63,11 @@ class Options:
     cover_floor: float = 0.25      # ... and at least this well
     named_near: float = 0.75       # objects this close to a named example go with it
     name_prior: float = 0.1        # weight of receptacle-name similarity (commonsense)
+    member_weight: float = 0.7     # share of a category's typical members in an object's fit
+    member_top: int = 2            # the fit to members is the mean of the k closest members
+    object_template: str = 'a {}, a kind of household item'  # an object, against a category
+    category_template: str = 'a kind of {}'  # how a category phrase is embedded
+    modifier_members: bool = True  # "disposable dinnerware": members carry the modifier
 
 
 @dataclass
@@ -68,9 +75,26 @@ class _Context:
     """Embeddings of every text one plan needs, encoded in one batch."""
 
     vectors: Dict[str, np.ndarray] = field(default_factory=dict)
+    options: Options = field(default_factory=Options)
+    members: Dict[str, Tuple[str, ...]] = field(default_factory=dict)
+    _fits: Dict[Tuple[str, str], float] = field(default_factory=dict)
 
     def sim(self, a: str, b: str) -> float:
         return float(self.vectors[a] @ self.vectors[b])
+
+    def fit(self, o: str, phrase: str) -> float:
+        """Return how well object `o` belongs to the category `phrase`."""
+        key = (o, phrase)
+        if key not in self._fits:
+            opt = self.options
+            base = self.sim(opt.object_template.format(o), opt.category_template.format(phrase))
+            members = self.members.get(phrase)
+            if members and opt.member_weight:
+                sims = np.sort([self.sim(o, m) for m in members])[::-1]
+                near = float(np.mean(sims[:max(1, opt.member_top)]))
+                base = (1 - opt.member_weight) * base + opt.member_weight * near
+            self._fits[key] = base
+        return self._fits[key]
 
 
 class OfflinePlanner:
@@ -144,17 +168,29 @@ class OfflinePlanner:
     # ------------------------------------------------------------------ embedding
     def _embed(self, objects, receptacles, readings, examples) -> _Context:
         texts = set(objects) | set(receptacles) | {e.object_name for e in examples}
+        phrases = set()
         for reading in readings:
             for rule in reading.rules:
-                texts.update(rule.phrases)
+                phrases.update(rule.phrases)
+                phrases.update(_strip_poles(p) for p in rule.phrases)
                 texts.update(rule.examples)
-                texts.update(_strip_poles(p) for p in rule.phrases)
+        phrases.discard('')
+        texts |= phrases
         for pole in load_vocabulary().poles:
             texts.add(pole.text)
         texts.discard('')
+        opt = self.options
+        members = {}
+        for phrase in phrases:
+            found = category_members(phrase, opt.modifier_members)
+            if found:
+                members[phrase] = found
+                texts.update(found)
+        texts.update(opt.object_template.format(o) for o in objects)
+        texts.update(opt.category_template.format(p) for p in phrases)
         texts = sorted(texts)
         matrix = self.embedder.encode(texts)
-        return _Context(dict(zip(texts, matrix)))
+        return _Context(dict(zip(texts, matrix)), opt, members)
 
     # ------------------------------------------------------------------ scoring
     def _score(self, objects, receptacles, reading: Reading, examples, ctx):
@@ -179,7 +215,7 @@ class OfflinePlanner:
             if rule.negative:
                 j = index[rule.receptacle]
                 for i, o in enumerate(objects):
-                    if max(ctx.sim(o, p) for p in rule.phrases or [o]) > 0.45:
+                    if max(ctx.fit(o, p) for p in rule.phrases or [o]) > 0.45:
                         text[i, j] -= 1.0
         total = text.copy()
         if examples:
@@ -211,7 +247,7 @@ class OfflinePlanner:
                 if rule.kind == 'else':
                     scores[:, k] = level
                 elif rule.kind == 'non':
-                    sim = np.array([max((ctx.sim(o, p) for p in rule.phrases), default=0.0)
+                    sim = np.array([max((ctx.fit(o, p) for p in rule.phrases), default=0.0)
                                     for o in objects])
                     scores[:, k] = level - self.options.non_weight * np.maximum(0.0, sim - level)
         # Attribute axes on which rival rules differ: decide by the attribute, not the noun.
@@ -226,7 +262,7 @@ class OfflinePlanner:
             top = np.max(list(affinity.values()), axis=0)
             for k, pole in rule_poles.items():
                 rule = rules[k]
-                base = np.array([max(ctx.sim(o, _strip_poles(p)) for p in rule.phrases)
+                base = np.array([max(ctx.fit(o, _strip_poles(p)) for p in rule.phrases)
                                  for o in objects])
                 if rule.kind == 'other':
                     base -= self.options.other_margin
@@ -244,7 +280,7 @@ class OfflinePlanner:
         opt = self.options
         if rule.kind == 'else':
             return opt.else_score
-        sim = max((ctx.sim(o, p) for p in rule.phrases), default=0.0)
+        sim = max((ctx.fit(o, p) for p in rule.phrases), default=0.0)
         if rule.kind == 'other':
             return sim - opt.other_margin
         if rule.kind == 'non':
@@ -319,7 +355,7 @@ class OfflinePlanner:
                 for i, o in enumerate(objects):
                     if choice[o] != j_bad or o in claims:
                         continue
-                    if max((ctx.sim(o, p) for p in rule.phrases), default=1.0) < 0.4:
+                    if max((ctx.fit(o, p) for p in rule.phrases), default=1.0) < 0.4:
                         continue
                     order = np.argsort(-scores[i])
                     for j in order:
@@ -427,6 +463,33 @@ def _swap(reading: Reading, old_rules: Sequence[Rule], choice: Dict[str, str]) -
         return choice
     a, b = pair
     return {o: (b if r == a else a if r == b else r) for o, r in choice.items()}
+
+
+def category_members(phrase: str, with_modifier: bool = True) -> Tuple[str, ...]:
+    """Return typical members of the category `phrase` names, from the shipped vocabulary.
+
+    The whole phrase is looked up first, then ever shorter tails of it ("small cookware" ->
+    "cookware"); the words dropped on the way qualify the members ("small frying pan").
+    """
+    table = _member_index()
+    tokens = [t for t in tokenize(phrase) if t.isalnum() or '-' in t or "'" in t]
+    for start in range(len(tokens)):
+        key = ' '.join(singular(t) for t in tokens[start:])
+        if key in table:
+            modifier = ' '.join(tokens[:start])
+            if modifier and with_modifier:
+                return tuple(f'{modifier} {m}' for m in table[key])
+            return table[key]
+    return ()
+
+
+@functools.lru_cache(maxsize=1)
+def _member_index() -> Dict[str, Tuple[str, ...]]:
+    index: Dict[str, Tuple[str, ...]] = {}
+    for name, members in load_vocabulary().members.items():
+        key = ' '.join(singular(t) for t in tokenize(name))
+        index[key] = tuple(dict.fromkeys(index.get(key, ()) + members))
+    return index
 
 
 def choose_receptacles(objects: Sequence[str], receptacles: Sequence[str],

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 import functools
 import os
 from typing import Dict, FrozenSet, List, Tuple
@@ -12,6 +12,7 @@ import yaml
 HERE = os.path.dirname(os.path.abspath(__file__))
 VOCABULARY_FILE = os.path.join(HERE, 'vocabulary.yml')
 CATEGORIES_FILE = os.path.join(HERE, 'categories.txt')
+MEMBERS_FILE = os.path.join(HERE, 'members.yml')
 
 
 @dataclass(frozen=True)
@@ -35,6 +36,7 @@ class Vocabulary:
     poles: Tuple[AttributePole, ...]
     surface_receptacles: FrozenSet[str]
     categories: Tuple[str, ...]
+    members: Dict[str, Tuple[str, ...]] = field(default_factory=dict)
 
     @property
     def attribute_words(self) -> FrozenSet[str]:
@@ -76,4 +78,18 @@ def load_vocabulary() -> Vocabulary:
         poles=tuple(poles),
         surface_receptacles=_words(raw.get('surface_receptacles')),
         categories=categories,
+        members=_load_members(),
     )
+
+
+def _load_members() -> Dict[str, Tuple[str, ...]]:
+    """Return category name -> typical members, every name of an entry sharing its members."""
+    with open(MEMBERS_FILE, encoding='utf-8') as stream:
+        raw = yaml.safe_load(stream) or {}
+    out: Dict[str, Tuple[str, ...]] = {}
+    for entry in raw.get('categories') or ():
+        members = tuple(str(m).lower() for m in entry.get('members') or ())
+        for name in entry.get('names') or ():
+            name = str(name).lower()
+            out[name] = tuple(dict.fromkeys(out.get(name, ()) + members))
+    return out
