@@ -118,3 +118,13 @@ def test_sided_phrases_are_not_collapsed_onto_one_scene_receptacle(gate):
                   scene).decision == 'new'
     assert decide(gate, 'Put the cups in the storage box.', 'Put the cups in the box.',
                   scene).decision == 'rephrase'
+
+
+@pytest.mark.parametrize('old, new, expected', [
+    ('Put the boots under the bench.', 'Put the boots on the bench.', 'new'),
+    ('Put the boots next to the bench.', 'Put the boots beside the bench.', 'rephrase'),
+    ('Put the boots in the bin.', 'Put the boots inside the bin.', 'rephrase'),
+    ('Put the boots behind the door.', 'Put the boots in front of the door.', 'new'),
+])
+def test_spatial_relation_is_part_of_the_placement(gate, old, new, expected):
+    assert decide(gate, old, new).decision == expected

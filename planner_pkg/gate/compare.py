@@ -119,7 +119,10 @@ def item_match(a: Item, b: Item, sim: Similarity, th: Thresholds,
 def _groups(request: Request, grounder: Grounder) -> Dict[Tuple[Key, bool], List[Item]]:
     groups: Dict[Tuple[Key, bool], List[Item]] = {}
     for assignment in request.assignments:
-        key = (grounder.ground(assignment.receptacle), assignment.negated)
+        place = grounder.ground(assignment.receptacle)
+        if assignment.relation != 'at':
+            place = place + (f'@{assignment.relation}',)
+        key = (place, assignment.negated)
         bucket = groups.setdefault(key, [])
         for item in assignment.items:
             if all(item.key != other.key for other in bucket):

@@ -90,6 +90,12 @@ NP_STOP = (frozenset(CLAUSE_WORDS) | SINGLE_PREPS | VERBS | NEG_WORDS | RELATIVE
     {'other', 'back', 'place', 'spot', 'area', 'own', 'proper', 'usual', 'designated', 'set',
      'file', 'end', 'rest', 'sort', 'pack'})
 MAX_NP = 5
+# Spatial relation of a receptacle mention: in/on/into/at are one relation (tidying speech uses
+# them interchangeably); under, beside, behind, in front of and above are distinct placements.
+RELATIONS = {'under': 'under', 'underneath': 'under', 'beneath': 'under', 'below': 'under',
+             'beside': 'near', 'near': 'near', 'by': 'near', 'next': 'near', 'close': 'near',
+             'behind': 'behind', 'above': 'above'}
+FRONT = ('in', 'front', 'of')
 # Nouns after 'by' that do not name a place ("sort them by colour").
 NOT_PLACES = frozenset({'hand', 'color', 'colour', 'size', 'type', 'kind', 'name', 'date',
                         'shape', 'height', 'weight', 'owner', 'person', 'room', 'day', 'week',
@@ -125,6 +131,7 @@ class Assignment:
     items: Tuple[Item, ...]
     receptacle: Tuple[str, ...]
     negated: bool = False
+    relation: str = 'at'   # 'at' (in/on/at), 'under', 'near', 'behind', 'front', 'above'
 
     @property
     def receptacle_text(self) -> str:
@@ -175,6 +182,7 @@ class _Mention:
     end: int
     words: Tuple[str, ...]
     negated: bool
+    relation: str = 'at'
 
 
 def _match_prep(toks: Sequence[str], i: int) -> Tuple[str, ...]:
@@ -227,6 +235,9 @@ def _find_mentions(toks: Sequence[str], known: FrozenSet[Tuple[str, ...]],
         negated = prep in NEG_PREPS
         if negated and j < len(toks) and _match_prep(toks, j):
             j += len(_match_prep(toks, j))
+        inner = _match_prep(toks, i + len(prep)) if negated and i + len(prep) < len(toks) else ()
+        where = inner or prep
+        relation = 'front' if where == FRONT else RELATIONS.get(where[0], 'at')
         end, words = _noun_phrase(toks, j)
         if words and all(w in PRONOUNS for w in words):
             words = ()
@@ -235,7 +246,7 @@ def _find_mentions(toks: Sequence[str], known: FrozenSet[Tuple[str, ...]],
         if prep[0] == 'by' and words and stem(words[-1]) in NOT_PLACES:
             words = ()
         if words:
-            mentions.append(_Mention(i, end, words, negated))
+            mentions.append(_Mention(i, end, words, negated, relation))
             i = end
         else:
             i += len(prep)
@@ -332,18 +343,19 @@ def _parse_cached(text: str, known: FrozenSet[Tuple[str, ...]], lexicon: Lexicon
             receptacle = _resolve_receptacle(mention.words, last_receptacle)
             if not items:
                 waiting.append(len(assignments))
-            assignments.append(Assignment(tuple(items), receptacle, negated))
+            assignments.append(Assignment(tuple(items), receptacle, negated, mention.relation))
             last_items = items or last_items
             last_receptacle = receptacle
             previous_end = mention.end
     if pending and waiting:
         for index in waiting:
             a = assignments[index]
-            assignments[index] = Assignment(tuple(pending), a.receptacle, a.negated)
+            assignments[index] = Assignment(tuple(pending), a.receptacle, a.negated, a.relation)
         pending = []
     elif pending and assignments:
         last = assignments[-1]
-        assignments[-1] = Assignment(last.items + tuple(pending), last.receptacle, last.negated)
+        assignments[-1] = Assignment(last.items + tuple(pending), last.receptacle, last.negated,
+                                     last.relation)
         pending = []
     return Request(tuple(assignments), tuple(pending))
 
