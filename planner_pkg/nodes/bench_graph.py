@@ -33,7 +33,7 @@ RECEPTACLES = ['storage box', 'shelf', 'bin', 'tray']
 
 
 def percentile(values: List[float], q: float) -> float:
-    """Return the q-th percentile (nearest rank) of `values`."""
+    """Return the nearest-rank q-th percentile of `values`."""
     ordered = sorted(values)
     if not ordered:
         return float('nan')

@@ -309,8 +309,8 @@ def main(args=None) -> None:
     spec = load_examples(examples_path)
     script = spec['demo']
     folder = options.out or default_run_dir()
-    steps_dir = '' if options.no_snapshots or options.interactive else os.path.join(folder,
-                                                                                     'steps')
+    skip_steps = options.no_snapshots or options.interactive
+    steps_dir = '' if skip_steps else os.path.join(folder, 'steps')
     os.makedirs(folder, exist_ok=True)
     ros_args = graph_args(args, extra=_ros_overrides(options, examples_path, spec['scene'],
                                                      steps_dir))

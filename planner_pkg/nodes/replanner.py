@@ -112,8 +112,9 @@ class ReplannerNode(Node):
     def __init__(self, planner: Optional[object] = None, **node_kwargs: Any) -> None:
         super().__init__(NODE_NAME, **node_kwargs)
         self.params = declare_parameters(self, PARAMS)
-        self.planner = planner if planner is not None else build_planner(self.params,
-                                                                        self.get_logger())
+        if planner is None:
+            planner = build_planner(self.params, self.get_logger())
+        self.planner = planner
         self._lock = threading.RLock()
         self._plan_pub = self.create_publisher(PlanMsg, TOPIC_PLAN, STATE_QOS)
         self._status_pub = self.create_publisher(PlannerStatus, TOPIC_STATUS, STATE_QOS)
