@@ -1,7 +1,8 @@
 """Check the gate generalises, on held-out pairs written for this suite (none from the dev file).
 
 First runs, before any change made after seeing a set: set A 0.945 (52/55), set B 0.911 (41/45),
-set C 1.000 (38/38). A and B were then used for development, so they are regression tests now.
+set C 1.000 (38/38), set D 0.909 (30/33): 161/171 = 0.942 over first runs. A, B and D were then
+used for development, so they are regression tests now, not unseen sets.
 The test asserts the issue's goal (>= 0.95) over each set and per-kind sanity.
 """
 
@@ -339,10 +340,78 @@ HELD_OUT_C = [
     _p('Put the books on the shelf.', 'Put the bikes in the garage.', False, 'unrelated'),
 ]
 
+# A fourth set, written after set C; its first run was 0.909 (30/33, all missed rephrasings).
+HELD_OUT_D = [
+    _p('Put the scarves in the wardrobe.', 'Put the scarves in the armoire.', True, 'synonym'),
+    _p('Put the garbage in the bin.', 'Put the rubbish in the bin.', True, 'synonym'),
+    _p('Put the smartphone on the desk.', 'Put the phone on the desk.', True, 'synonym'),
+    _p('Put the pillows on the armchair.', 'Put the cushions on the armchair.', True, 'synonym'),
+    _p('Put the coats on the coat rack.', 'Put the coats on the coat stand.', True, 'synonym'),
+    _p('Put the plates in the dishwasher and the pans in the sink.',
+       'The pans go in the sink; the plates go in the dishwasher.', True, 'word_order'),
+    _p('Put the pencils in the cup, the crayons in the box, and the markers in the drawer.',
+       'Put the markers in the drawer, the pencils in the cup, and the crayons in the box.',
+       True, 'word_order'),
+    _p('Put the towels on the rack and the robe on the hook.',
+       'On the hook, the robe; on the rack, the towels.', True, 'word_order'),
+    # Still missed: "anything that needs washing" is read as dirty *items*, broader than
+    # dirty laundry, so the gate calls it new (kept: the set measures, it is not a target).
+    _p('Put the dirty laundry in the hamper and the clean laundry in the dresser.',
+       'Clean laundry belongs in the dresser and anything that needs washing goes in the '
+       'hamper.', True, 'paraphrase'),
+    _p('Put the heavy books on the bottom shelf.',
+       'The heavier books should sit on the lowest shelf.', True, 'paraphrase'),
+    _p('Put the toys in the toy chest and the books on the shelf.',
+       'The toy chest is for toys and the shelf is for books.', True, 'paraphrase'),
+    _p('Put the small rugs in the closet.', 'Little rugs get stored in the closet.', True,
+       'paraphrase'),
+    _p('Put the bottles in the fridge.',
+       'Would you be so kind as to put the bottles in the fridge?', True, 'filler'),
+    _p('Put the game controllers in the drawer.',
+       'Um, so yeah, put the game controllers in the drawer I guess.', True, 'filler'),
+    _p('Put the sunglasses on the dresser.',
+       'Whenever you can, kindly put the sunglasses on the dresser.', True, 'filler'),
+    _p('Put the plates in the dishwasher and the pans in the sink.',
+       'Put the pans in the dishwasher and the plates in the sink.', False, 'swapped_roles'),
+    _p('Put the clean laundry in the dresser and the dirty laundry in the hamper.',
+       'Put the dirty laundry in the dresser and the clean laundry in the hamper.', False,
+       'swapped_roles'),
+    _p('Put the tea on the top shelf and the coffee on the bottom shelf.',
+       'The coffee goes on the top shelf and the tea on the bottom shelf.', False,
+       'swapped_roles'),
+    _p('Put the bottles in the fridge.', 'Do not store the bottles in the fridge.', False,
+       'negation'),
+    _p('Put the toys in the toy chest.', 'The toys should no longer go in the toy chest.', False,
+       'negation'),
+    _p('Put the cushions on the bed.', 'Put the cushions on the sofa instead of on the bed.',
+       False, 'negation'),
+    _p('Put the shoes in the closet.', 'Avoid putting the shoes in the closet.', False,
+       'negation'),
+    _p('Put the pillows on the sofa.', 'Put the quilts on the sofa.', False, 'different_object'),
+    _p('Put the oranges in the bowl.', 'Put the lemons in the bowl.', False, 'different_object'),
+    _p('Put the new batteries in the drawer.', 'Put the old batteries in the drawer.', False,
+       'different_object'),
+    _p('Put the notebooks on the desk.', 'Put the notebooks on the nightstand.', False,
+       'different_receptacle'),
+    _p('Put the cereal in the pantry.', 'Put the cereal on the counter.', False,
+       'different_receptacle'),
+    _p('Put the cups on the upper shelf.', 'Put the cups on the lower shelf.', False,
+       'different_receptacle'),
+    _p('Put the socks in the drawer.', 'Put the wool socks in the drawer.', False,
+       'added_detail'),
+    _p('Put the dishes in the cupboard.',
+       'Put the dishes in the cupboard, bowls on the left and plates on the right.', False,
+       'added_detail'),
+    _p('Put the toys in the basket.', 'Put the toys and the books in the basket.', False,
+       'added_detail'),
+    _p('Put the shoes on the rack.', 'Take out the trash tonight.', False, 'unrelated'),
+    _p('Put the mugs in the cupboard.', 'Put the pillows on the bed.', False, 'unrelated'),
+]
 
-@pytest.fixture(scope='module', params=['A', 'B', 'C'])
+
+@pytest.fixture(scope='module', params=['A', 'B', 'C', 'D'])
 def held_out_results(request):
-    pairs = {'A': HELD_OUT, 'B': HELD_OUT_B, 'C': HELD_OUT_C}[request.param]
+    pairs = {'A': HELD_OUT, 'B': HELD_OUT_B, 'C': HELD_OUT_C, 'D': HELD_OUT_D}[request.param]
     results, markdown = run_gate_eval(pairs)
     return results, markdown
 

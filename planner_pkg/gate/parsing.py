@@ -90,6 +90,7 @@ NP_STOP = (frozenset(CLAUSE_WORDS) | SINGLE_PREPS | VERBS | NEG_WORDS | RELATIVE
     {'other', 'back', 'place', 'spot', 'area', 'own', 'proper', 'usual', 'designated', 'set',
      'file', 'end', 'rest', 'sort', 'pack'})
 MAX_NP = 5
+EVERYTHING = frozenset({'anything', 'everything', 'something', 'whatever'})
 # Spatial relation of a receptacle mention: in/on/into/at are one relation (tidying speech uses
 # them interchangeably); under, beside, behind, in front of and above are distinct placements.
 RELATIONS = {'under': 'under', 'underneath': 'under', 'beneath': 'under', 'below': 'under',
@@ -162,6 +163,8 @@ def make_item(words: Sequence[str], lexicon: Lexicon) -> Optional[Item]:
         parts.append([w for w in folded if w not in FILLER and stem(w) not in FILLER])
     pre, post = parts
     content = [w for w in raw if w not in FILLER]
+    if not pre and any(w in EVERYTHING for w in raw[:cut]):
+        pre = [GENERIC_HEAD]   # "anything heavy", "everything that is fragile"
     if not pre and not post:
         return None
     if 'of' in raw[:cut] and pre:
@@ -319,13 +322,23 @@ def _parse_cached(text: str, known: FrozenSet[Tuple[str, ...]], lexicon: Lexicon
     last_items: Optional[List[Item]] = None
     last_receptacle: Optional[Tuple[str, ...]] = None
     waiting: List[int] = []
-    for clause in _split_clauses(toks):
-        mentions = _find_mentions(clause, known, lexicon)
+    clauses = _split_clauses(toks)
+    found = [_find_mentions(clause, known, lexicon) for clause in clauses]
+    for k, (clause, mentions) in enumerate(zip(clauses, found)):
         if not mentions:
             item = make_item(clause, lexicon)
-            if item is not None:
+            if item is not None and waiting:
+                for index in waiting:
+                    a = assignments[index]
+                    assignments[index] = Assignment((item,), a.receptacle, a.negated,
+                                                    a.relation)
+                waiting, last_items = [], [item]
+            elif item is not None:
                 pending.append(item)
             continue
+        # "On the hook, the robe": a receptacle-only clause takes the item-only clause after it.
+        forward = k + 1 < len(clauses) and not found[k + 1] and \
+            make_item(clauses[k + 1], lexicon) is not None
         trailing = make_item(clause[mentions[-1].end:], lexicon)
         previous_end = 0
         for index, mention in enumerate(mentions):
@@ -337,7 +350,7 @@ def _parse_cached(text: str, known: FrozenSet[Tuple[str, ...]], lexicon: Lexicon
                 items, trailing = [trailing], None
             if pending:
                 items, pending = pending + items, []
-            if not items and last_items:
+            if not items and last_items and not (forward and index == len(mentions) - 1):
                 items = list(last_items)
             items = _resolve_ones(items, last_items, lexicon)
             receptacle = _resolve_receptacle(mention.words, last_receptacle)
