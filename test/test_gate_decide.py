@@ -88,6 +88,11 @@ def test_partial_restatement_of_a_summary_is_new(gate):
     assert result.decision == 'new'
 
 
+def test_warm_up_runs_without_a_request(gate):
+    gate.warm_up()
+    assert gate.limiter.retry_after() == 0.0
+
+
 def test_no_history_means_new(gate):
     result = gate.decide('Put the books on the shelf.', Preference(text=''))
     assert result.decision == 'new' and result.reason == 'no_history'

@@ -86,6 +86,12 @@ class SemanticGate:
             self.policy = SafetyPolicy.from_yaml(path)
         self._vectors = _Vectors(embedder)
 
+    def warm_up(self) -> None:
+        """Run the model and the parser once so the first real request is not slow."""
+        text = 'Put the books on the shelf and the toys in the box.'
+        self._vectors.fetch([text])
+        self._parse(text, ())
+
     # -- input checks -------------------------------------------------------------------
     def _check_input(self, text: object) -> Tuple[Optional[GateResult], str, List[str]]:
         if not isinstance(text, str):
