@@ -133,3 +133,17 @@ def test_sided_phrases_are_not_collapsed_onto_one_scene_receptacle(gate):
 ])
 def test_spatial_relation_is_part_of_the_placement(gate, old, new, expected):
     assert decide(gate, old, new).decision == expected
+
+
+def test_concurrent_decisions_agree_with_serial_ones(gate):
+    from concurrent.futures import ThreadPoolExecutor
+
+    old = 'Put the pens in the cup and the notebooks on the desk.'
+    texts = ['The notebooks go on the desk and the pens go in the cup.',
+             'Put the notebooks in the cup and the pens on the desk.',
+             'Put the red pens in the cup and the notebooks on the desk.',
+             'Please put the pens in the cup and the notebooks on the desk.'] * 3
+    serial = [decide(gate, old, t).decision for t in texts]
+    with ThreadPoolExecutor(4) as pool:
+        parallel = list(pool.map(lambda t: decide(gate, old, t).decision, texts))
+    assert parallel == serial == ['rephrase', 'new', 'new', 'rephrase'] * 3

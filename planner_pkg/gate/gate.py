@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 import logging
+import threading
 import time
 from typing import Callable, Dict, Iterable, List, Optional, Sequence, Tuple
 
@@ -85,11 +86,13 @@ class SemanticGate:
                                         'safety_policy in the gate config or safety: false')
             self.policy = SafetyPolicy.from_yaml(path)
         self._vectors = _Vectors(embedder)
+        self._lock = threading.Lock()   # the vector store's miss set is per decision
 
     def warm_up(self) -> None:
         """Run the model and the parser once so the first real request is not slow."""
         text = 'Put the books on the shelf and the toys in the box.'
-        self._vectors.fetch([text])
+        with self._lock:
+            self._vectors.fetch([text])
         self._parse(text, ())
 
     # -- input checks -------------------------------------------------------------------
@@ -144,8 +147,9 @@ class SemanticGate:
                 return GateResult(REJECTED, 'unsafe', 0.0, '', cleaned, flags, violation.rule)
         if not history:
             return GateResult(NEW, 'no_history', 0.0, '', cleaned, flags)
-        comparisons, cosines = self._compare_all(old_parses, request, cleaned, history,
-                                                 receptacles)
+        with self._lock:
+            comparisons, cosines = self._compare_all(old_parses, request, cleaned, history,
+                                                     receptacles)
         best = int(np.argmax(cosines))
         same = [i for i, c in enumerate(comparisons) if c.same]
         if same:
@@ -184,8 +188,9 @@ class SemanticGate:
         history = self.history_texts(preference)
         if not cleaned or not history:
             return GateResult(NEW, 'no_history', 0.0, '', cleaned, [])
-        self._vectors.fetch([cleaned] + history)
-        cosines = [self._vectors(cleaned, h) for h in history]
+        with self._lock:
+            self._vectors.fetch([cleaned] + history)
+            cosines = [self._vectors(cleaned, h) for h in history]
         best = int(np.argmax(cosines))
         if cosines[best] >= self.config.baseline_threshold:
             return GateResult(REPHRASE, 'cosine', cosines[best], history[best], cleaned, [])
