@@ -1,8 +1,9 @@
 """Check the gate generalises, on held-out pairs written for this suite (none from the dev file).
 
 First runs, before any change made after seeing a set: set A 0.945 (52/55), set B 0.911 (41/45),
-set C 1.000 (38/38), set D 0.909 (30/33): 161/171 = 0.942 over first runs. A, B and D were then
-used for development, so they are regression tests now, not unseen sets.
+set C 1.000 (38/38), set D 0.909 (30/33), set E 0.889 (16/18): 177/189 = 0.937 over first runs,
+every first-run error a missed rephrasing. A, B, D and E were then used for development, so
+they are regression tests now, not unseen sets.
 The test asserts the issue's goal (>= 0.95) over each set and per-kind sanity.
 """
 
@@ -408,10 +409,50 @@ HELD_OUT_D = [
     _p('Put the mugs in the cupboard.', 'Put the pillows on the bed.', False, 'unrelated'),
 ]
 
+# A fifth set, mostly politeness and verb variety, written after the word lists were broadened;
+# its first run was 0.889 (16/18: "pop" and "shelve" read as nouns).
+HELD_OUT_E = [
+    _p('Put the gloves in the drawer.', "I'd be grateful if you could tuck the gloves into the "
+       'drawer.', True, 'filler'),
+    _p('Put the mail on the table.', 'No rush, but please set the mail on the table.', True,
+       'filler'),
+    _p('Put the pots in the cabinet.', 'Do me a favour and stash the pots in the cabinet.', True,
+       'filler'),
+    _p('Put the umbrella in the stand.', 'When you are done, pop the umbrella in the stand.',
+       True, 'filler'),
+    _p('Put the chargers in the drawer.', 'Is it possible to put the chargers in the drawer?',
+       True, 'filler'),
+    _p('Put the candles on the mantel.', 'Neatly arrange the candles on the mantel.', True,
+       'filler'),
+    _p('Put the books on the shelf.', 'Shelve the books on the shelf right away.', True,
+       'filler'),
+    _p('Put the scarves in the basket.', 'Scarves: basket, please.', True, 'filler'),
+    _p('Put the remotes on the coffee table.', 'Leave the remotes on the coffee table.', True,
+       'paraphrase'),
+    _p('Put the shirts in the closet and the socks in the drawer.',
+       'Shirts belong in the closet. Socks belong in the drawer.', True, 'word_order'),
+    _p('Put the paint cans in the garage.', 'Put the paint cans in the shed.', False,
+       'different_receptacle'),
+    _p('Put the apples in the bowl.', 'Put the green apples in the bowl.', False,
+       'added_detail'),
+    _p('Put the shoes on the rack.', 'Put the shoes on the rack, except the boots.', False,
+       'added_detail'),
+    _p('Put the hats on the shelf and the bags on the hook.',
+       'Put the bags on the shelf and the hats on the hook.', False, 'swapped_roles'),
+    _p('Put the plates in the cupboard.', 'Please stop putting the plates in the cupboard.',
+       False, 'negation'),
+    _p('Put the toys in the box.', 'Put the toys beside the box.', False,
+       'different_receptacle'),
+    _p('Put the mugs on the hooks.', 'Put the cups on the hooks.', False, 'different_object'),
+    _p('Put the mugs on the hooks.', 'Wash the mugs.', False, 'unrelated'),
+]
 
-@pytest.fixture(scope='module', params=['A', 'B', 'C', 'D'])
+SETS = {'A': HELD_OUT, 'B': HELD_OUT_B, 'C': HELD_OUT_C, 'D': HELD_OUT_D, 'E': HELD_OUT_E}
+
+
+@pytest.fixture(scope='module', params=sorted(SETS))
 def held_out_results(request):
-    pairs = {'A': HELD_OUT, 'B': HELD_OUT_B, 'C': HELD_OUT_C, 'D': HELD_OUT_D}[request.param]
+    pairs = SETS[request.param]
     results, markdown = run_gate_eval(pairs)
     return results, markdown
 

@@ -53,7 +53,10 @@ _BASE_VERBS = ('put', 'place', 'drop', 'store', 'set', 'lay', 'toss', 'throw', '
                'tuck', 'hang', 'move', 'bring', 'take', 'keep', 'leave', 'stow', 'pile',
                'arrange', 'organize', 'organise', 'return', 'carry', 'sort',
                'tidy', 'dump', 'slot', 'slide', 'pack', 'load', 'unload', 'deposit', 'belong',
-               'go', 'sit', 'stay', 'live', 'rest', 'park', 'lean', 'prop', 'position')
+               'go', 'sit', 'stay', 'live', 'rest', 'park', 'lean', 'prop', 'position',
+               'shift', 'transfer', 'insert', 'chuck', 'plop', 'plonk', 'settle', 'lodge',
+               'hide', 'gather', 'collect', 'display', 'clear', 'stick', 'shove', 'fit',
+               'squeeze', 'relocate', 'reposition', 'hang', 'belong', 'end', 'wind')
 _IRREGULAR_FORMS = ('threw', 'thrown', 'took', 'taken', 'brought', 'kept', 'left', 'laid',
                     'hung', 'went', 'gone', 'sat')
 
@@ -69,7 +72,8 @@ def _verb_forms(base: str) -> set:
 
 VERB_FORMS = frozenset(set().union(*(_verb_forms(v) for v in _BASE_VERBS))
                        | set(_IRREGULAR_FORMS)) - {'left', 'set', 'places', 'sites', 'slides',
-                                                   'sited', 'god'}
+                                                   'sited', 'god', 'ends', 'fits', 'sticks',
+                                                   'displays', 'winds'}
 VERBS = VERBS | VERB_FORMS
 FILLER = frozenset({
     'please', 'kindly', 'just', 'really', 'okay', 'ok', 'so', 'um', 'umm', 'uh', 'er', 'erm',
@@ -81,6 +85,13 @@ FILLER = frozenset({
     'carefully', 'properly', 'where', 'which', 'who', 'that', 'whose', 'all', 'each', 'every',
     'own', 'place', 'spot', 'area', 'proper', 'correct', 'appropriate', 'designated', 'usual',
     'once', 'again', 'sure', 'yes', 'yeah', 'hereby', 'except', 'mind', 'set',
+    'gently', 'quickly', 'immediately', 'promptly', 'tidily', 'safely', 'securely',
+    'correctly', 'simply', 'probably', 'definitely', 'certainly', 'honestly', 'absolutely',
+    'possibly', 'preferably', 'ideally', 'hopefully', 'typically', 'mostly', 'often',
+    'later', 'soon', 'today', 'tonight', 'tomorrow', 'afterwards', 'afterward', 'first',
+    'finally', 'eventually', 'straight', 'directly', 'literally', 'totally', 'completely',
+    'exactly', 'precisely', 'anyway', 'anyways', 'though', 'guess', 'think', 'suppose',
+    'reckon', 'mean', 'like', 'pls', 'plz', 'thx', 'ty',
 }) | DETERMINERS | PRONOUNS | VERBS | NEG_WORDS
 SIDE_WORDS = frozenset({'left', 'right', 'top', 'bottom', 'middle', 'upper', 'lower', 'front',
                         'back', 'first', 'second', 'third', 'last', 'other', 'big', 'small',
@@ -88,8 +99,13 @@ SIDE_WORDS = frozenset({'left', 'right', 'top', 'bottom', 'middle', 'upper', 'lo
 NP_STOP = (frozenset(CLAUSE_WORDS) | SINGLE_PREPS | VERBS | NEG_WORDS | RELATIVE | FILLER
            | {'next'}) - frozenset(
     {'other', 'back', 'place', 'spot', 'area', 'own', 'proper', 'usual', 'designated', 'set',
-     'file', 'end', 'rest', 'sort', 'pack'})
+     'display', 'first', 'stick', 'clear', 'end', 'fit',
+     'file', 'rest', 'sort', 'pack'})
 MAX_NP = 5
+# Imperatives that double as nouns: a verb only as the first word of a clause.
+LEADING_VERBS = frozenset({'pop', 'shelve', 'file', 'box', 'stack', 'stand', 'bin', 'bag',
+                           'pile', 'line', 'hang', 'set', 'store', 'stow', 'park', 'dump',
+                           'drop', 'place', 'put', 'slot', 'rack', 'hook', 'stick'})
 EVERYTHING = frozenset({'anything', 'everything', 'something', 'whatever'})
 # Spatial relation of a receptacle mention: in/on/into/at are one relation (tidying speech uses
 # them interchangeably); under, beside, behind, in front of and above are distinct placements.
@@ -314,6 +330,17 @@ def _resolve_receptacle(words: Tuple[str, ...], previous: Optional[Tuple[str, ..
     return words
 
 
+def _drop_leading_verb(clause: List[str]) -> List[str]:
+    """Drop an imperative verb that is also a noun ("pop the mugs ...", "shelve the books")."""
+    for i, tok in enumerate(clause):
+        if tok in FILLER and tok not in LEADING_VERBS:
+            continue
+        if tok in LEADING_VERBS and i + 1 < len(clause):
+            return clause[:i] + clause[i + 1:]
+        return clause
+    return clause
+
+
 @functools.lru_cache(maxsize=4096)
 def _parse_cached(text: str, known: FrozenSet[Tuple[str, ...]], lexicon: Lexicon) -> Request:
     toks = tokens(text.replace(UPDATE_SEPARATOR.strip(), '.'))
@@ -322,7 +349,7 @@ def _parse_cached(text: str, known: FrozenSet[Tuple[str, ...]], lexicon: Lexicon
     last_items: Optional[List[Item]] = None
     last_receptacle: Optional[Tuple[str, ...]] = None
     waiting: List[int] = []
-    clauses = _split_clauses(toks)
+    clauses = [_drop_leading_verb(c) for c in _split_clauses(toks)]
     found = [_find_mentions(clause, known, lexicon) for clause in clauses]
     for k, (clause, mentions) in enumerate(zip(clauses, found)):
         if not mentions:

@@ -71,6 +71,12 @@ _POLITE_PHRASES = [
     r"(do not|don't) forget to", r'(that would be |it is |it\'s )?(much|greatly) appreciated',
     r'i (would )?appreciate (it|that)', r'cheers', r'hey there', r'hi there',
     r'(let\'s|let us)', r'try to', r'for me', r'you know',
+    r'i(\'d| would) be (grateful|thankful)( if you( could)?)?', r'do me a favou?r and',
+    r'(would|will) it be possible (for you )?to', r'is it possible (for you )?to',
+    r'could you possibly', r'when you(\'re| are) free', r'at some point',
+    r'at your leisure', r'no (rush|hurry)', r'if (it|that)(\'s| is) (ok|okay|alright|fine)',
+    r'(as|when) (soon as )?you (can|get a chance)', r'(right|straight) away',
+    r'(once|when) you(\'re| are) (done|finished|ready)', r'in a (bit|moment|minute|sec|second)',
     r'i (think|guess|suppose)', r'from now on', r'(in|at) the end',
 ]
 _POLITE_RE = re.compile(r'\b(?:' + '|'.join(_POLITE_PHRASES) + r')\b')
