@@ -2,9 +2,10 @@
 # file. Regenerate with:
 #   python -m planner_pkg.gate.calibrate --pairs planner_pkg/data/semantic_pairs_dev.yml
 #     --out config/gate_calibration.yaml
-# (or the console script `planner-gate-calibrate`). Keys under `gate:` are GateConfig fields;
-# `calibration:` records how they were fitted and is ignored when loading.
+# (or the console script `planner-gate-calibrate`). Keys under `gate:` are GateConfig fields
+# (other keys there survive a re-run); `calibration:` records the fit, ignored when loading.
 gate:
+  torch_threads: 1
   item_threshold: 0.8
   head_threshold: 0.9
   receptacle_threshold: 0.8

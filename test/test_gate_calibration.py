@@ -70,3 +70,13 @@ def test_run_gate_eval_shape():
     row = results['per_pair'][3]
     assert row['same'] is False and row['gate_same'] is False
     assert '| **all** |' in markdown and 'baseline' in markdown
+
+
+def test_calibration_keeps_other_settings_of_the_file(tmp_path):
+    pairs_path, out = tmp_path / 'pairs.yml', tmp_path / 'gate.yaml'
+    write_pairs(pairs_path, PAIRS[2:])
+    out.write_text('gate:\n  torch_threads: 1\n  rate_limit: 7\n  item_threshold: 0.5\n')
+    assert main(['--pairs', str(pairs_path), '--out', str(out), '--sweeps', '1']) == 0
+    config = GateConfig.from_yaml(str(out))
+    assert (config.torch_threads, config.rate_limit) == (1, 7)
+    assert config.item_threshold == GateConfig().item_threshold

@@ -36,8 +36,8 @@ HEADER = """\
 # file. Regenerate with:
 #   python -m planner_pkg.gate.calibrate --pairs planner_pkg/data/semantic_pairs_dev.yml
 #     --out config/gate_calibration.yaml
-# (or the console script `planner-gate-calibrate`). Keys under `gate:` are GateConfig fields;
-# `calibration:` records how they were fitted and is ignored when loading.
+# (or the console script `planner-gate-calibrate`). Keys under `gate:` are GateConfig fields
+# (other keys there survive a re-run); `calibration:` records the fit, ignored when loading.
 """
 
 
@@ -97,11 +97,18 @@ def calibrate(pairs: Sequence[SentencePair], config: Optional[GateConfig] = None
 
 
 def write_calibration(path: str, thresholds: Thresholds, meta: Dict[str, object]) -> None:
-    """Write `thresholds` as GateConfig keys plus a `calibration` record, with the header."""
-    body = {
-        'gate': {f'{name}_threshold': float(getattr(thresholds, name)) for name in FIELDS},
-        'calibration': meta,
-    }
+    """Write `thresholds` as GateConfig keys plus a `calibration` record, with the header.
+
+    Other `gate:` keys already in the file (e.g. `torch_threads`) are kept.
+    """
+    settings: Dict[str, object] = {}
+    if os.path.isfile(path):
+        with open(path, encoding='utf-8') as handle:
+            previous = yaml.safe_load(handle) or {}
+        if isinstance(previous, dict) and isinstance(previous.get('gate'), dict):
+            settings.update(previous['gate'])
+    settings.update({f'{name}_threshold': float(getattr(thresholds, name)) for name in FIELDS})
+    body = {'gate': settings, 'calibration': meta}
     folder = os.path.dirname(path)
     if folder:
         os.makedirs(folder, exist_ok=True)

@@ -52,6 +52,9 @@ class GateConfig:
     safety: bool = True
     safety_policy: str = ''            # path; '' = the shipped config/safety_policy.yaml
     lexicon: str = ''                  # path; '' = the shipped planner_pkg/gate/lexicon.yaml
+    torch_threads: int = 0             # torch intra-op threads set by the gate (process-wide);
+    #                                    0 leaves torch's default. 1 is far faster on a busy
+    #                                    2-core machine (see planner_pkg/gate/bench.py)
 
     def __post_init__(self) -> None:
         """Check ranges so a bad file fails at load time with the field named."""
@@ -62,6 +65,8 @@ class GateConfig:
                 raise ValueError(f'gate config: {name} must be a cosine in [-1, 1], got {value!r}')
         if int(self.max_chars) < 1:
             raise ValueError('gate config: max_chars must be positive')
+        if int(self.torch_threads) < 0:
+            raise ValueError('gate config: torch_threads must be >= 0')
         if int(self.rate_limit) < 0 or float(self.rate_window) <= 0:
             raise ValueError('gate config: rate_limit must be >= 0 and rate_window > 0')
 

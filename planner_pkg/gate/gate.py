@@ -66,12 +66,22 @@ class _Vectors:
         return float(np.dot(va, vb))
 
 
+def _set_torch_threads(count: int) -> None:
+    import torch
+
+    if torch.get_num_threads() != count:
+        LOG.info('gate: torch intra-op threads %d -> %d', torch.get_num_threads(), count)
+        torch.set_num_threads(count)
+
+
 class SemanticGate:
     """Decide whether a request is new, a rephrasing of an accepted text, or rejected."""
 
     def __init__(self, config: Optional[GateConfig] = None, embedder=None,
                  clock: Callable[[], float] = time.monotonic) -> None:
         self.config = config or default_config()
+        if self.config.torch_threads > 0:
+            _set_torch_threads(self.config.torch_threads)
         if embedder is None:
             from planner_pkg.core.embeddings import shared_embedder
             embedder = shared_embedder()
