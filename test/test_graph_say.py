@@ -1,0 +1,46 @@
+"""`say` as a real process against the real graph: taken, rephrased, rejected, no gate."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import rosenv
+from test_graph_loop import REQUEST_SHELF, graph, scripted_file  # noqa: F401 (fixture)
+
+
+def say(domain: int, *args: str, timeout: float = 90.0) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, '-m', 'planner_pkg.nodes.say', *args],
+                          env=rosenv.child_env(domain), capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def test_say_prints_decisions_and_the_new_plan(graph):  # noqa: F811 (fixture)
+    probe = graph.probe
+    graph.start_graph(scripted_file(graph.folder), step_time=0.4)
+    graph.spin_until(lambda: probe.log['plan'], 60, 'the first plan')
+    graph.wait_up('semantic_gate', 'replanner', 'executor', 'summarizer')
+
+    taken = say(graph.domain, REQUEST_SHELF)
+    assert taken.returncode == 0, taken.stdout + taken.stderr
+    assert 'gate: new' in taken.stdout
+    assert 'plan revision 2 for preference revision 1' in taken.stdout
+    assert 'changes against plan revision 1' in taken.stdout
+    assert 'shelf' in taken.stdout
+
+    again = say(graph.domain, 'The toys go on the shelf, actually.')
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert 'gate: rephrase' in again.stdout and 'no replan' in again.stdout
+
+    rejected = say(graph.domain, '   ')
+    assert rejected.returncode == 1, rejected.stdout + rejected.stderr
+    assert 'rejected: empty' in rejected.stdout
+    graph.spin_until(lambda: len(probe.log['gate']) >= 3, 20, 'three gate decisions')
+    assert [p.revision for p in probe.log['plan']][-1] == 2
+
+
+def test_say_without_a_gate_exits_2_with_a_clear_message():
+    with rosenv.isolated_domain() as domain:
+        alone = say(domain, '--timeout', '2', 'put the toys on the shelf', timeout=60)
+    assert alone.returncode == 2
+    assert 'no semantic_gate is listening' in alone.stderr
