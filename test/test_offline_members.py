@@ -5,7 +5,7 @@ import pytest
 from planner_pkg.core.offline import OfflinePlanner
 from planner_pkg.core.offline.planner import category_members
 from planner_pkg.core.offline.vocabulary import load_vocabulary
-from planner_pkg.core.types import Preference, Scene
+from planner_pkg.core.types import Placement, Preference, Scene
 
 
 def test_every_category_has_several_members_and_names_are_lower_case():
@@ -36,3 +36,13 @@ def test_typical_members_separate_neighbouring_kitchen_categories(planner):
     got = planner.plan(scene, Preference(text=text, history=[text])).as_dict()
     assert got == {'soup bowl': 'cabinet', 'teacup': 'cabinet', 'saucer': 'cabinet',
                    'potato masher': 'drawer', 'basting brush': 'drawer'}
+
+
+def test_examples_alone_generalise_through_category_profiles(planner):
+    examples = [Placement('dinner plate', 'cabinet'), Placement('coffee mug', 'cabinet'),
+                Placement('spatula', 'drawer'), Placement('whisk', 'drawer')]
+    scene = Scene.of(['soup bowl', 'teacup', 'potato masher', 'pizza cutter', 'saucer'],
+                     ['cabinet', 'drawer'])
+    got = planner.plan(scene, Preference(text='', examples=examples)).as_dict()
+    assert got == {'soup bowl': 'cabinet', 'teacup': 'cabinet', 'potato masher': 'drawer',
+                   'pizza cutter': 'drawer', 'saucer': 'cabinet'}

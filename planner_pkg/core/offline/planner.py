@@ -67,7 +67,8 @@ class Options:
     member_top: int = 2            # the fit to members is the mean of the k closest members
     object_template: str = 'a {}, a kind of household item'  # an object, against a category
     category_template: str = 'a kind of {}'  # how a category phrase is embedded
-    modifier_members: bool = True  # "disposable dinnerware": members carry the modifier
+    modifier_members: bool = False  # "disposable dinnerware": members carry the modifier
+    profile_weight: float = 0.5    # share of concept-profile likeness in the example evidence
 
 
 @dataclass
@@ -187,10 +188,10 @@ class OfflinePlanner:
                 members[phrase] = found
                 texts.update(found)
         texts.update(opt.object_template.format(o) for o in objects)
+        texts.update(opt.object_template.format(e.object_name) for e in examples)
         texts.update(opt.category_template.format(p) for p in phrases)
         texts = sorted(texts)
-        matrix = self.embedder.encode(texts)
-        return _Context(dict(zip(texts, matrix)), opt, members)
+        return _Context(dict(zip(texts, _encode(self.embedder, texts))), opt, members)
 
     # ------------------------------------------------------------------ scoring
     def _score(self, objects, receptacles, reading: Reading, examples, ctx):
@@ -306,6 +307,28 @@ class OfflinePlanner:
             centroid /= np.linalg.norm(centroid) or 1.0
             out[:, j] = (1 - opt.centroid_share) * sims.max(axis=1) + \
                 opt.centroid_share * (obj @ centroid)
+        if opt.profile_weight:
+            out = (1 - opt.profile_weight) * out + opt.profile_weight * self._profile_scores(
+                objects, receptacles, groups, ctx)
+        return out
+
+    def _profile_scores(self, objects, receptacles, groups, ctx) -> np.ndarray:
+        """Return example evidence in concept space: how alike the objects' category fits are."""
+        opt = self.options
+        concepts = _concepts(self.embedder, opt)
+        names = sorted({x for members in groups.values() for x in members} | set(objects))
+        profile = dict(zip(names, concepts.profiles(names, ctx)))
+        obj = np.stack([profile[o] for o in objects])
+        out = np.zeros((len(objects), len(receptacles)))
+        for j, r in enumerate(receptacles):
+            members = groups.get(r)
+            if not members:
+                continue
+            vec = np.stack([profile[x] for x in members])
+            centroid = vec.mean(axis=0)
+            centroid /= np.linalg.norm(centroid) or 1.0
+            out[:, j] = (1 - opt.centroid_share) * (obj @ vec.T).max(axis=1) + \
+                opt.centroid_share * (obj @ centroid)
         return out
 
     # ------------------------------------------------------------------ updates
@@ -363,6 +386,16 @@ class OfflinePlanner:
                             choice[o] = receptacles[int(j)]
                             break
         return choice, member
+
+
+def _encode(embedder, texts: Sequence[str], chunk: int = 64) -> np.ndarray:
+    """Encode `texts` in chunks of similar length (less padding, several times faster)."""
+    order = sorted(range(len(texts)), key=lambda k: (len(texts[k]), texts[k]))
+    out = np.zeros((len(texts), embedder.dim), dtype=np.float32)
+    for start in range(0, len(order), chunk):
+        part = order[start:start + chunk]
+        out[part] = embedder.encode([texts[k] for k in part])
+    return out
 
 
 def _check(cancel: Optional[threading.Event]) -> None:
@@ -463,6 +496,46 @@ def _swap(reading: Reading, old_rules: Sequence[Rule], choice: Dict[str, str]) -
         return choice
     a, b = pair
     return {o: (b if r == a else a if r == b else r) for o, r in choice.items()}
+
+
+class _Concepts:
+    """Every vocabulary category with its typical members, embedded once per embedder."""
+
+    def __init__(self, embedder, opt: Options) -> None:
+        table = _member_index()
+        self.names = sorted(table)
+        self.opt = opt
+        members = sorted({m for name in self.names for m in table[name]})
+        at = {m: k for k, m in enumerate(members)}
+        self.name_vectors = _encode(embedder, [opt.category_template.format(n)
+                                               for n in self.names])
+        self.member_vectors = _encode(embedder, members)
+        self.index = [np.array([at[m] for m in table[n]]) for n in self.names]
+
+    def profiles(self, objects: Sequence[str], ctx: _Context) -> np.ndarray:
+        """Return unit, centred category-fit profiles of `objects` (one row each)."""
+        opt = self.opt
+        raw = np.stack([ctx.vectors[o] for o in objects])
+        templated = np.stack([ctx.vectors[opt.object_template.format(o)] for o in objects])
+        base = templated @ self.name_vectors.T
+        sims = raw @ self.member_vectors.T
+        k = max(1, opt.member_top)
+        near = np.stack([np.sort(sims[:, idx], axis=1)[:, -k:].mean(axis=1)
+                         for idx in self.index], axis=1)
+        fit = (1 - opt.member_weight) * base + opt.member_weight * near
+        fit -= fit.mean(axis=1, keepdims=True)
+        return fit / (np.linalg.norm(fit, axis=1, keepdims=True) + 1e-9)
+
+
+_CONCEPTS: Dict[Tuple[int, str, str, float, int], _Concepts] = {}
+
+
+def _concepts(embedder, opt: Options) -> _Concepts:
+    key = (id(embedder), opt.object_template, opt.category_template, opt.member_weight,
+           opt.member_top)
+    if key not in _CONCEPTS:
+        _CONCEPTS[key] = _Concepts(embedder, opt)
+    return _CONCEPTS[key]
 
 
 def category_members(phrase: str, with_modifier: bool = True) -> Tuple[str, ...]:
