@@ -84,17 +84,20 @@ def object_geometry(spec: ObjectSpec) -> ObjectGeometry:
         return ObjectGeometry(parts, 0.016 * s, grasp=(-0.03 * s, 0.0), grasp_yaw=math.pi / 2,
                               com=(-0.015 * s, 0.0, 0.0), grasp_width=0.032 * s)
     if spec.template == 'banana':
-        r, half = 0.017 * s, 0.035 * s
-        bend = math.radians(35.0)
+        # A straight middle long enough for the finger pads, two arms bent the same way; all
+        # three capsules have one radius, so the banana lies on all of them and cannot roll.
+        r, half, arm = 0.016 * s, 0.045 * s, 0.045 * s
+        bend = math.radians(30.0)
         parts = [Part(pb.GEOM_CAPSULE, (r, 2 * half), (0, 0, 0), _ALONG_X, c)]
         for side in (-1, 1):
             direction = side * math.cos(bend), math.sin(bend)
-            centre = (side * half + direction[0] * 0.03 * s, direction[1] * 0.03 * s, 0.0)
+            centre = (side * half + direction[0] * arm / 2, direction[1] * arm / 2, 0.0)
             yaw = math.atan2(direction[1], direction[0])
             orn = pb.getQuaternionFromEuler((0.0, math.pi / 2, yaw))
-            parts.append(Part(pb.GEOM_CAPSULE, (r * 0.9, 0.05 * s), centre, orn, c))
+            parts.append(Part(pb.GEOM_CAPSULE, (r, arm), centre, orn, c))
+        com_y = 2 * arm * (math.sin(bend) * arm / 2) / (2 * half + 2 * arm)
         return ObjectGeometry(parts, r, grasp=(0.0, 0.0), grasp_yaw=math.pi / 2,
-                              com=(0.0, 0.01 * s, 0.0), grasp_width=2 * r)
+                              com=(0.0, com_y, 0.0), grasp_width=2 * r)
     # car: body, cabin, four wheels
     dark = (0.1, 0.1, 0.1, 1.0)
     parts = [_box(0.055 * s, 0.025 * s, 0.015 * s, (0, 0, 0.027 * s), c),

@@ -318,10 +318,19 @@ def _free_spots(receptacles: Sequence[ReceptacleSpec],
         for k in range(n):
             angle = -ANGLE_MAX + (k + 0.5) * 2 * ANGLE_MAX / n
             x, y = polar(r, angle)
-            if all(_clear_of(rec, x, y, 0.07) for rec in receptacles):
+            if all(_clear_of(rec, x, y, _margin(rec)) for rec in receptacles):
                 spots.append((x, y))
         r += pitch * 0.9
     return spots
+
+
+def _margin(rec: ReceptacleSpec) -> float:
+    """Return how far an object stays from a receptacle's walls on the table.
+
+    Beside a wall taller than a lying object, the palm (about 11 cm either side of the grasp
+    point along the closing direction) would land on the wall, so keep a palm's length away.
+    """
+    return 0.105 if rec.floor + rec.wall > 0.04 else 0.07
 
 
 def _clear_of(rec: ReceptacleSpec, x: float, y: float, margin: float) -> bool:

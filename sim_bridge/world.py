@@ -174,7 +174,7 @@ class World:
         for j in FINGERS:
             pb.resetJointState(self.robot, j, FINGER_OPEN, physicsClientId=c)
             pb.changeDynamics(self.robot, j, lateralFriction=1.5, spinningFriction=0.02,
-                              frictionAnchor=1, physicsClientId=c)
+                              frictionAnchor=0, physicsClientId=c)
         self._finger_target = FINGER_OPEN
         self._finger_force = FINGER_FORCE
         self._arm_target = list(HOME_Q)
@@ -457,7 +457,7 @@ class World:
             return (obj.size[0],) * 3
         s = obj.size[0]
         return {'airplane': (0.097 * s, 0.08 * s, 0.03 * s),
-                'banana': (0.085 * s, 0.04 * s, 0.017 * s),
+                'banana': (0.1 * s, 0.04 * s, 0.016 * s),
                 'car': (0.055 * s, 0.035 * s, 0.034 * s)}[obj.template]
 
     def _comfortable(self, yaw: float, angle: float) -> float:
@@ -539,7 +539,8 @@ class World:
         half = np.array(rec.inner) / 2
         finger_z, palm_z = release_z - FINGER_BELOW, release_z + HAND_ABOVE
         # The hand must fit here again 12 mm lower, where it will grasp the object next time.
-        finger_z, palm_z = finger_z - 0.012, palm_z - 0.012
+        floor = shapes.floor_top(rec)
+        finger_z, palm_z = max(finger_z - 0.012, floor + 0.004), palm_z - 0.012
         fingers, palm = _hand_points(grasp.width)
         steps = [np.arange(-half[i] + 0.015, half[i] - 0.014, SLOT_STEP) for i in (0, 1)]
         cand = np.array([(x, y) for x in steps[0] for y in steps[1]])
@@ -869,8 +870,15 @@ class World:
         return all(touching)
 
     def _let_go(self, name: str, width: float) -> None:
+        """Open the fingers fully (an object must not stay pinched), then retreat home."""
         self._finger_target = min(FINGER_OPEN, width / 2 + 0.015)
-        self._run(0.25, 'release')
+        self._run(0.2, 'release')
+        for _ in range(int(0.5 / DT)):
+            opened = [pb.getJointState(self.robot, j, physicsClientId=self.client)[0]
+                      for j in FINGERS]
+            if min(opened) > self._finger_target - 0.003:
+                break
+            self._step('release')
         pos, yaw, q = self._ee_pose()
         up = self._line((pos, yaw, q), ((pos[0], pos[1], max(pos[2] + 0.08, TRAVEL_Z)), yaw),
                         0.4)

@@ -1,5 +1,6 @@
 # Default demo scene: a living-room coffee table with toys, fruit, books and two tricky shapes
-# (a toy airplane and an apple), and four receptacles around the Panda.
+# (a toy airplane and an apple), and four receptacles around the Panda.  The shelf is the
+# largest: in the demo it ends up holding the books and all the toys (six objects).
 # Units: metres and radians in the robot frame (base at the origin of the table top, facing +x).
 # Objects: shape box (size x y z) | cylinder (radius height) | sphere (radius) |
 #          compound (scale) with template airplane | banana | car.
@@ -104,9 +105,9 @@ receptacles:
 - name: shelf
   kind: shelf
   colour: [0.3, 0.35, 0.45, 1.0]
-  position: [0.5, -0.384]
+  position: [0.484, -0.372]
   yaw: -0.654
-  inner: [0.24, 0.42]
+  inner: [0.28, 0.46]
   wall: 0.015
   floor: 0.1
   capacity: 0
