@@ -39,6 +39,7 @@ fi
 "$VENV/bin/python" scripts/fix_ros_wheel_cmake.py >/dev/null
 
 export AMENT_PREFIX_PATH=$VENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}
+mkdir -p build
 msgs=$(digest msg_defs/CMakeLists.txt msg_defs/package.xml msg_defs/msg/*.msg)
 if ! fresh msgs "$msgs" || [ ! -d "$VENV/share/planner_msgs" ]; then
   say 'building planner_msgs into the venv'
