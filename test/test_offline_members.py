@@ -2,7 +2,7 @@
 
 import pytest
 
-from planner_pkg.core.offline import OfflinePlanner
+from planner_pkg.core.offline import OfflinePlanner, offline_summary
 from planner_pkg.core.offline.planner import category_members
 from planner_pkg.core.offline.vocabulary import load_vocabulary
 from planner_pkg.core.types import Placement, Preference, Scene
@@ -46,3 +46,11 @@ def test_examples_alone_generalise_through_category_profiles(planner):
     got = planner.plan(scene, Preference(text='', examples=examples)).as_dict()
     assert got == {'soup bowl': 'cabinet', 'teacup': 'cabinet', 'potato masher': 'drawer',
                    'pizza cutter': 'drawer', 'saucer': 'cabinet'}
+
+
+def test_summary_names_groups_with_general_household_categories(planner):
+    examples = [Placement('claw hammer', 'tool chest'), Placement('socket wrench', 'tool chest'),
+                Placement('stapler', 'desk'), Placement('sticky notes', 'desk'),
+                Placement('ballpoint pen', 'desk')]
+    summary = offline_summary(examples, ['tool chest', 'desk'], planner.embedder)
+    assert summary == 'Put tools in the tool chest and office supplies on the desk.'

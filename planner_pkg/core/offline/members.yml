@@ -2,43 +2,44 @@
 # common knowledge (not from any benchmark). The planner compares an object with a rule's
 # category phrase *and* with the typical members of that category, which separates membership
 # better than the category word alone ("utensils" vs "tableware": a spatula is like a whisk).
-# Each entry: names (the words people use for the category) and members.
+# Each entry: names (the words people use for the category; the first one names it in a
+# summary) and members.
 categories:
-  - names: [fruit, fruits, fresh fruit]
+  - names: [fruits, fruit, fresh fruit]
     members: [apple, banana, orange, pear, grapes, strawberry, peach, mango, lemon, pineapple,
               watermelon, kiwi, plum, cherries, blueberries]
-  - names: [vegetable, vegetables, veggies, greens]
+  - names: [vegetables, vegetable, veggies, greens]
     members: [carrot, broccoli, lettuce, tomato, cucumber, onion, potato, bell pepper, spinach,
               zucchini, celery, cabbage, garlic, corn, eggplant]
   - names: [produce, fresh produce, fruits and vegetables]
     members: [apple, banana, carrot, lettuce, tomato, onion, potato, avocado, lemon, berries]
-  - names: [snack, snacks, snack food, junk food]
+  - names: [snacks, snack, snack food, junk food]
     members: [potato chips, pretzels, crackers, popcorn, granola bar, cookies, trail mix,
               candy bar, tortilla chips, nuts, cheese puffs, rice cakes, beef jerky]
   - names: [sweets, candy, candies, treats, confectionery, sweet snacks]
     members: [chocolate bar, gummy bears, lollipop, jelly beans, candy bar, cookies,
               marshmallows, licorice, mints, caramel, cupcake, donut]
-  - names: [dessert, desserts, baked goods, pastries]
+  - names: [desserts, dessert, baked goods, pastries]
     members: [cake, cookies, brownie, pie, muffin, cupcake, croissant, donut, ice cream,
               pudding, cheesecake]
   - names: [bread, breads, bakery]
     members: [loaf of bread, bagel, baguette, tortillas, pita bread, rolls, english muffin,
               croissant]
-  - names: [breakfast food, breakfast foods, breakfast items, cereal, cereals]
+  - names: [breakfast foods, breakfast food, breakfast items, cereal, cereals]
     members: [cereal box, oatmeal, granola, pancake mix, waffles, maple syrup, eggs, bagel,
               jam, peanut butter]
-  - names: [grain, grains, dry goods, pantry staples, staples]
+  - names: [grains, grain, dry goods, pantry staples, staples]
     members: [rice, pasta, flour, oats, quinoa, couscous, lentils, beans, cornmeal, barley,
               sugar, cereal]
   - names: [pasta, noodles]
     members: [spaghetti, penne, macaroni, lasagna noodles, ramen noodles, fettuccine, egg noodles]
-  - names: [canned food, canned goods, cans, tinned food, canned items]
+  - names: [canned goods, canned food, cans, tinned food, canned items]
     members: [can of soup, canned beans, canned tuna, canned tomatoes, canned corn,
               canned peaches, can of chickpeas, canned soup]
-  - names: [condiment, condiments, sauces, dressings]
+  - names: [condiments, condiment, sauces, dressings]
     members: [ketchup, mustard, mayonnaise, soy sauce, hot sauce, salad dressing, barbecue sauce,
               relish, salsa, vinegar]
-  - names: [spice, spices, seasoning, seasonings, herbs]
+  - names: [spices, spice, seasoning, seasonings, herbs]
     members: [salt, black pepper, cinnamon, paprika, cumin, oregano, basil, chili powder,
               garlic powder, nutmeg, thyme]
   - names: [baking supplies, baking ingredients, baking goods]
@@ -57,7 +58,7 @@ categories:
   - names: [frozen food, frozen foods, frozen items]
     members: [ice cream, frozen pizza, frozen peas, ice pops, frozen waffles, frozen dinner,
               frozen berries]
-  - names: [drink, drinks, beverage, beverages]
+  - names: [drinks, drink, beverage, beverages]
     members: [bottle of water, soda can, juice box, orange juice, milk carton, coffee, tea,
               lemonade, sports drink, beer, wine bottle]
   - names: [alcohol, alcoholic drinks, liquor]
@@ -77,7 +78,7 @@ categories:
     members: [mug, cup, drinking glass, wine glass, tumbler, teacup, water bottle, coffee mug]
   - names: [cutlery, silverware, flatware, eating utensils]
     members: [fork, knife, spoon, teaspoon, butter knife, steak knife, soup spoon, chopsticks]
-  - names: [utensil, utensils, kitchen utensils, cooking utensils, kitchen tools]
+  - names: [utensils, utensil, kitchen utensils, cooking utensils, kitchen tools]
     members: [spatula, whisk, ladle, tongs, wooden spoon, peeler, can opener, measuring cups,
               grater, rolling pin, colander, slotted spoon]
   - names: [cookware, pots and pans, pots, pans]
@@ -85,7 +86,7 @@ categories:
               casserole dish, roasting pan, sauté pan]
   - names: [bakeware]
     members: [baking sheet, muffin tin, cake pan, loaf pan, pie dish, cookie sheet]
-  - names: [kitchen appliance, kitchen appliances, appliances, small appliances]
+  - names: [kitchen appliances, kitchen appliance, appliances, small appliances]
     members: [toaster, blender, coffee maker, microwave, kettle, mixer, food processor,
               slow cooker, rice cooker, air fryer]
   - names: [food storage, containers, food containers]
@@ -129,7 +130,7 @@ categories:
   - names: [bags, handbags, luggage]
     members: [backpack, purse, tote bag, suitcase, duffel bag, handbag, briefcase]
 
-  - names: [toy, toys, playthings, kids toys, children's toys]
+  - names: [toys, toy, playthings, kids toys, children's toys]
     members: [teddy bear, doll, toy car, lego bricks, action figure, puzzle, rubber duck,
               ball, yo-yo, toy train, building blocks, stuffed animal, jump rope]
   - names: [stuffed animals, plush toys, plushies, soft toys]
@@ -168,7 +169,7 @@ categories:
     members: [novel, paperback, textbook, cookbook, magazine, comic book, dictionary,
               hardcover book, notebook]
 
-  - names: [tool, tools, hand tools, hardware]
+  - names: [tools, tool, hand tools, hardware]
     members: [hammer, screwdriver, wrench, pliers, tape measure, drill, saw, level,
               utility knife, allen key, box cutter]
   - names: [fasteners, hardware parts]

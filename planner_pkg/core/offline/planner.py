@@ -511,23 +511,35 @@ class _Concepts:
                                                for n in self.names])
         self.member_vectors = _encode(embedder, members)
         self.index = [np.array([at[m] for m in table[n]]) for n in self.names]
+        display = _display_names()
+        self.display = [display[n] for n in self.names]
+
+    def fits(self, raw: np.ndarray, templated: np.ndarray) -> np.ndarray:
+        """Return objects x categories fits from plain and templated object vectors."""
+        opt = self.opt
+        base = templated @ self.name_vectors.T
+        sims = raw @ self.member_vectors.T
+        k = max(1, opt.member_top)
+        near = np.stack([np.sort(sims[:, idx], axis=1)[:, -k:].mean(axis=1)
+                         for idx in self.index], axis=1)
+        return (1 - opt.member_weight) * base + opt.member_weight * near
 
     def profiles(self, objects: Sequence[str], ctx: _Context) -> np.ndarray:
         """Return unit, centred category-fit profiles of `objects` (one row each)."""
         opt = self.opt
         raw = np.stack([ctx.vectors[o] for o in objects])
         templated = np.stack([ctx.vectors[opt.object_template.format(o)] for o in objects])
-        base = templated @ self.name_vectors.T
-        sims = raw @ self.member_vectors.T
-        k = max(1, opt.member_top)
-        near = np.stack([np.sort(sims[:, idx], axis=1)[:, -k:].mean(axis=1)
-                         for idx in self.index], axis=1)
-        fit = (1 - opt.member_weight) * base + opt.member_weight * near
+        fit = self.fits(raw, templated)
         fit -= fit.mean(axis=1, keepdims=True)
         return fit / (np.linalg.norm(fit, axis=1, keepdims=True) + 1e-9)
 
 
 _CONCEPTS: Dict[Tuple[int, str, str, float, int], _Concepts] = {}
+
+
+def concepts(embedder, opt: Optional[Options] = None) -> _Concepts:
+    """Return the embedded vocabulary categories (computed once per embedder and options)."""
+    return _concepts(embedder, opt or Options())
 
 
 def _concepts(embedder, opt: Options) -> _Concepts:
@@ -563,6 +575,15 @@ def _member_index() -> Dict[str, Tuple[str, ...]]:
         key = ' '.join(singular(t) for t in tokenize(name))
         index[key] = tuple(dict.fromkeys(index.get(key, ()) + members))
     return index
+
+
+@functools.lru_cache(maxsize=1)
+def _display_names() -> Dict[str, str]:
+    """Return member-index key -> the name a summary uses (the first name of its entry)."""
+    out: Dict[str, str] = {}
+    for name, shown in load_vocabulary().display_names.items():
+        out.setdefault(' '.join(singular(t) for t in tokenize(name)), shown)
+    return out
 
 
 def choose_receptacles(objects: Sequence[str], receptacles: Sequence[str],

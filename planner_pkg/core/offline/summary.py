@@ -1,11 +1,12 @@
 """Offline preference summaries: name each receptacle's example group with a category word.
 
 "banana, apple -> coffee table; Lego brick, toy car -> storage box" becomes "Put fruits on the
-coffee table and toys in the storage box." The category words come from a household vocabulary
-shipped as data (`categories.txt`); the word chosen for a group is the one closest to the
-group's embedding centroid and far from the other groups' centroids. An attribute shared by a
-whole group and absent from the others ("clean", "dark-colored", "plastic") is named instead
-when the groups share a noun.
+coffee table and toys in the storage box." The names are the household categories of the
+shipped vocabulary (`members.yml`); an object fits a category through the category word and
+its typical members, and a group is named by the category its members fit best on average and
+at the weakest, less how well the other groups fit it. An attribute shared by a whole group and
+absent from the others ("clean", "dark-colored", "plastic") is named instead when the groups
+share a noun.
 """
 
 from __future__ import annotations
@@ -31,36 +32,7 @@ def offline_summary(examples: Sequence[Placement], receptacles: Sequence[str],
     if embedder is None:
         from planner_pkg.core.embeddings import shared_embedder
         embedder = shared_embedder()
-    vocabulary = load_vocabulary()
-    words = list(vocabulary.categories)
-    word_vectors = embedder.encode(words)
-    # Plain words read better and generalise further than narrow compounds.
-    length_cost = np.array([0.04 * (len(w.split()) - 1) for w in words])
-    centroids, weakest = [], []
-    for r in order:
-        vectors = embedder.encode(groups[r])
-        centroid = vectors.mean(axis=0)
-        centroids.append(centroid / (np.linalg.norm(centroid) or 1.0))
-        weakest.append((word_vectors @ vectors.T).min(axis=1))
-    centroids = np.stack(centroids)
-    sims = word_vectors @ centroids.T  # words x groups
-    names: List[str] = []
-    used: set = set()
-    for j, r in enumerate(order):
-        others = np.delete(sims, j, axis=1)
-        rival = others.max(axis=1) if others.shape[1] else np.zeros(len(words))
-        # The word must fit the whole group (its weakest member too), not only its centre,
-        # and must not fit another group as well.
-        score = 0.5 * sims[:, j] + 0.5 * weakest[j] - 0.5 * rival - length_cost
-        attribute = _shared_attribute(groups, r)
-        for k in np.argsort(-score):
-            if words[k] not in used:
-                break
-        word = words[int(k)]
-        if attribute and attribute not in word:
-            word = f'{attribute} {_noun_of(word)}'
-        used.add(word)
-        names.append(word)
+    names = _group_names(groups, order, embedder)
     clauses = [f'{name} {_preposition(r)} {_article(r)}{r}' for name, r in zip(names, order)]
     if len(clauses) == 1:
         body = clauses[0]
@@ -68,6 +40,38 @@ def offline_summary(examples: Sequence[Placement], receptacles: Sequence[str],
         body = ', '.join(clauses[:-1]) + (',' if len(clauses) > 2 else '') + ' and ' + \
             clauses[-1]
     return f'Put {body}.'
+
+
+def _group_names(groups: Dict[str, List[str]], order: Sequence[str], embedder) -> List[str]:
+    """Return a category name for each group: fits all its members, not the other groups."""
+    from planner_pkg.core.offline.planner import Options, concepts
+
+    opt = Options()
+    table = concepts(embedder, opt)
+    fits = []
+    for r in order:
+        raw = embedder.encode(groups[r])
+        templated = embedder.encode([opt.object_template.format(o) for o in groups[r]])
+        fits.append(table.fits(raw, templated))
+    means = np.stack([f.mean(axis=0) for f in fits])
+    names: List[str] = []
+    used: set = set()
+    for j, r in enumerate(order):
+        rival = np.delete(means, j, axis=0).max(axis=0) if len(order) > 1 else 0.0
+        # The word must fit the whole group (its weakest member too), not only its centre,
+        # and must not fit another group as well.
+        score = _MEAN * means[j] + _WEAKEST * fits[j].min(axis=0) - _RIVAL * rival
+        word = next(table.display[int(k)] for k in np.argsort(-score)
+                    if table.display[int(k)] not in used)
+        attribute = _shared_attribute(groups, r)
+        if attribute and attribute not in word:
+            word = f'{attribute} {_noun_of(word)}'
+        used.add(word)
+        names.append(word)
+    return names
+
+
+_MEAN, _WEAKEST, _RIVAL = 0.5, 0.5, 0.5
 
 
 def _article(receptacle: str) -> str:

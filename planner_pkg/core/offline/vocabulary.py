@@ -11,7 +11,6 @@ import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 VOCABULARY_FILE = os.path.join(HERE, 'vocabulary.yml')
-CATEGORIES_FILE = os.path.join(HERE, 'categories.txt')
 MEMBERS_FILE = os.path.join(HERE, 'members.yml')
 
 
@@ -35,8 +34,8 @@ class Vocabulary:
     receptacle_synonyms: Dict[str, Tuple[str, ...]]
     poles: Tuple[AttributePole, ...]
     surface_receptacles: FrozenSet[str]
-    categories: Tuple[str, ...]
     members: Dict[str, Tuple[str, ...]] = field(default_factory=dict)
+    display_names: Dict[str, str] = field(default_factory=dict)  # name -> its entry's first
 
     @property
     def attribute_words(self) -> FrozenSet[str]:
@@ -65,9 +64,7 @@ def load_vocabulary() -> Vocabulary:
     for axis, sides in (raw.get('attributes') or {}).items():
         for name, spec in sides.items():
             poles.append(AttributePole(axis, name, _words(spec.get('words')), spec['text']))
-    with open(CATEGORIES_FILE, encoding='utf-8') as stream:
-        categories = tuple(line.strip() for line in stream
-                           if line.strip() and not line.startswith('#'))
+    members, display = _load_members()
     return Vocabulary(
         fillers=_words(raw.get('fillers')),
         generic_nouns=_words(raw.get('generic_nouns')),
@@ -77,19 +74,21 @@ def load_vocabulary() -> Vocabulary:
                              for k, v in (raw.get('receptacle_synonyms') or {}).items()},
         poles=tuple(poles),
         surface_receptacles=_words(raw.get('surface_receptacles')),
-        categories=categories,
-        members=_load_members(),
+        members=members,
+        display_names=display,
     )
 
 
-def _load_members() -> Dict[str, Tuple[str, ...]]:
-    """Return category name -> typical members, every name of an entry sharing its members."""
+def _load_members() -> Tuple[Dict[str, Tuple[str, ...]], Dict[str, str]]:
+    """Return category name -> typical members, and name -> the first name of its entry."""
     with open(MEMBERS_FILE, encoding='utf-8') as stream:
         raw = yaml.safe_load(stream) or {}
     out: Dict[str, Tuple[str, ...]] = {}
+    display: Dict[str, str] = {}
     for entry in raw.get('categories') or ():
         members = tuple(str(m).lower() for m in entry.get('members') or ())
-        for name in entry.get('names') or ():
-            name = str(name).lower()
+        names = [str(n).lower() for n in entry.get('names') or ()]
+        for name in names:
             out[name] = tuple(dict.fromkeys(out.get(name, ()) + members))
-    return out
+            display.setdefault(name, names[0])
+    return out, display
