@@ -90,6 +90,19 @@ def trial_scene(trial_seed: int) -> SceneSpec:
     return layout(spec, trial_seed)
 
 
+def choose_receptacle(rng: random.Random, names: Sequence[str], sent: Dict[str, int],
+                      exclude: str = '') -> str:
+    """Pick a random receptacle that has been sent fewer than `PER_RECEPTACLE` objects.
+
+    Counts the choice in `sent`.  If every other receptacle is at its limit (only possible
+    for a re-pick with few receptacles), any receptacle but `exclude` is chosen.
+    """
+    free = [r for r in names if r != exclude and sent.get(r, 0) < PER_RECEPTACLE]
+    choice = rng.choice(free or [r for r in names if r != exclude])
+    sent[choice] = sent.get(choice, 0) + 1
+    return choice
+
+
 def run_trial(trial: int, seed: int) -> List[Action]:
     """Run one trial and return its actions."""
     rng = random.Random(seed * 7919 + trial)
@@ -98,15 +111,12 @@ def run_trial(trial: int, seed: int) -> List[Action]:
     sent: Dict[str, int] = defaultdict(int)
     with World(spec, seed=seed) as world:
         for obj in spec.objects:
-            rec = rng.choice([r for r in world.receptacle_names if sent[r] < PER_RECEPTACLE])
-            sent[rec] += 1
+            rec = choose_receptacle(rng, world.receptacle_names, sent)
             actions.append(_act(world, trial, obj, rec, False))
         placed = [a for a in actions if a.success]
         if placed:
             a = rng.choice(placed)
-            other = rng.choice([r for r in world.receptacle_names
-                                if r != a.receptacle and sent[r] < PER_RECEPTACLE]
-                               or [r for r in world.receptacle_names if r != a.receptacle])
+            other = choose_receptacle(rng, world.receptacle_names, sent, exclude=a.receptacle)
             obj = next(o for o in spec.objects if o.name == a.object_name)
             actions.append(_act(world, trial, obj, other, True))
     return actions

@@ -525,16 +525,25 @@ class World:
         heights, clearance, origin, inner = self._height_map(rec, moving)
         floor = shapes.floor_top(rec)
         tallest = float(heights[inner].max())
-        low = floor + grasp.bottom + 0.012
+        cloud_z = self._world_cloud(moving)[:, 2]
+        tall = float(cloud_z.max() - cloud_z.min())
+        # A tall object is set down gently (fingers high above the floor) and, on a low-walled
+        # receptacle, away from the edge so that it stays inside if it topples.
+        gap = 0.004 if grasp.bottom > 0.04 else 0.012
+        tip = min(0.04, max(0.0, tall - rec.wall - 0.04) / 2)
+        low = floor + grasp.bottom + gap
         high = max(floor + rec.wall, tallest) + 0.008 - HAND_ABOVE
         releases = [low] + ([high] if high > low and high - grasp.bottom - floor < 0.07 else [])
-        for release_z in releases:
-            slots = self._slots_at(rec, grasp, footprint, heights, clearance, origin, release_z)
-            if slots:
-                return slots
+        for margin in sorted({SLOT_MARGIN + tip, SLOT_MARGIN}, reverse=True):
+            for release_z in releases:
+                slots = self._slots_at(rec, grasp, footprint, heights, clearance, origin,
+                                       release_z, margin)
+                if slots:
+                    return slots
         return []
+
     def _slots_at(self, rec: ReceptacleSpec, grasp: _Grasp, footprint: np.ndarray, heights,
-                  clearance, origin, release_z: float) -> List[_Slot]:
+                  clearance, origin, release_z: float, margin: float) -> List[_Slot]:
         n = np.array(heights.shape)
         half = np.array(rec.inner) / 2
         finger_z, palm_z = release_z - FINGER_BELOW, release_z + HAND_ABOVE
@@ -578,7 +587,7 @@ class World:
                 hand = np.stack([ax, [-ax[1], ax[0]]])          # rows: closing axis, across
                 f_top = lookup(heights, fingers @ hand @ to_local, 0.0).max(axis=1)
                 p_top = lookup(heights, palm @ hand @ to_local, 0.0).max(axis=1)
-                ok = near & (clear >= SLOT_MARGIN) & (f_top < finger_z - 0.002) & (
+                ok = near & (clear >= margin) & (f_top < finger_z - 0.002) & (
                     p_top < palm_z - 0.003)
                 for i in np.flatnonzero(ok):
                     found.append((-min(float(clear[i]), 0.015), float(corner[i]), i, yaw))

@@ -2,13 +2,14 @@
 
 import math
 import os
+import random
 
 import numpy as np
 from PIL import Image
 import pybullet as pb
 import pytest
 
-from sim_bridge import ObjectSpec, ReceptacleSpec, SceneSpec, World, load_scene
+from sim_bridge import ObjectSpec, ReceptacleSpec, SceneSpec, World, bench, load_scene
 from sim_bridge.spec import guess_object, scene_from_names
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -177,3 +178,125 @@ def test_scene_file_loads_and_validates(tmp_path):
     bad.write_text('objects:\n- {name: a, shape: blob}\nreceptacles: []\n')
     with pytest.raises(ValueError, match='unknown shape'):
         load_scene(str(bad))
+
+
+# --- reliability fixes (issue 5) ------------------------------------------------------------
+
+def test_three_large_objects_share_one_tray():
+    """A 0.40 x 0.28 m tray takes a toy airplane, a toy car and a paperback (true outlines)."""
+    spec = scene_from_names(['toy airplane', 'toy car', 'book'], ['tray'], seed=0)
+    assert spec.receptacles[0].inner == (0.28, 0.40)
+    with World(spec, seed=0) as w:
+        for name in w.object_names:
+            result = w.pick_and_place(name, 'tray')
+            assert result.success, (name, result)
+        assert set(w.placements().values()) == {'tray'}
+
+
+def test_long_carry_keeps_the_arm_in_its_home_posture(world):
+    """A carry from one side of the base to the other stays in one arm configuration."""
+    a, b = (0.0, -0.55, 0.12), (-0.1, 0.6, 0.06)
+    to_a = world._transit(world._ee_pose(), (a, world._comfortable(0.0, -math.pi / 2)), None)
+    assert to_a is not None
+    plan = world._transit(to_a[-1], (b, world._comfortable(0.3, math.atan2(b[1], b[0]))))
+    assert plan is not None
+    assert math.dist(world._fk(plan[-1][2])[0], b) < 0.006
+    q_end = plan[-1][2]
+    assert abs(q_end[0] - math.atan2(0.6, -0.1)) < 1.0 and abs(q_end[2]) < 1.0
+    steps = [max(abs(a - b) for a, b in zip(p[2], q[2])) for p, q in zip(plan, plan[1:])]
+    assert max(steps) < 0.6
+
+
+def test_ik_recovers_from_a_twisted_seed(world):
+    """A seed where joints 0 and 2 trade places still gives a sane solution."""
+    twisted = [2.9, 0.2, -2.2, -2.0, 0.0, 2.2, 0.8]
+    q = world._ik((0.45, 0.3, 0.05), 0.5, twisted)
+    assert q is not None
+    pos, _ = world._fk(q)
+    assert math.dist(pos, (0.45, 0.3, 0.05)) < 0.006
+
+
+def _overlaps(rec, lo, hi) -> bool:
+    corners = [(x, y) for x in (lo[0], hi[0]) for y in (lo[1], hi[1])]
+    corners.append(((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2))
+    for x, y in corners:
+        c, s = math.cos(rec.yaw), math.sin(rec.yaw)
+        dx, dy = x - rec.position[0], y - rec.position[1]
+        if abs(c * dx + s * dy) < rec.inner[0] / 2 and abs(-s * dx + c * dy) < rec.inner[1] / 2:
+            return True
+    return False
+
+
+def test_snapshot_parks_the_arm_clear_of_every_receptacle(tmp_path):
+    with World.from_file(LIVING_ROOM, seed=0) as w:
+        home_links = [pb.getAABB(w.robot, link, physicsClientId=w.client) for link in range(12)]
+        # At home the hand hangs over the table in front of the base.
+        assert any(lo[0] > 0.3 for lo, _ in home_links)
+        w.snapshot(str(tmp_path / 'top.png'), 'top')
+        for link in range(12):
+            lo, hi = pb.getAABB(w.robot, link, physicsClientId=w.client)
+            assert hi[0] < 0.3
+            for rec in w.spec.receptacles:
+                assert not _overlaps(rec, lo, hi), (link, rec.name)
+        # The arm comes back from its parking place for the next action.
+        assert w.pick_and_place('orange', 'fruit bowl').success
+
+
+def test_where_reads_the_true_shape_over_the_rim(world):
+    """An object whose centre is inside but which hangs over the wall is not 'in' it."""
+    body = world.body_id('toy block')
+    rec = world.receptacles['bin']
+    floor = 0.01
+    c, s = math.cos(rec.yaw), math.sin(rec.yaw)
+    # Resting on the floor just inside the long wall: in.
+    lx, ly = 0.0, rec.inner[1] / 2 - 0.03
+    x, y = rec.position[0] + c * lx - s * ly, rec.position[1] + s * lx + c * ly
+    pb.resetBasePositionAndOrientation(body, (x, y, floor + 0.026), (0, 0, 0, 1),
+                                       physicsClientId=world.client)
+    assert world.where('toy block') == 'bin'
+    # The same centre, tilted over the wall so that one side sticks out: not in.
+    lx, ly = 0.0, rec.inner[1] / 2 - 0.012
+    x, y = rec.position[0] + c * lx - s * ly, rec.position[1] + s * lx + c * ly
+    tilt = pb.getQuaternionFromEuler((0.0, 0.0, rec.yaw + math.pi / 4))
+    pb.resetBasePositionAndOrientation(body, (x, y, floor + 0.09), tilt,
+                                       physicsClientId=world.client)
+    assert world.where('toy block') is None
+
+
+def test_banana_lies_flat_and_does_not_roll_over():
+    with World.from_names(['banana'], ['tray'], seed=0) as w:
+        body = w.body_id('banana')
+        pb.resetBaseVelocity(body, (0, 0, 0), (3.0, 0.0, 0.0), physicsClientId=w.client)
+        w._run(1.0, 'settle')
+        orn = pb.getBasePositionAndOrientation(body, physicsClientId=w.client)[1]
+        up = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)[2, 2]
+        assert up > 0.97
+
+
+def test_bench_never_sends_a_receptacle_more_than_it_holds():
+    rng = random.Random(3)
+    sent = {}
+    names = ['tray', 'shelf', 'bin']
+    picks = [bench.choose_receptacle(rng, names, sent) for _ in range(6)]
+    assert max(picks.count(n) for n in names) <= bench.PER_RECEPTACLE
+    again = bench.choose_receptacle(rng, names, sent, exclude=picks[0])
+    assert again != picks[0]
+
+
+def test_living_room_demo_every_object_to_its_category_then_toys_to_the_shelf():
+    """The demo's whole tidy-up: toys, fruit, books, a bottle; then the toys move to the shelf."""
+    first = {'toy airplane': 'storage box', 'toy car': 'storage box',
+             'Lego brick': 'storage box', 'tennis ball': 'storage box', 'apple': 'fruit bowl',
+             'banana': 'fruit bowl', 'orange': 'fruit bowl', 'book': 'shelf',
+             'magazine': 'shelf', 'water bottle': 'recycling bin'}
+    toys = ['toy airplane', 'toy car', 'Lego brick', 'tennis ball']
+    with World.from_file(LIVING_ROOM, seed=0) as w:
+        assert set(first) == set(w.object_names)
+        for name, rec in first.items():
+            result = w.pick_and_place(name, rec)
+            assert result.success, (name, rec, result)
+        for name in toys:
+            result = w.pick_and_place(name, 'shelf')
+            assert result.success, (name, result)
+        final = dict(first, **{t: 'shelf' for t in toys})
+        assert w.placements() == final
