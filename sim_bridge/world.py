@@ -546,10 +546,14 @@ class World:
                   clearance, origin, release_z: float, margin: float) -> List[_Slot]:
         n = np.array(heights.shape)
         half = np.array(rec.inner) / 2
-        finger_z, palm_z = release_z - FINGER_BELOW, release_z + HAND_ABOVE
-        # The hand must fit here again 12 mm lower, where it will grasp the object next time.
         floor = shapes.floor_top(rec)
-        finger_z, palm_z = max(finger_z - 0.012, floor + 0.004), palm_z - 0.012
+        # The hand must fit at the release, fingertips never below the floor; a slot where it
+        # also fits at the grasp height (to pick the object up again later) is preferred.
+        finger_z = max(release_z - FINGER_BELOW, floor + 0.004)
+        palm_z = release_z + HAND_ABOVE
+        regrasp_z = floor + grasp.bottom
+        regrasp_finger = max(regrasp_z - FINGER_BELOW, floor + 0.004)
+        regrasp_palm = regrasp_z + HAND_ABOVE
         fingers, palm = _hand_points(grasp.width)
         steps = [np.arange(-half[i] + 0.015, half[i] - 0.014, SLOT_STEP) for i in (0, 1)]
         cand = np.array([(x, y) for x in steps[0] for y in steps[1]])
@@ -560,6 +564,8 @@ class World:
         corner = np.hypot(cand[:, 0] + half[0], cand[:, 1] + half[1])
         c_rec, s_rec = math.cos(rec.yaw), math.sin(rec.yaw)
         to_local = np.array([[c_rec, -s_rec], [s_rec, c_rec]])   # row vectors: world -> local
+        # For grasping again, allow the object to settle (roll, slide) a centimetre away.
+        slack = ndimage.maximum_filter(heights, size=2 * int(round(0.01 / CELL)) + 1)
 
         def lookup(table, offsets, fill):
             idx = np.floor((cand[:, None, :] + offsets[None, :, :] - origin) / CELL).astype(int)
@@ -589,12 +595,18 @@ class World:
                 p_top = lookup(heights, palm @ hand @ to_local, 0.0).max(axis=1)
                 ok = near & (clear >= margin) & (f_top < finger_z - 0.002) & (
                     p_top < palm_z - 0.003)
+                f_near = lookup(slack, fingers @ hand @ to_local, 0.0).max(axis=1)
+                p_near = lookup(slack, palm @ hand @ to_local, 0.0).max(axis=1)
+                again = (f_near < regrasp_finger - 0.002) & (p_near < regrasp_palm - 0.003)
                 for i in np.flatnonzero(ok):
-                    found.append((-min(float(clear[i]), 0.015), float(corner[i]), i, yaw))
+                    found.append((not again[i], -min(float(clear[i]), 0.015), float(corner[i]),
+                                  i, yaw))
         found.sort()
+        LOG.debug('%s at z %.3f: %d release poses, %d with room to grasp again', rec.name,
+                  release_z, len(found), sum(not f[0] for f in found))
         slots: List[_Slot] = []
         tried = 0
-        for _, _, i, yaw in found:
+        for _, _, _, i, yaw in found:
             wx, wy = world[i]
             if math.hypot(wx, wy) > 0.78:
                 continue
