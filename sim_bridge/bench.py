@@ -29,7 +29,7 @@ from sim_bridge.world import World
 
 SHAPE_CLASSES = ('box', 'cylinder', 'sphere', 'airplane', 'banana', 'car')
 # A trial sends at most this many objects to one receptacle (the re-pick included): three of
-# the largest shapes (toy airplane, toy car, paperback) fill a 0.40 x 0.28 m tray.
+# the largest shapes (toy airplane, toy car, paperback) fill a generated 0.42 x 0.30 m bin.
 PER_RECEPTACLE = 3
 RECEPTACLE_NAMES = ('tray', 'storage box', 'recycling bin', 'shelf', 'plastic box', 'basket')
 

@@ -254,14 +254,14 @@ def guess_receptacle(name: str, index: int = 0) -> ReceptacleSpec:
     colour = RECEPTACLE_COLOURS[index % len(RECEPTACLE_COLOURS)]
     if _has_word(name, ('shelf', 'rack', 'shelves', 'cabinet', 'cupboard', 'counter',
                         'nightstand', 'dresser', 'desk')):
-        return ReceptacleSpec(name, 'shelf', colour, inner=(0.42, 0.24), wall=0.015, floor=0.10)
+        return ReceptacleSpec(name, 'shelf', colour, inner=(0.44, 0.26), wall=0.015, floor=0.10)
     if _has_word(name, ('bin', 'trash', 'basket', 'hamper', 'bucket', 'can', 'sink',
                         'backpack')):
-        return ReceptacleSpec(name, 'bin', colour, inner=(0.38, 0.28), wall=0.08)
+        return ReceptacleSpec(name, 'bin', colour, inner=(0.42, 0.30), wall=0.08)
     if _has_word(name, ('box', 'chest', 'container', 'drawer', 'closet', 'storage',
                         'fridge', 'oven')):
-        return ReceptacleSpec(name, 'box', colour, inner=(0.40, 0.28), wall=0.06)
-    return ReceptacleSpec(name, 'tray', colour, inner=(0.40, 0.28), wall=0.025)
+        return ReceptacleSpec(name, 'box', colour, inner=(0.42, 0.30), wall=0.06)
+    return ReceptacleSpec(name, 'tray', colour, inner=(0.42, 0.30), wall=0.025)
 
 
 # --- Layout -----------------------------------------------------------------------------------

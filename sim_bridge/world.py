@@ -353,8 +353,7 @@ class World:
             self._let_go(name, grasp.width)
             raise _Abort('grasp_failed')
         # Re-plan the carry with the object as it actually sits between the fingers.
-        held_bottom = self._ee_pose()[0][2] - pb.getAABB(self._body[name],
-                                                           physicsClientId=self.client)[0][2]
+        held_bottom = self._ee_pose()[0][2] - float(self._world_cloud(name)[:, 2].min())
         grasp.bottom = max(held_bottom, FINGER_BELOW)
         footprint = self._footprint(name, None)
         better = self._find_slots(rec, grasp, footprint, name)
@@ -380,7 +379,9 @@ class World:
         obj = self.objects[name]
         geo = self._geometry[name]
         pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=self.client)
-        lo, hi = pb.getAABB(body, physicsClientId=self.client)
+        # Bounds of the true shape (PyBullet's box around a tilted compound is far too big).
+        cloud = self._world_cloud(name)
+        lo, hi = cloud.min(axis=0), cloud.max(axis=0)
         if lo[2] < -0.05 or math.hypot(pos[0], pos[1]) > 0.95:
             return None          # fell off the table
         rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)

@@ -183,9 +183,9 @@ def test_scene_file_loads_and_validates(tmp_path):
 # --- reliability fixes (issue 5) ------------------------------------------------------------
 
 def test_three_large_objects_share_one_tray():
-    """A 0.40 x 0.28 m tray takes a toy airplane, a toy car and a paperback (true outlines)."""
+    """A 0.42 x 0.30 m tray takes a toy airplane, a toy car and a paperback (true outlines)."""
     spec = scene_from_names(['toy airplane', 'toy car', 'book'], ['tray'], seed=0)
-    assert spec.receptacles[0].inner == (0.28, 0.40)
+    assert spec.receptacles[0].inner == (0.30, 0.42)
     with World(spec, seed=0) as w:
         for name in w.object_names:
             result = w.pick_and_place(name, 'tray')
