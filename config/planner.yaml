@@ -12,6 +12,7 @@ summarizer:
     model: ''
     scripted_file: ''
     base_url: ''
+    api_key_env: OPENAI_API_KEY
 
 semantic_gate:
   ros__parameters:
@@ -29,6 +30,7 @@ replanner:
     model: ''
     scripted_file: ''
     base_url: ''
+    api_key_env: OPENAI_API_KEY
     # Seconds before a planner call is abandoned and /planner_status says failed.
     plan_timeout: 60.0
     llm_delay: 0.0

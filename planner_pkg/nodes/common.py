@@ -203,17 +203,23 @@ def resolve_backend(name: str) -> tuple:
 
 
 def llm_options(backend: str, model: str = '', scripted_file: str = '',
-                base_url: str = '', timeout: float = 0.0) -> Dict[str, Any]:
-    """Return the keyword options `make_planner`/`summarize` take for a backend."""
+                base_url: str = '', timeout: float = 0.0,
+                api_key_env: str = '') -> Dict[str, Any]:
+    """Return the keyword options `make_planner`/`summarize` take for a backend.
+
+    `model` is a model name for gemini and openai, and a directory or GGUF path for local.
+    """
     options: Dict[str, Any] = {}
     if model:
-        options['model'] = model
+        options['path' if backend == 'local' else 'model'] = model
     if backend in ('scripted', 'replay'):
         if not scripted_file:
             raise ValueError(f'backend {backend} needs the scripted_file parameter')
         options['path'] = scripted_file
     if backend == 'openai' and base_url:
         options['base_url'] = base_url
+    if backend == 'openai' and api_key_env:
+        options['api_key_env'] = api_key_env
     if timeout > 0 and backend in ('gemini', 'openai'):
         options['timeout'] = timeout
     return options

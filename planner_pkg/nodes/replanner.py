@@ -58,6 +58,8 @@ PARAMS = [
     ParamSpec('model', '', 'Model name or path for the LLM backend ("" = its default).'),
     ParamSpec('scripted_file', '', 'Replies file for the scripted or replay backend.'),
     ParamSpec('base_url', '', 'Server URL for the openai backend ("" = its default).'),
+    ParamSpec('api_key_env', 'OPENAI_API_KEY', 'Environment variable holding the key of the '
+              'openai backend (a self-hosted server may need none).'),
     ParamSpec('plan_timeout', 60.0, 'Seconds before a planner call is abandoned (status '
               'failed); 0 disables the timeout.', at_least(0.0)),
     ParamSpec('llm_delay', 0.0, 'Extra seconds every planner call takes (a test aid to '
@@ -98,7 +100,7 @@ def build_planner(values: Dict[str, Any], logger=None) -> object:
     if logger is not None:
         logger.info(why)
     options = llm_options(backend, values['model'], values['scripted_file'],
-                          values['base_url'])
+                          values['base_url'], api_key_env=values['api_key_env'])
     planner = make_planner(backend=backend, strategy=values['strategy'],
                            self_repair=values['self_repair'], **options)
     if values['llm_delay'] > 0:

@@ -50,6 +50,8 @@ PARAMS = [
     ParamSpec('model', '', 'Model name or path for the LLM backend ("" = its default).'),
     ParamSpec('scripted_file', '', 'Replies file for the scripted or replay backend.'),
     ParamSpec('base_url', '', 'Server URL for the openai backend ("" = its default).'),
+    ParamSpec('api_key_env', 'OPENAI_API_KEY', 'Environment variable holding the key of the '
+              'openai backend (a self-hosted server may need none).'),
 ]
 
 Summarize = Any  # Callable[[Sequence[Placement], Sequence[str]], str]
@@ -77,7 +79,7 @@ def build_summarize(values: dict, logger=None) -> Summarize:
     if logger is not None:
         logger.info(why)
     options = llm_options(backend, values['model'], values['scripted_file'],
-                          values['base_url'])
+                          values['base_url'], api_key_env=values['api_key_env'])
 
     def run(examples: Sequence[Placement], receptacles: Sequence[str]) -> str:
         return summarize(examples, receptacles, backend=backend, **options)
