@@ -201,8 +201,10 @@ def build_object(client: int, spec: ObjectSpec, surface_z: float = 0.0) -> int:
                               baseVisualShapeIndex=vis, basePosition=pos,
                               baseOrientation=pb.getQuaternionFromEuler((0, 0, yaw)),
                               physicsClientId=client)
+    # Household balls and fruit are not perfect spheres: some rolling resistance stops them
+    # within a few centimetres instead of letting them roll into a corner.
     pb.changeDynamics(body, -1, lateralFriction=spec.friction, spinningFriction=0.003,
-                      rollingFriction=0.0004 if spec.shape == 'sphere' else 0.0001,
+                      rollingFriction=0.002 if spec.shape == 'sphere' else 0.0001,
                       restitution=0.0, linearDamping=0.05, angularDamping=0.1,
                       physicsClientId=client)
     return body

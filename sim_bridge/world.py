@@ -528,9 +528,10 @@ class World:
         tallest = float(heights[inner].max())
         cloud_z = self._world_cloud(moving)[:, 2]
         tall = float(cloud_z.max() - cloud_z.min())
-        # A tall object is set down gently (fingers high above the floor) and, on a low-walled
-        # receptacle, away from the edge so that it stays inside if it topples.
-        gap = 0.004 if grasp.bottom > 0.04 else 0.012
+        # An object held well above its bottom is set down gently (4 mm drop: the fingertips
+        # stay clear of the floor), so balls hardly roll; a tall one is also kept away from a
+        # low edge so that it stays inside if it topples.
+        gap = 0.004 if grasp.bottom >= FINGER_BELOW + 0.008 else 0.012
         tip = min(0.04, max(0.0, tall - rec.wall - 0.04) / 2)
         low = floor + grasp.bottom + gap
         high = max(floor + rec.wall, tallest) + 0.008 - HAND_ABOVE
