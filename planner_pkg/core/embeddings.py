@@ -91,7 +91,8 @@ class Embedder:
         """Return an (n, dim) array of unit vectors, one row per text, in order."""
         texts = list(texts)
         with self._lock:
-            missing = sorted({t for t in texts if t not in self._cache})
+            # Sorted by length so each batch pads to similar lengths, not to its longest text.
+            missing = sorted({t for t in texts if t not in self._cache}, key=lambda t: (len(t), t))
             for start in range(0, len(missing), batch_size):
                 chunk = missing[start:start + batch_size]
                 for text, vec in zip(chunk, self._encode_batch(chunk)):

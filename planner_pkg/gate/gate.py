@@ -10,7 +10,7 @@ from typing import Callable, Dict, Iterable, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from planner_pkg.core.types import Preference
+from planner_pkg.core.types import Preference, merge_texts
 from planner_pkg.gate.compare import Comparison, compare
 from planner_pkg.gate.config import SAFETY_FILE, GateConfig, default_config, find_config
 from planner_pkg.gate.parsing import Request, parse_request
@@ -126,9 +126,14 @@ class SemanticGate:
 
     @staticmethod
     def history_texts(preference: Preference) -> List[str]:
-        """Return the accepted texts to compare against: the history, then the merged text."""
+        """Return the accepted texts to compare against: the history, then the merged text.
+
+        The merged text is left out when it only joins the history (`merge_texts`): it says
+        nothing its parts do not, and embedding that ever-growing string cost every decision.
+        """
         texts: List[str] = []
-        for text in list(preference.history) + [preference.text]:
+        merged = [] if preference.text == merge_texts(preference.history) else [preference.text]
+        for text in list(preference.history) + merged:
             text = strip_controls(text or '')
             if text and text not in texts:
                 texts.append(text)
