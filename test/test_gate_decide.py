@@ -147,3 +147,15 @@ def test_concurrent_decisions_agree_with_serial_ones(gate):
     with ThreadPoolExecutor(4) as pool:
         parallel = list(pool.map(lambda t: decide(gate, old, t).decision, texts))
     assert parallel == serial == ['rephrase', 'new', 'new', 'rephrase'] * 3
+
+
+def test_history_texts_skip_the_merged_join_but_keep_a_distinct_text():
+    from planner_pkg.core.types import Preference
+    from planner_pkg.gate.gate import SemanticGate
+
+    pref = Preference(text='Put toys in the box.', history=['Put toys in the box.'])
+    pref = pref.with_update('Put books on the shelf.')
+    assert SemanticGate.history_texts(pref) == ['Put toys in the box.',
+                                                'Put books on the shelf.']
+    summary_only = Preference(text='Put fruit in the bowl.', history=[])
+    assert SemanticGate.history_texts(summary_only) == ['Put fruit in the bowl.']
