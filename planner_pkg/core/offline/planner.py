@@ -177,6 +177,11 @@ class OfflinePlanner:
                 texts.update(rule.examples)
         phrases.discard('')
         texts |= phrases
+        for reading in readings[1:]:
+            for rule in reading.rules:
+                for phrase in rule.phrases:
+                    named, siblings = sibling_members(phrase)
+                    texts.update(named + siblings)
         for pole in load_vocabulary().poles:
             texts.add(pole.text)
         texts.discard('')
@@ -367,7 +372,8 @@ class OfflinePlanner:
                 fit = self._rule_score(o, rule, ctx)
                 held = self._rule_score(o, current, ctx) if current is not None else \
                     opt.else_score
-                if fit >= held + opt.cover_margin and fit >= opt.cover_floor:
+                if fit >= held + opt.cover_margin and fit >= opt.cover_floor and \
+                        _beats_siblings(o, rule, ctx):
                     claim(o, fit, rule)
         for o, (_, rule) in claims.items():
             choice[o] = rule.receptacle
@@ -414,6 +420,43 @@ def _closest_rule(rule: Rule, old_rules: Sequence[Rule], ctx) -> Tuple[Optional[
         if sim > best_sim:
             best, best_sim = old, sim
     return best, best_sim
+
+
+def _beats_siblings(o: str, rule: Rule, ctx) -> bool:
+    """Return True unless `o` is more like a sibling of the rule's kind than like that kind.
+
+    "Old magazines" narrows reading material: a book fits "old magazines" better than it fits
+    "balls", but it is closer to a novel (a sibling of the magazine) than to a magazine, so it
+    is not one. Phrases that name no member of the vocabulary are not checked.
+    """
+    if rule.kind != 'plain':
+        return True
+    for phrase in rule.phrases:
+        named, siblings = sibling_members(phrase)
+        if not named:
+            return True
+        own = max([ctx.sim(o, phrase)] + [ctx.sim(o, m) for m in named])
+        if not siblings or own >= max(ctx.sim(o, m) for m in siblings):
+            return True
+    return False
+
+
+@functools.lru_cache(maxsize=512)
+def sibling_members(phrase: str) -> Tuple[Tuple[str, ...], Tuple[str, ...]]:
+    """Return the vocabulary members `phrase` names and their siblings (same categories).
+
+    "old magazines" names the member "magazine"; its siblings are the other members of the
+    categories that list it (novel, textbook, letter, ...), less any kind of magazine.
+    """
+    table = _member_index()
+    named = tuple(sorted({m for members in table.values() for m in members
+                          if mentions_object(m, phrase)}))
+    if not named:
+        return (), ()
+    siblings = {m for members in table.values() if set(members) & set(named)
+                for m in members
+                if not any(mentions_object(n, m) or mentions_object(m, n) for n in named)}
+    return named, tuple(sorted(siblings))
 
 
 def _narrows(rule: Rule, old: Rule) -> bool:

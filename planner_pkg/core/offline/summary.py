@@ -61,8 +61,9 @@ def _group_names(groups: Dict[str, List[str]], order: Sequence[str], embedder) -
         # The word must fit the whole group (its weakest member too), not only its centre,
         # and must not fit another group as well.
         score = _MEAN * means[j] + _WEAKEST * fits[j].min(axis=0) - _RIVAL * rival
-        word = next(table.display[int(k)] for k in np.argsort(-score)
-                    if table.display[int(k)] not in used)
+        ranked = [int(k) for k in np.argsort(-score) if table.display[int(k)] not in used]
+        chosen = _cover(fits[j], score, rival, ranked, table.display)
+        word = _join([table.display[k] for k in chosen])
         attribute = _shared_attribute(groups, r)
         if attribute and attribute not in word:
             word = f'{attribute} {_noun_of(word)}'
@@ -72,6 +73,50 @@ def _group_names(groups: Dict[str, List[str]], order: Sequence[str], embedder) -
 
 
 _MEAN, _WEAKEST, _RIVAL = 0.5, 0.5, 0.5
+_SPLIT_GAIN = 0.05   # a second category must improve the group's score this much
+_SPLIT_SUPPORT = 2   # ... and be the better name of at least this many of its examples
+_SPLIT_POOL = 10     # categories considered for a split (the best single names)
+_MAX_NAMES = 3
+
+
+def _cover(fit: np.ndarray, score: np.ndarray, rival: np.ndarray, ranked: Sequence[int],
+           display: Sequence[str]) -> List[int]:
+    """Return the categories that name a group: one, or more when one does not cover it.
+
+    `fit` is members x categories. A group of balls and books is not named "balls": a further
+    category joins when it is the better name of several examples (one example alone does not
+    make a category) and the group's score (mean and weakest member fit of the best name per
+    member, less the rivals' fit) rises clearly.
+    """
+    chosen = [ranked[0]]
+    current = float(score[ranked[0]])
+    pool = ranked[:_SPLIT_POOL]
+    while len(chosen) < _MAX_NAMES:
+        best = None
+        for k in pool:
+            if k in chosen or display[k] in {display[c] for c in chosen}:
+                continue
+            names = chosen + [k]
+            own = fit[:, names]
+            winner = own.argmax(axis=1)
+            if min(int((winner == n).sum()) for n in range(len(names))) < _SPLIT_SUPPORT:
+                continue
+            covered = own.max(axis=1)
+            against = float(np.max(rival[names])) if np.ndim(rival) else 0.0
+            value = _MEAN * covered.mean() + _WEAKEST * covered.min() - _RIVAL * against
+            if value >= current + _SPLIT_GAIN and (best is None or value > best[0]):
+                best = (value, k)
+        if best is None:
+            break
+        current, k = best
+        chosen.append(k)
+    return chosen
+
+
+def _join(words: Sequence[str]) -> str:
+    """Return "a", "a and b" or "a, b and c"."""
+    words = list(words)
+    return words[0] if len(words) == 1 else ', '.join(words[:-1]) + ' and ' + words[-1]
 
 
 def _article(receptacle: str) -> str:
