@@ -6,7 +6,9 @@
    run as separate processes on an isolated domain; a probe sends `--requests` distinct new
    requests one at a time and times publish -> the /plan for that preference revision.
 2. /action_done -> next action start: from the executor's own /action_done stamps
-   (start of a step = its stamp minus its wall_time), over consecutive steps while it had work.
+   (start of a step = its stamp minus its wall_time), over the consecutive steps of the first
+   plan, before any request arrives (a replan makes the executor wait at the boundary on
+   purpose, which is not overhead).
 3. With --demo: peak resident memory (max RSS) and wall time of `planner-demo --no-snapshots`,
    the whole graph in one process on the real PyBullet world.
 """
@@ -27,8 +29,8 @@ from typing import Dict, List
 
 import yaml
 
-OBJECTS = [f'{c} {k}' for c in ('red', 'blue', 'green', 'yellow') for k in
-           ('toy car', 'ball', 'book', 'cup', 'block')]
+OBJECTS = [f'{c} {k}' for c in ('red', 'blue', 'green', 'yellow', 'white', 'black') for k in
+           ('toy car', 'ball', 'book', 'cup', 'block', 'sock', 'pen', 'plate', 'towel', 'shoe')]
 RECEPTACLES = ['storage box', 'shelf', 'bin', 'tray']
 
 
@@ -126,6 +128,10 @@ def bench_latency(n: int, folder: str) -> Dict[str, float]:
         try:
             if not spin_until(lambda: plans and pub.get_subscription_count() > 0, 90):
                 raise RuntimeError('the graph did not come up within 90 s')
+            last = len(OBJECTS) - 1  # the probe may join after the first steps: wait for the last
+            if not spin_until(lambda: any(d.step_index == last for d in done), 120):
+                raise RuntimeError('the first plan did not finish within 120 s')
+            steady = list(done)
             latencies = []
             for text in requests(n):
                 seen = len(decisions)
@@ -153,13 +159,10 @@ def bench_latency(n: int, folder: str) -> Dict[str, float]:
     def stamp(msg) -> float:
         return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
 
-    gaps = []
-    for prev, nxt in zip(done, done[1:]):
-        if nxt.reason == 'already_in_place' or prev.reason == 'already_in_place':
-            continue
-        gap = (stamp(nxt) - nxt.wall_time - stamp(prev)) * 1000.0
-        if gap < 1000.0:  # longer gaps: the executor had no work (waiting for a plan)
-            gaps.append(gap)
+    gaps = [(stamp(nxt) - nxt.wall_time - stamp(prev)) * 1000.0
+            for prev, nxt in zip(steady, steady[1:])
+            if nxt.plan_revision == prev.plan_revision
+            and nxt.step_index == prev.step_index + 1]
     return {'requests': n, 'new_decisions': len(latencies),
             'plan_latency_ms_p50': round(percentile(latencies, 50), 2),
             'plan_latency_ms_p95': round(percentile(latencies, 95), 2),
