@@ -528,6 +528,7 @@ class World:
         tallest = float(heights[inner].max())
         cloud_z = self._world_cloud(moving)[:, 2]
         tall = float(cloud_z.max() - cloud_z.min())
+        keepout = self._keepout(rec, moving, heights.shape, origin)
         # An object held well above its bottom is set down gently (4 mm drop: the fingertips
         # stay clear of the floor), so balls hardly roll; a tall one is also kept away from a
         # low edge so that it stays inside if it topples.
@@ -539,13 +540,38 @@ class World:
         for margin in sorted({SLOT_MARGIN + tip, SLOT_MARGIN}, reverse=True):
             for release_z in releases:
                 slots = self._slots_at(rec, grasp, footprint, heights, clearance, origin,
-                                       release_z, margin)
+                                       release_z, margin, keepout - floor - tall)
                 if slots:
                     return slots
         return []
 
+    def _keepout(self, rec: ReceptacleSpec, moving: str, shape, origin) -> np.ndarray:
+        """Return, per cell, how low the hand comes there to grasp an object already inside.
+
+        A new object that rises above that height in such a cell would block the hand the next
+        time that neighbour is picked up (e.g. a bottle stood beside a toy airplane in a bin).
+        """
+        keepout = np.full(shape, np.inf)
+        n = np.array(shape)
+        for other in self.object_names:
+            if other == moving or self.where(other) != rec.name:
+                continue
+            g = self._plan_grasp(other)
+            if g is None:
+                continue
+            ax = np.array([math.cos(g.yaw), math.sin(g.yaw)])
+            hand = np.stack([ax, [-ax[1], ax[0]]])
+            fingers, palm = _hand_points(g.width)
+            for pts, z in ((fingers, g.z - FINGER_BELOW), (palm, g.z + HAND_ABOVE)):
+                local = self._to_local(rec, np.array(g.xy) + pts @ hand)
+                idx = np.clip(np.floor((local - origin) / CELL).astype(int), 0, n - 1)
+                keepout[idx[:, 0], idx[:, 1]] = np.minimum(keepout[idx[:, 0], idx[:, 1]], z)
+        return keepout
+
     def _slots_at(self, rec: ReceptacleSpec, grasp: _Grasp, footprint: np.ndarray, heights,
-                  clearance, origin, release_z: float, margin: float) -> List[_Slot]:
+                  clearance, origin, release_z: float, margin: float,
+                  headroom: np.ndarray) -> List[_Slot]:
+        """Rank release poses; `headroom` > 0 where the object would not block a neighbour."""
         n = np.array(heights.shape)
         half = np.array(rec.inner) / 2
         floor = shapes.floor_top(rec)
@@ -600,11 +626,12 @@ class World:
                 f_near = lookup(slack, fingers @ hand @ to_local, 0.0).max(axis=1)
                 p_near = lookup(slack, palm @ hand @ to_local, 0.0).max(axis=1)
                 again = (f_near < regrasp_finger - 0.002) & (p_near < regrasp_palm - 0.003)
+                again &= lookup(headroom, obj, np.inf).min(axis=1) > 0.003
                 for i in np.flatnonzero(ok):
                     found.append((not again[i], -min(float(clear[i]), 0.015), float(corner[i]),
                                   i, yaw))
         found.sort()
-        LOG.debug('%s at z %.3f: %d release poses, %d with room to grasp again', rec.name,
+        LOG.debug('%s at z %.3f: %d release poses, %d where all can be grasped again', rec.name,
                   release_z, len(found), sum(not f[0] for f in found))
         slots: List[_Slot] = []
         tried = 0
