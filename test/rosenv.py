@@ -15,10 +15,12 @@ def venv_prefix() -> str:
     return sys.prefix
 
 
-def child_env(domain_id: int, **extra: str) -> Dict[str, str]:
+def child_env(domain_id: int, source_tree: bool = True, **extra: str) -> Dict[str, str]:
     """Return a full copy of the environment for a ROS child process on `domain_id`.
 
     The full environment matters: the ROS wheels re-execute Python with LD_LIBRARY_PATH.
+    `source_tree` puts the repository first on PYTHONPATH (tests of the working tree); without
+    it the child runs only what is installed (tests of the installed layout).
     """
     env = dict(os.environ)
     prefixes = [p for p in env.get('AMENT_PREFIX_PATH', '').split(os.pathsep) if p]
@@ -29,8 +31,10 @@ def child_env(domain_id: int, **extra: str) -> Dict[str, str]:
         'ROS_DOMAIN_ID': str(domain_id),
         'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
         'PYTHONUNBUFFERED': '1',
-        'PYTHONPATH': os.pathsep.join(x for x in (REPO, env.get('PYTHONPATH', '')) if x),
     })
+    paths = [p for p in env.get('PYTHONPATH', '').split(os.pathsep)
+             if p and os.path.realpath(p) != os.path.realpath(REPO)]
+    env['PYTHONPATH'] = os.pathsep.join(([REPO] if source_tree else []) + paths)
     env.pop('ROS_LOCALHOST_ONLY', None)
     env.update(extra)
     return env
