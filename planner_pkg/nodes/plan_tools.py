@@ -88,7 +88,16 @@ def reworded(summary: str) -> str:
 
     body = summary.strip().rstrip('.!?').strip()
     body = re.sub(r'^(please\s+)?put\s+', '', body, flags=re.I)
-    clauses = [c.strip() for c in re.split(r',\s*(?:and\s+)?|\s+and\s+', body) if c.strip()]
+    placing = re.compile(r'\b(in|on|into|onto|inside|at|under|beside|next to)\b', re.I)
+    clauses = []
+    for part in re.split(r',\s*(?:and\s+)?', body):
+        # "A in X and B on Y" is two clauses; "balls and books on the shelf" is one.
+        pieces = re.split(r'\s+and\s+', part)
+        if len(pieces) > 1 and all(placing.search(p) for p in pieces):
+            clauses += pieces
+        else:
+            clauses.append(part)
+    clauses = [c.strip() for c in clauses if c.strip()]
     if len(clauses) > 1:
         clauses.reverse()
         body = ', '.join(clauses[:-1]) + ', and ' + clauses[-1]
