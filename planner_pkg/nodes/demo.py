@@ -210,6 +210,9 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
                         help='skip the per-step PNG snapshots (faster)')
     parser.add_argument('--timeout', type=float, default=600.0,
                         help='give up after this many seconds (default 600)')
+    parser.add_argument('--verbose', action='store_true',
+                        help="also show the nodes' own INFO logs (default: warnings only, so "
+                        'the timeline reads on its own; --interactive always shows them)')
     return parser.parse_args(argv)
 
 
@@ -221,6 +224,8 @@ def _ros_overrides(options: argparse.Namespace, examples_path: str, scene: str,
         args += ['-p', f'scene_file:={scene}']
     if steps_dir:
         args += ['-p', f'snapshot_dir:={steps_dir}']
+    if not (options.verbose or options.interactive):
+        args += ['--log-level', 'warn']
     return args
 
 
