@@ -76,3 +76,16 @@ def test_a_narrower_update_of_another_kind_leaves_its_siblings(planner):
     first, final = _replan(planner, ONE_NAME_SHELF, 'Put the comic books in the storage box.',
                            objects)
     assert {o for o in objects if final[o] != first[o]} == {'comic book'}
+
+
+def test_examples_alone_carry_an_attribute_that_sets_their_groups_apart():
+    examples = [Placement('white t-shirt', 'hamper'), Placement('ivory blouse', 'hamper'),
+                Placement('black t-shirt', 'laundry basket'),
+                Placement('dark brown leather jacket', 'laundry basket'),
+                Placement('clean mug', 'cabinet'), Placement('dry plate', 'cabinet')]
+    objects = ['white socks', 'beige pants', 'black jeans', 'navy sweater', 'light gray hoodie']
+    scene = Scene.of(objects, ['hamper', 'laundry basket', 'cabinet'])
+    plan = OfflinePlanner().plan(scene, Preference(text='', examples=examples))
+    assert plan.as_dict() == {'white socks': 'hamper', 'beige pants': 'hamper',
+                              'black jeans': 'laundry basket', 'navy sweater': 'laundry basket',
+                              'light gray hoodie': 'hamper'}

@@ -69,6 +69,7 @@ class Options:
     category_template: str = 'a kind of {}'  # how a category phrase is embedded
     modifier_members: bool = False  # "disposable dinnerware": members carry the modifier
     profile_weight: float = 0.5    # share of concept-profile likeness in the example evidence
+    example_attribute: float = 0.15  # weight of an attribute that sets example groups apart
 
 
 @dataclass
@@ -315,6 +316,34 @@ class OfflinePlanner:
         if opt.profile_weight:
             out = (1 - opt.profile_weight) * out + opt.profile_weight * self._profile_scores(
                 objects, receptacles, groups, ctx)
+        if opt.example_attribute:
+            out += opt.example_attribute * self._example_attributes(objects, receptacles,
+                                                                    groups, ctx)
+        return out
+
+    def _example_attributes(self, objects, receptacles, groups, ctx) -> np.ndarray:
+        """Return attribute evidence of the examples: "white t-shirt, ivory blouse -> hamper".
+
+        An axis counts when at least two groups each say one of its poles in every member's
+        name (light things here, dark things there); an object then leans to the groups whose
+        pole it has, and away from those whose pole it lacks.
+        """
+        out = np.zeros((len(objects), len(receptacles)))
+        vocabulary = load_vocabulary()
+        for axis in dict.fromkeys(p.axis for p in vocabulary.poles):
+            decided: Dict[int, AttributePole] = {}
+            for j, r in enumerate(receptacles):
+                members = groups.get(r)
+                if not members:
+                    continue
+                for pole in vocabulary.axis_poles(axis):
+                    if all(_cue(x, pole, axis) > 0 for x in members):
+                        decided[j] = pole
+                        break
+            if len({pole.name for pole in decided.values()}) < 2:
+                continue
+            for j, pole in decided.items():
+                out[:, j] += [_affinity(o, pole, axis, ctx, self.options) for o in objects]
         return out
 
     def _profile_scores(self, objects, receptacles, groups, ctx) -> np.ndarray:
