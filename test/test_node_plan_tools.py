@@ -19,3 +19,15 @@ def test_reworded_splits_two_clauses_joined_by_and():
 def test_reworded_single_clause_becomes_a_question():
     assert reworded('Put the shoes and socks on the rack.') == (
         'Could you put the shoes and socks on the rack?')
+
+
+def test_format_diff_names_dropped_objects_on_one_line():
+    from planner_pkg.nodes.plan_tools import diff_plans, format_diff
+
+    old = [('toy car', 'box'), ('book', 'shelf'), ('magazine', 'shelf'), ('pear', 'bowl')]
+    new = [('magazine', 'bin'), ('kiwi', 'bowl')]
+    assert format_diff(diff_plans(old, new)) == [
+        '  ~ magazine: shelf -> bin',
+        '  + kiwi -> bowl',
+        '  = no longer in the plan (done, or staying where they are): toy car, book, pear']
+    assert format_diff(diff_plans(old, old)) == ['  (no destination changed)']

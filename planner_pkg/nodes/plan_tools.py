@@ -48,11 +48,16 @@ def diff_plans(old: Optional[Sequence[Step]], new: Sequence[Step]) -> PlanDiff:
 
 
 def format_diff(diff: PlanDiff, indent: str = '  ') -> List[str]:
-    """Return readable lines: `~` changed, `+` added, `-` no longer in the plan."""
+    """Return readable lines: `~` changed, `+` added, `=` no longer in the plan.
+
+    After a replan most objects are already put away and drop out of the new plan; they are
+    named on one line instead of one line each.
+    """
     lines = [f'{indent}~ {obj}: {old} -> {new}' for obj, old, new in diff.changed]
     lines += [f'{indent}+ {obj} -> {r}' for obj, r in diff.added]
-    lines += [f'{indent}- {obj} (was -> {r}; done or no longer planned)'
-              for obj, r in diff.removed]
+    if diff.removed:
+        lines.append(f'{indent}= no longer in the plan (done, or staying where they are): '
+                     + ', '.join(obj for obj, _ in diff.removed))
     if not lines:
         lines.append(f'{indent}(no destination changed)')
     return lines
