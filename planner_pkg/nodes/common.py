@@ -246,6 +246,20 @@ def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None) -
         rclpy.try_shutdown()
 
 
+def run_node(factory: Callable[[], Node], args: Optional[Sequence[str]], node_name: str,
+             summary: str, specs: Sequence[ParamSpec] = ()) -> None:
+    """Be a node's console script: `--help`, or init, build with `factory`, spin, shut down."""
+    if wants_help(args, node_name, summary, specs):
+        return
+    rclpy.init(args=args)
+    try:
+        node = factory()
+    except Exception:
+        rclpy.try_shutdown()
+        raise
+    spin_node(node)
+
+
 def wants_help(args: Optional[Sequence[str]], node_name: str, summary: str,
                specs: Sequence[ParamSpec] = ()) -> bool:
     """Print usage and the parameters when the non-ROS arguments ask for --help."""

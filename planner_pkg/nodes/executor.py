@@ -18,7 +18,6 @@ from typing import Any, Dict, Optional
 from planner_msgs.msg import ActionDone, PlannerStatus
 from planner_msgs.msg import Plan as PlanMsg
 from planner_msgs.msg import Scene as SceneMsg
-import rclpy
 from rclpy.node import Node
 
 from planner_pkg.nodes.common import (
@@ -33,8 +32,7 @@ from planner_pkg.nodes.common import (
     config_path,
     declare_parameters,
     one_of,
-    spin_node,
-    wants_help,
+    run_node,
 )
 from planner_pkg.nodes.sequencer import NextStep, StepSequencer
 from planner_pkg.ros_conversions import action_done_msg, plan_from_msg, scene_to_msg
@@ -237,16 +235,8 @@ class ExecutorNode(Node):
 
 def main(args=None) -> None:
     """Run the executor node until Ctrl-C."""
-    if wants_help(args, NODE_NAME, 'run /plan on the simulated arm, publish /scene and '
-                  '/action_done', PARAMS):
-        return
-    rclpy.init(args=args)
-    try:
-        node = ExecutorNode()
-    except Exception:
-        rclpy.try_shutdown()
-        raise
-    spin_node(node)
+    run_node(ExecutorNode, args, NODE_NAME,
+             'run /plan on the simulated arm, publish /scene and /action_done', PARAMS)
 
 
 if __name__ == '__main__':

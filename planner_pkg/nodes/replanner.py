@@ -15,7 +15,6 @@ from planner_msgs.msg import ActionDone, PlannerStatus
 from planner_msgs.msg import Plan as PlanMsg
 from planner_msgs.msg import Preference as PreferenceMsg
 from planner_msgs.msg import Scene as SceneMsg
-import rclpy
 from rclpy.node import Node
 
 from planner_pkg.core.types import Plan, Preference, Scene
@@ -35,8 +34,7 @@ from planner_pkg.nodes.common import (
     llm_options,
     one_of,
     resolve_backend,
-    spin_node,
-    wants_help,
+    run_node,
 )
 from planner_pkg.nodes.coordinator import PlanCoordinator, PlanRequest
 from planner_pkg.ros_conversions import (
@@ -212,15 +210,7 @@ class ReplannerNode(Node):
 
 def main(args=None) -> None:
     """Run the replanner node until Ctrl-C."""
-    if wants_help(args, NODE_NAME, 'plan /scene + /preference into /plan', PARAMS):
-        return
-    rclpy.init(args=args)
-    try:
-        node = ReplannerNode()
-    except Exception:
-        rclpy.try_shutdown()
-        raise
-    spin_node(node)
+    run_node(ReplannerNode, args, NODE_NAME, 'plan /scene + /preference into /plan', PARAMS)
 
 
 if __name__ == '__main__':

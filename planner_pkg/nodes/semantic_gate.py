@@ -13,7 +13,6 @@ from typing import Any, List, Optional
 from planner_msgs.msg import GateDecision
 from planner_msgs.msg import Preference as PreferenceMsg
 from planner_msgs.msg import Scene as SceneMsg
-import rclpy
 from rclpy.node import Node
 from std_msgs.msg import String
 
@@ -29,8 +28,7 @@ from planner_pkg.nodes.common import (
     ParamSpec,
     at_least,
     declare_parameters,
-    spin_node,
-    wants_help,
+    run_node,
 )
 from planner_pkg.ros_conversions import gate_decision_msg, preference_from_msg, preference_to_msg
 
@@ -131,16 +129,8 @@ class SemanticGateNode(Node):
 
 def main(args=None) -> None:
     """Run the semantic gate node until Ctrl-C."""
-    if wants_help(args, NODE_NAME, 'gate /user_feedback into /gate_decision and /preference',
-                  PARAMS):
-        return
-    rclpy.init(args=args)
-    try:
-        node = SemanticGateNode()
-    except Exception:
-        rclpy.try_shutdown()
-        raise
-    spin_node(node)
+    run_node(SemanticGateNode, args, NODE_NAME,
+             'gate /user_feedback into /gate_decision and /preference', PARAMS)
 
 
 if __name__ == '__main__':

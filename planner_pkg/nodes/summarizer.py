@@ -13,7 +13,6 @@ from typing import Any, List, Optional, Sequence, Tuple
 
 from planner_msgs.msg import Preference as PreferenceMsg
 from planner_msgs.msg import Scene as SceneMsg
-import rclpy
 from rclpy.node import Node
 
 from planner_pkg.core.types import Placement, Preference
@@ -30,8 +29,7 @@ from planner_pkg.nodes.common import (
     one_of,
     parse_inline_examples,
     resolve_backend,
-    spin_node,
-    wants_help,
+    run_node,
 )
 from planner_pkg.ros_conversions import preference_to_msg
 
@@ -147,15 +145,8 @@ class SummarizerNode(Node):
 
 def main(args=None) -> None:
     """Run the summarizer node until Ctrl-C."""
-    if wants_help(args, NODE_NAME, 'summarise example placements into /preference', PARAMS):
-        return
-    rclpy.init(args=args)
-    try:
-        node = SummarizerNode()
-    except Exception:
-        rclpy.try_shutdown()
-        raise
-    spin_node(node)
+    run_node(SummarizerNode, args, NODE_NAME, 'summarise example placements into /preference',
+             PARAMS)
 
 
 if __name__ == '__main__':
