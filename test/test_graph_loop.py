@@ -230,8 +230,11 @@ def test_closed_loop_graph(graph):
     # A late-joining node receives the current state from the transient-local topics.
     late = Probe(graph.context, 'late_probe')
     graph.executor.add_node(late)
+    # /preference has two transient-local publishers (summarizer: revision 0, gate: 1) whose
+    # samples arrive independently: wait for the newest, do not assume an order.
     graph.spin_until(lambda: late.log['plan'] and late.log['scene'] and late.log['status']
-                     and late.log['pref'], 20, 'the late joiner to catch up')
+                     and any(p.revision == 1 for p in late.log['pref']), 20,
+                     'the late joiner to catch up')
     assert late.log['plan'][-1].revision == 2
     assert max(p.revision for p in late.log['pref']) == 1
     assert late.log['status'][-1].state == 'ready'
