@@ -40,6 +40,12 @@ ELSE_WORDS = {'else', 'rest', 'remaining', 'leftover', 'leftovers', 'everything'
 NEGATIONS = {'not', "don't", 'dont', 'never', 'no', "doesn't", 'doesnt', "shouldn't",
              'shouldnt', "mustn't", "can't", 'cannot', "aren't", "isn't", "won't"}
 EXCEPT_WORDS = {'except', 'besides', 'but'}
+# A modal ends the subject of a clause: "the fruit would spoil out there" is about fruit.
+MODALS = {'would', 'should', 'could', 'will', 'must', 'might', 'may', 'shall'}
+# "the pencil case, which is inside the backpack": the backpack only locates the case.
+RELATIVE_WORDS = {'which', 'that', 'where', 'is', 'are', 'sits', 'sit', 'stands', 'stand',
+                  'lives', 'located', 'kept', 'just', 'right', 'now'}
+ELLIPSIS_ENDS = {'one', 'ones'}
 
 
 @dataclass
@@ -153,6 +159,7 @@ def find_mentions(tokens: Sequence[str], receptacles: Sequence[str]) -> List[Men
             span_end = max([end] + [j + 1 for j in used])
             score = strength + matched - 0.5 * unmatched
             candidates.append(Mention(start, span_end, i, name, score))
+    candidates += _elliptic_mentions(tokens, receptacles)
     # Greedy: best-scoring, longest mentions first; no two mentions share a token.
     candidates.sort(key=lambda m: (-m.score, -(m.end - m.start), m.start))
     taken: List[Mention] = []
@@ -172,7 +179,41 @@ def find_mentions(tokens: Sequence[str], receptacles: Sequence[str]) -> List[Men
             between = [t for t in tokens[previous.end:mention.start] if t not in DETERMINERS]
             if previous.target and all(t in LOCATOR_PREPS for t in between) and between:
                 mention.target = False  # "the tray on the desk": the desk only locates the tray
+            relative = [t for t in tokens[previous.end:before] if t not in _PART_BREAK]
+            if relative and relative[0] in {'which', 'that', 'where'} and \
+                    all(t in RELATIVE_WORDS for t in relative):
+                mention.target = False
     return taken
+
+
+def _elliptic_mentions(tokens: Sequence[str], receptacles: Sequence[str]) -> List[Mention]:
+    """Return mentions by a modifier alone: "in the right one", "cans on the left".
+
+    Only after a target preposition, only when the modifier ends the phrase, and only when
+    one scene receptacle carries that modifier.
+    """
+    owners: Dict[str, List[str]] = {}
+    for name in receptacles:
+        words = _receptacle_words(name)
+        for word in words[:-1]:
+            if not word.isdigit():
+                owners.setdefault(word, []).append(name)
+    out = []
+    for i, token in enumerate(tokens):
+        names = owners.get(token, [])
+        if len(names) != 1:
+            continue
+        before = _skip_back(tokens, i)
+        if before < 0 or tokens[before] not in TARGET_PREPS or before == i - 1:
+            continue
+        end = i + 1
+        if end < len(tokens) and tokens[end] in ELLIPSIS_ENDS:
+            end += 1
+        elif end < len(tokens) and tokens[end] not in _PART_BREAK | _SENTENCE_END | {
+                'and', 'or', 'too', 'instead', 'now'}:
+            continue
+        out.append(Mention(i, end, i, names[0], 0.9))
+    return out
 
 
 def _noun_phrase(tokens: Sequence[str], head: int) -> Tuple[int, int]:
@@ -277,6 +318,8 @@ def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rul
             verb_part = part
         if all(t in PRONOUNS for t in content):
             continue
+        if chosen is None and _qualifier_only(content) and len(parts) > 1:
+            continue  # "dresses, light or dark, hang in": the noun is in another part
         chosen = part
         break
     flags_text = verb_part or []
@@ -287,7 +330,7 @@ def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rul
                     False, list(previous.examples), source)
         rule.negative = _negated(segment)
         return rule
-    words = list(chosen)
+    words = _subject(chosen)
     negative = _negated(flags_text)
     kind = 'plain'
     # 'non-food items', 'everything except food'
@@ -320,7 +363,7 @@ def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rul
                 kind, content = 'else', []
         if any(w in ELSE_WORDS - {'everything', 'anything'} for w in content) or \
                 content in (['everything'], ['anything']):
-            rest = [w for w in content if w not in ELSE_WORDS and w not in generic]
+            rest = _content([w for w in content if w not in ELSE_WORDS and w not in generic])
             kind = 'other' if rest else 'else'
             content = rest
     if kind == 'non':
@@ -344,6 +387,20 @@ def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rul
     category = ' '.join(content)
     return Rule(category, receptacle, _category_parts(content), kind, negative, examples,
                 source)
+
+
+def _qualifier_only(content: Sequence[str]) -> bool:
+    """Return True for a part of attribute words only ("light or dark")."""
+    adjectives = load_vocabulary().attribute_words
+    return all(w in adjectives or w in ('and', 'or') for w in content)
+
+
+def _subject(words: Sequence[str]) -> List[str]:
+    """Return the words before a modal verb once they hold content, else all words."""
+    for k, word in enumerate(words):
+        if word in MODALS and _content(words[:k]):
+            return list(words[:k])
+    return list(words)
 
 
 def _negated(words: Sequence[str]) -> bool:
