@@ -75,6 +75,9 @@ VERB_FORMS = frozenset(set().union(*(_verb_forms(v) for v in _BASE_VERBS))
                                                    'sited', 'god', 'ends', 'fits', 'sticks',
                                                    'displays', 'winds'}
 VERBS = VERBS | VERB_FORMS
+# Past participles of verbs that double as nouns: never a modifier ("the reports get filed").
+VERBS = VERBS | frozenset({'filed', 'shelved', 'binned', 'popped', 'racked', 'hooked',
+                           'parked', 'dumped', 'stowed', 'stacked', 'piled', 'slotted'})
 FILLER = frozenset({
     'please', 'kindly', 'just', 'really', 'okay', 'ok', 'so', 'um', 'umm', 'uh', 'er', 'erm',
     'hmm', 'hey', 'hi', 'hello', 'well', 'alright', 'actually', 'basically', 'maybe', 'then',
@@ -91,7 +94,7 @@ FILLER = frozenset({
     'later', 'soon', 'today', 'tonight', 'tomorrow', 'afterwards', 'afterward', 'first',
     'finally', 'eventually', 'straight', 'directly', 'literally', 'totally', 'completely',
     'exactly', 'precisely', 'anyway', 'anyways', 'though', 'guess', 'think', 'suppose',
-    'reckon', 'mean', 'like', 'pls', 'plz', 'thx', 'ty',
+    'reckon', 'mean', 'like', 'pls', 'plz', 'thx', 'ty', 'ta',
 }) | DETERMINERS | PRONOUNS | VERBS | NEG_WORDS
 SIDE_WORDS = frozenset({'left', 'right', 'top', 'bottom', 'middle', 'upper', 'lower', 'front',
                         'back', 'first', 'second', 'third', 'last', 'other', 'big', 'small',
@@ -106,6 +109,13 @@ MAX_NP = 5
 LEADING_VERBS = frozenset({'pop', 'shelve', 'file', 'box', 'stack', 'stand', 'bin', 'bag',
                            'pile', 'line', 'hang', 'set', 'store', 'stow', 'park', 'dump',
                            'drop', 'place', 'put', 'slot', 'rack', 'hook', 'stick'})
+# Discourse words that make up a clause on their own ("Right, so, ...", "... Ta.").
+DISCOURSE = frozenset({'right', 'ta', 'cheers', 'great', 'perfect', 'cool', 'fine', 'good',
+                       'lovely', 'brilliant', 'awesome', 'sorry', 'look', 'listen', 'oh', 'ah',
+                       'anyway', 'alright', 'okay', 'ok', 'so', 'well', 'now'})
+# Words before a modal 'can' ("you can put ..."); elsewhere 'can' is the noun.
+_MODAL_SUBJECTS = frozenset({'you', 'i', 'we', 'they', 'he', 'she', 'it', 'who', 'which',
+                             'that', 'one'})
 EVERYTHING = frozenset({'anything', 'everything', 'something', 'whatever'})
 # Spatial relation of a receptacle mention: in/on/into/at are one relation (tidying speech uses
 # them interchangeably); under, beside, behind, in front of and above are distinct placements.
@@ -169,9 +179,18 @@ class Request:
         return bool(self.assignments)
 
 
+def _modal_can(raw: Sequence[str], i: int) -> bool:
+    """Return True when raw[i] is the modal 'can' (not the noun, as in "the cans")."""
+    if raw[i] != 'can':
+        return False
+    after = raw[i + 1] if i + 1 < len(raw) else ''
+    return after in VERBS or (i > 0 and raw[i - 1] in _MODAL_SUBJECTS)
+
+
 def make_item(words: Sequence[str], lexicon: Lexicon) -> Optional[Item]:
     """Build an item from raw category words, or None when only filler is left."""
     raw = [w for w in words if w.isalnum()]
+    raw = [w for i, w in enumerate(raw) if not _modal_can(raw, i)]
     cut = next((i for i, w in enumerate(raw) if w in RELATIVE and i > 0), len(raw))
     parts = []
     for part in (raw[:cut], raw[cut:]):
@@ -301,7 +320,7 @@ def _split_clauses(toks: Sequence[str]) -> List[List[str]]:
                 clauses.append([])
         else:
             clauses[-1].append(tok)
-    return [c for c in clauses if c]
+    return [c for c in clauses if c and not all(t in DISCOURSE for t in c)]
 
 
 def _resolve_ones(items: List[Item], previous: Optional[Sequence[Item]],

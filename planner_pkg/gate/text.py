@@ -58,15 +58,16 @@ def is_instruction_like(text: str) -> bool:
 _POLITE_PHRASES = [
     r"if you (do not|don't|would not|wouldn't) mind", r'if (it is|it\'s) not too much trouble',
     r'if (at all )?possible', r'if you (can|could)',
-    r'when(ever)? you (get|have) (a|the) (chance|moment|minute|second)',
+    r'(if|when(ever)?|once) you (get|have|find) (a|the) (chance|moment|minute|min|second|sec|mo)',
     r'when(ever)? you can', r'at your (earliest )?convenience',
     r'thank you( (so|very) much)?( for (that|this|your help))?',
     r'thanks( (a lot|so much|a ton))?',
     r'(would|could|will) you (please )?be so kind (as to|and)', r'if you would be so kind',
     r'be so kind (as to|and)', r'would you (please )?mind',
     r'(could|can|would|will) you( please)?( kindly)?',
-    r'i(\'d| would) (like|love|want|prefer)( it if)? (you )?(to )?',
-    r'i (want|need) you to', r'i(\'d| would) appreciate( it)?( if you)?',
+    r'i(\'d| would) (really |so |much )?(like|love|want|prefer)( it if)? (you )?(to )?',
+    r'i (want|need) you to',
+    r'i(\'d| would) (really |truly |so |very much |greatly )?appreciate( it)?( if you)?',
     r'go ahead and', r'(make sure|be sure|remember) (to|that you|you)',
     r"(do not|don't) forget to", r'(that would be |it is |it\'s )?(much|greatly) appreciated',
     r'i (would )?appreciate (it|that)', r'cheers', r'hey there', r'hi there',
@@ -74,7 +75,8 @@ _POLITE_PHRASES = [
     r'i(\'d| would) be (grateful|thankful)( if you( could)?)?', r'do me a favou?r and',
     r'(would|will) it be possible (for you )?to', r'is it possible (for you )?to',
     r'could you possibly', r'when you(\'re| are) free', r'at some point',
-    r'at your leisure', r'no (rush|hurry)', r'if (it|that)(\'s| is) (ok|okay|alright|fine)',
+    r'at your leisure', r'no (rush|hurry)',
+    r'if (it|that|this)((\'s| is) (ok|okay|alright|all right|fine)| works| suits you| helps)',
     r'(as|when) (soon as )?you (can|get a chance)', r'(right|straight) away',
     r'(once|when) you(\'re| are) (done|finished|ready)', r'in a (bit|moment|minute|sec|second)',
     r'i (think|guess|suppose)', r'from now on', r'(in|at) the end',
@@ -98,6 +100,9 @@ _REWRITES = [
     (r'\btogether with\b', ' and '), (r'\bin addition to\b', ' and '),
     (r'\bon top of\b', ' on '), (r'\binside of\b', ' in '), (r'\boff of\b', ' off '),
     (r'\bthe user said\b', ' '),
+    # 'left' as a verb, not a side: "are left out", "left lying around".
+    (r'\b(is|are|was|were|be|been|being|get|gets|got|getting) left\b', r' \1 '),
+    (r'\bleft (out|lying|around|about)\b', r' \1 '),
 ]
 _TOKEN_RE = re.compile(r'[a-z0-9]+|[,.;:!?]')
 
