@@ -12,6 +12,8 @@ filler 0.25 / 0.75 (unknown filler clauses: 'if you get a sec', 'for me? Ta', 'I
 appreciate it if', 'I guess', 'if that works'), paraphrase 1.00 / 0.67 ('get filed',
 'whenever ... left out, they should be tidied away'), every not-same kind 1.00.
 This is the honest generalisation estimate; after the fixes these sets are regression tests.
+After the fixes (British/American word groups, filler clauses, 'left out' / 'get filed' as
+verbs, noun 'can'): F 1.000, G 1.000; the dev set and sets A-E stay at their figures.
 """
 
 from collections import defaultdict

@@ -102,7 +102,8 @@ _REWRITES = [
     (r'\bthe user said\b', ' '),
     # 'left' as a verb, not a side: "are left out", "left lying around".
     (r'\b(is|are|was|were|be|been|being|get|gets|got|getting) left\b', r' \1 '),
-    (r'\bleft (out|lying|around|about)\b', r' \1 '),
+    (r'\b(left )?(lying|sitting) (around|about)\b', ' out '),
+    (r'\bleft (out|around|about|behind)\b', ' out '),
 ]
 _TOKEN_RE = re.compile(r'[a-z0-9]+|[,.;:!?]')
 
