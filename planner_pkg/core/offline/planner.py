@@ -29,6 +29,7 @@ from planner_pkg.core.offline.language import (
     Reading,
     Rule,
     mentions_object,
+    name_tokens,
     read_preference,
     singular,
     tokenize,
@@ -380,9 +381,26 @@ class OfflinePlanner:
             if o not in claims or strength > claims[o][0]:
                 claims[o] = (strength, rule)
 
-        for rule in positive:
+        # "Other X" and "everything else" take only what the update's own plain clauses
+        # leave, so they come last; beside them, a plain clause is a part carved out of the
+        # old group ("textbooks on the bookshelf, other books stay"), not a restatement.
+        plain = [r for r in positive if r.kind not in ('other', 'else')]
+        rest = [r for r in positive if r.kind in ('other', 'else')]
+        for rule in plain + rest:
+            if rule.kind == 'else':
+                # "Everything goes into the hamper": every object the update leaves unnamed.
+                for o in objects:
+                    if o not in claims or claims[o][1].kind == 'else':
+                        claim(o, opt.else_score, rule)
+                continue
+            if rule.kind == 'other' and plain:
+                taken = {o for o, (_, r) in claims.items() if r.kind == 'plain'}
+            else:
+                taken = set()
             if rule.examples:
                 for o in objects:
+                    if o in taken:
+                        continue
                     named = [e for e in rule.examples if mentions_object(e, o)]
                     near = max((ctx.sim(o, e) for e in rule.examples), default=0.0)
                     if named or near >= opt.named_near:
@@ -390,9 +408,14 @@ class OfflinePlanner:
                 continue
             old, closeness = _closest_rule(rule, old_rules, ctx)
             restated = old is not None and closeness >= opt.restate_threshold and \
-                not _narrows(rule, old)
+                not _narrows(rule, old) and not (rule.kind == 'plain' and rest)
             for o in objects:
+                if o in taken:
+                    continue
                 current = member.get(o)
+                if rule.kind == 'plain' and any(_names_head(p, o) for p in rule.phrases):
+                    claim(o, 2.0, rule)  # the object's own name: "textbooks" -> "textbook"
+                    continue
                 if restated and current is old:
                     claim(o, 1.0 + closeness, rule)
                     continue
@@ -451,6 +474,15 @@ def _closest_rule(rule: Rule, old_rules: Sequence[Rule], ctx) -> Tuple[Optional[
     return best, best_sim
 
 
+def _names_head(phrase: str, o: str) -> bool:
+    """Return True when `phrase` names the object's head noun ("textbooks": "math textbook").
+
+    A noun that only modifies the object ("dresses": "dress socks") does not count.
+    """
+    words, name = name_tokens(phrase), name_tokens(o)
+    return bool(words) and bool(name) and words[-1] == name[-1] and mentions_object(phrase, o)
+
+
 def _beats_siblings(o: str, rule: Rule, ctx) -> bool:
     """Return True unless `o` is more like a sibling of the rule's kind than like that kind.
 
@@ -492,7 +524,12 @@ def _narrows(rule: Rule, old: Rule) -> bool:
     """Return True when `rule` names a part of `old` ("small snow gear" of "snow gear")."""
     new_words = set(tokenize(rule.category))
     old_words = set(tokenize(old.category))
-    return bool(old_words) and old_words < new_words
+    if old_words and old_words < new_words:
+        return True
+    # "pencils" of "textbooks and pencils": some of the old rule's categories only.
+    new_parts = {' '.join(name_tokens(p)) for p in rule.phrases}
+    old_parts = {' '.join(name_tokens(p)) for p in old.phrases}
+    return len(old_parts) > 1 and bool(new_parts) and new_parts < old_parts
 
 
 def _rule_poles(rule: Rule) -> Dict[str, AttributePole]:
