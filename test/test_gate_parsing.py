@@ -108,3 +108,8 @@ def test_british_and_american_words_fold_together():
     assert rules('Put the nappies in the basket.') == rules('Put the diapers in the basket.')
     assert rules('Put the torch in the drawer.') == rules('Put the flashlight in the drawer.')
     assert rules('Put the grey mugs in the sink.') == rules('Put the gray mugs in the sink.')
+
+
+def test_not_there_negates_the_last_receptacle():
+    assert rules('Keep the boots in the hall cupboard? No, not there.') == [
+        (('boot',), 'hall cupboard', False), (('boot',), 'hall cupboard', True)]

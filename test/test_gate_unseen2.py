@@ -14,6 +14,9 @@ appreciate it if', 'I guess', 'if that works'), paraphrase 1.00 / 0.67 ('get fil
 This is the honest generalisation estimate; after the fixes these sets are regression tests.
 After the fixes (British/American word groups, filler clauses, 'left out' / 'get filed' as
 verbs, noun 'can'): F 1.000, G 1.000; the dev set and sets A-E stay at their figures.
+Set H (16 pairs, written after those fixes) first run: 0.875 (14/16): 'washing' for laundry
+unknown (paraphrase) and '..., No, not there.' read as a rephrasing (negation); after adding
+the word and the 'not there' rule: 1.000.
 """
 
 from collections import defaultdict
@@ -234,7 +237,59 @@ SET_G = [
        'unrelated'),
 ]
 
-SETS = {'F': SET_F, 'G': SET_G}
+# A third, smaller probe (laundry, hall, living room), run once after F and G were fixed.
+SET_H = [
+    _p('Chuck the empty bottles in the recycling.',
+       'Throw the empty bottles into the recycling bin.',
+       True, 'synonym'),
+    _p('Put the hoover in the cupboard under the stairs.',
+       'Put the vacuum cleaner in the cupboard under the stairs.',
+       True, 'synonym'),
+    _p('Stick the post on the hall table.',
+       'Put the mail on the hall table.',
+       True, 'synonym'),
+    _p('Put the jigsaws in the cabinet and the cards in the tin.',
+       'The cards go in the tin; the jigsaws go in the cabinet.',
+       True, 'word_order'),
+    _p('Keep the dog leads on the hook by the door.',
+       'The dog leads are kept on the hook by the door.',
+       True, 'paraphrase'),
+    _p('Put the clean laundry on the bed.',
+       'Any washing that is clean should end up on the bed.',
+       True, 'paraphrase'),
+    _p('Where should the umbrellas go? In the stand.',
+       'Put the umbrellas in the stand.',
+       True, 'paraphrase'),
+    _p('Put the remote on the coffee table.',
+       'Oh, and could you put the remote on the coffee table when you are done? Cheers!',
+       True, 'filler'),
+    _p('Keep the trainers on the shoe rack.',
+       'Ideally, the trainers should be kept on the shoe rack, thanks.',
+       True, 'filler'),
+    _p('Put the mugs on the shelf and the bowls in the cupboard.',
+       'Put the bowls on the shelf and the mugs in the cupboard.',
+       False, 'swapped_roles'),
+    _p('Put the keys in the bowl.',
+       'The keys should no longer be put in the bowl.',
+       False, 'negation'),
+    _p('Store the blankets in the ottoman.',
+       'Store the blankets in the ottoman? No, not there.',
+       False, 'negation'),
+    _p('Put the candles on the mantelpiece.',
+       'Put the matches on the mantelpiece.',
+       False, 'different_object'),
+    _p('Put the laundry in the hamper.',
+       'Put the laundry in the washing machine instead.',
+       False, 'different_receptacle'),
+    _p('Put the magazines in the rack.',
+       'Put the old magazines in the rack.',
+       False, 'added_detail'),
+    _p('Put the magazines in the rack.',
+       'Can you water the plants?',
+       False, 'unrelated'),
+]
+
+SETS = {'F': SET_F, 'G': SET_G, 'H': SET_H}
 
 
 @pytest.fixture(scope='module', params=sorted(SETS))

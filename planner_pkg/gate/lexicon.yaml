@@ -45,6 +45,7 @@ receptacle_synonyms:
 synonyms:
   - [item, thing, object, stuff, belonging, piece, article, one]
   - [clothes, clothing, garment, apparel, outfit, attire]
+  - [laundry, washing]
   - [sneaker, trainer, running shoe, tennis shoe, gym shoe, kick]
   - [pants, trousers, slacks]
   - [sweater, jumper, pullover]

@@ -373,6 +373,12 @@ def _parse_cached(text: str, known: FrozenSet[Tuple[str, ...]], lexicon: Lexicon
     for k, (clause, mentions) in enumerate(zip(clauses, found)):
         if not mentions:
             item = make_item(clause, lexicon)
+            # "..., not there": a negated pointer back at the last receptacle.
+            if item is None and assignments and last_items and set(clause) & NEG_WORDS \
+                    and set(clause) & {'there', 'here'}:
+                assignments.append(Assignment(tuple(last_items), assignments[-1].receptacle,
+                                              True, assignments[-1].relation))
+                continue
             if item is not None and waiting:
                 for index in waiting:
                     a = assignments[index]
