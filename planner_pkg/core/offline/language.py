@@ -21,6 +21,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 from planner_pkg.core.offline.vocabulary import load_vocabulary
 
 _TOKEN = re.compile(r"[a-z0-9]+(?:['’\-][a-z0-9]+)*|[,;:.!?()]")
+_ARROW = re.compile(r'\s*(?:-+>|=+>|→|⇒)\s*')
 _SENTENCE_END = {'.', '!', '?'}
 _PART_BREAK = {',', ';', ':', '(', ')'}
 _DISCOURSE_BREAK = {'so', 'but', 'then', 'while', 'because', 'since', 'though', 'although'}
@@ -58,6 +59,7 @@ class Mention:
     receptacle: str
     score: float
     target: bool = True
+    like: str = ''  # "the same place as the metal ones": where those go, not a scene name
 
 
 @dataclass
@@ -71,6 +73,7 @@ class Rule:
     negative: bool = False
     examples: List[str] = field(default_factory=list)
     source: int = 0  # index of the text in the preference history
+    like: str = ''  # set instead of a receptacle: "with the same place as <like>"
 
     @property
     def phrases(self) -> List[str]:
@@ -90,6 +93,7 @@ class Reading:
 def tokenize(text: str) -> List[str]:
     """Return lower-case word and punctuation tokens."""
     text = text.lower().replace('’', "'").replace('&', ' and ').replace('/', ' or ')
+    text = _ARROW.sub(' to ', text)  # terse "fruit -> shelf"
     return _TOKEN.findall(text)
 
 
@@ -169,8 +173,13 @@ def find_mentions(tokens: Sequence[str], receptacles: Sequence[str]) -> List[Men
         if any(mention.start < t.end and t.start < mention.end for t in taken):
             continue
         taken.append(mention)
+    for mention in _reference_mentions(tokens):
+        if not any(mention.start < t.end and t.start < mention.end for t in taken):
+            taken.append(mention)
     taken.sort(key=lambda m: m.start)
     for k, mention in enumerate(taken):
+        if mention.like:
+            continue  # "the same place as the Y" is always where the clause goes
         before = _skip_back(tokens, mention.start)
         prep = tokens[before] if before >= 0 else ''
         mention.target = prep in TARGET_PREPS or prep == 'up'
@@ -184,6 +193,28 @@ def find_mentions(tokens: Sequence[str], receptacles: Sequence[str]) -> List[Men
                     all(t in RELATIVE_WORDS for t in relative):
                 mention.target = False
     return taken
+
+
+def _reference_mentions(tokens: Sequence[str]) -> List[Mention]:
+    """Return "(in) the same place as the metal ones" as a mention of wherever those go.
+
+    The words after "as" (up to the end of the part) name the category to follow.
+    """
+    out = []
+    for i, token in enumerate(tokens):
+        if token != 'same':
+            continue
+        j = next((k for k in range(i + 1, min(i + 4, len(tokens))) if tokens[k] == 'as'), None)
+        if j is None or any(t in _PART_BREAK | _SENTENCE_END for t in tokens[i + 1:j]):
+            continue
+        end = j + 1
+        while end < len(tokens) and tokens[end] not in _PART_BREAK | _SENTENCE_END | {
+                'and', 'but', 'so', 'then'} | MODALS:
+            end += 1
+        like = [t for t in _content(tokens[j + 1:end]) if t not in ('go', 'goes', 'are', 'is')]
+        if like:
+            out.append(Mention(i, end, i, '', 1.0, True, ' '.join(like)))
+    return out
 
 
 def _elliptic_mentions(tokens: Sequence[str], receptacles: Sequence[str]) -> List[Mention]:
@@ -204,7 +235,11 @@ def _elliptic_mentions(tokens: Sequence[str], receptacles: Sequence[str]) -> Lis
         if len(names) != 1:
             continue
         before = _skip_back(tokens, i)
-        if before < 0 or tokens[before] not in TARGET_PREPS or before == i - 1:
+        if before < 0:
+            continue
+        # "goes up top": an adverb of place names the one receptacle with that modifier
+        if not (tokens[before] == 'up' and before == i - 1) and (
+                tokens[before] not in TARGET_PREPS or before == i - 1):
             continue
         end = i + 1
         if end < len(tokens) and tokens[end] in ELLIPSIS_ENDS:
@@ -277,10 +312,16 @@ def read_preference(text: str, receptacles: Sequence[str], source: int = 0) -> R
         previous_end = mention.end
         if rule is None:
             continue
+        if mention.like:
+            noun = _head_noun(rule)
+            rule.like = ' '.join(noun if w in ELLIPSIS_ENDS else w
+                                 for w in mention.like.split() if noun or w not in ELLIPSIS_ENDS)
+            if not rule.like:
+                continue
         rules.append(rule)
         previous_category = rule
     swap = any(cue in ' '.join(tokens) for cue in SWAP_CUES)
-    swap_receptacles = [m.receptacle for m in mentions]
+    swap_receptacles = [m.receptacle for m in mentions if m.receptacle]
     return Reading(rules, swap, swap_receptacles)
 
 
@@ -335,6 +376,11 @@ def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rul
     kind = 'plain'
     # 'non-food items', 'everything except food'
     exclude: List[str] = []
+    outside, at = _not_kind(words)
+    if outside:
+        # "anything that isn't formal": everything but that kind, not a negated rule
+        return Rule(' '.join(outside), receptacle, [' '.join(outside)], 'non',
+                    _negated(words[:at]), examples, source)
     out: List[str] = []
     k = 0
     while k < len(words):
@@ -387,6 +433,27 @@ def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rul
     category = ' '.join(content)
     return Rule(category, receptacle, _category_parts(content), kind, negative, examples,
                 source)
+
+
+_COPULA = {'that', 'which', 'what', 'is', 'are', "that's", 'thats', "what's", 'whats'}
+_NOT_KIND = {'not', "isn't", 'isnt', "aren't", 'arent', "ain't"}
+
+
+def _not_kind(words: Sequence[str]) -> Tuple[List[str], int]:
+    """Return (X, where) of "anything that isn't X" / "everything not X", else ([], 0)."""
+    wide = {'anything', 'everything', 'whatever', "whatever's", 'all', 'stuff', 'things',
+            'items', 'rest'} | set(load_vocabulary().generic_nouns)
+    for k, word in enumerate(words):
+        if word not in wide:
+            continue
+        j = k + 1
+        while j < len(words) and words[j] in _COPULA:
+            j += 1
+        if j < len(words) and words[j] in _NOT_KIND:
+            rest = [w for w in _content(words[j + 1:]) if w not in ('a', 'an')]
+            if rest:
+                return rest, k
+    return [], 0
 
 
 def _qualifier_only(content: Sequence[str]) -> bool:

@@ -71,6 +71,9 @@ class Options:
     modifier_members: bool = False  # "disposable dinnerware": members carry the modifier
     profile_weight: float = 0.5    # share of concept-profile likeness in the example evidence
     example_attribute: float = 0.15  # weight of an attribute that sets example groups apart
+    reference_floor: float = 0.5   # "same place as the Y": an earlier rule this close to Y
+    non_floor: float = 0.45        # "anything that isn't X" leaves objects that fit X this well
+    same_kind: float = 0.9         # an update rule this close to an old one names the same kind
 
 
 @dataclass
@@ -158,11 +161,13 @@ class OfflinePlanner:
         ctx = self._embed(objects, receptacles, readings, examples)
         _check(cancel)
         original = readings[0] if readings else Reading([])
+        _follow_references(original, [], {}, ctx)
         scores, member = self._score(objects, receptacles, original, examples, ctx)
         choice = {o: receptacles[int(np.argmax(scores[i]))] for i, o in enumerate(objects)}
         rules = list(original.rules)
         for reading in readings[1:]:
             _check(cancel)
+            _follow_references(reading, rules, choice, ctx)
             choice, member = self._apply_update(objects, receptacles, reading, rules, choice,
                                                 member, scores, ctx)
             rules += reading.rules
@@ -177,6 +182,8 @@ class OfflinePlanner:
                 phrases.update(rule.phrases)
                 phrases.update(_strip_poles(p) for p in rule.phrases)
                 texts.update(rule.examples)
+                if rule.like:
+                    phrases.add(rule.like)
         phrases.discard('')
         texts |= phrases
         for reading in readings[1:]:
@@ -384,9 +391,23 @@ class OfflinePlanner:
         # "Other X" and "everything else" take only what the update's own plain clauses
         # leave, so they come last; beside them, a plain clause is a part carved out of the
         # old group ("textbooks on the bookshelf, other books stay"), not a restatement.
-        plain = [r for r in positive if r.kind not in ('other', 'else')]
+        plain = [r for r in positive if r.kind not in ('other', 'else', 'non')]
         rest = [r for r in positive if r.kind in ('other', 'else')]
-        for rule in plain + rest:
+        outside = [r for r in positive if r.kind == 'non']
+        for rule in plain + rest + outside:
+            if rule.kind == 'non':
+                # "Anything that isn't formal": every object the update's plain clauses leave,
+                # less the kind it names (its old group, or what fits it).
+                old, closeness = _closest_rule(rule, old_rules, ctx)
+                group = old if old is not None and closeness >= opt.restate_threshold else None
+                for o in objects:
+                    if o in claims and claims[o][1].kind != 'else':
+                        continue
+                    if (member.get(o) is group) if group is not None else \
+                            max(ctx.fit(o, p) for p in rule.phrases) >= opt.non_floor:
+                        continue
+                    claim(o, opt.else_score, rule)
+                continue
             if rule.kind == 'else':
                 # "Everything goes into the hamper": every object the update leaves unnamed.
                 for o in objects:
@@ -408,7 +429,8 @@ class OfflinePlanner:
                 continue
             old, closeness = _closest_rule(rule, old_rules, ctx)
             restated = old is not None and closeness >= opt.restate_threshold and \
-                not _narrows(rule, old) and not (rule.kind == 'plain' and rest)
+                not _narrows(rule, old) and not (rule.kind == 'plain' and rest
+                                                 and closeness < opt.same_kind)
             for o in objects:
                 if o in taken:
                     continue
@@ -446,6 +468,30 @@ class OfflinePlanner:
         return choice, member
 
 
+def _follow_references(reading: Reading, old_rules: Sequence[Rule], choice: Mapping[str, str],
+                       ctx) -> None:
+    """Ground "the same place as the metal ones" to where that kind goes; drop it if unknown.
+
+    The kind is looked up among the earlier rules and the reading's own, else among the
+    objects (where the one that fits it best is now).
+    """
+    kept = []
+    for rule in reading.rules:
+        if rule.like:
+            probe = Rule(rule.like, '', [rule.like])
+            known = [r for r in list(old_rules) + reading.rules if r.receptacle and not r.like]
+            old, closeness = _closest_rule(probe, known, ctx)
+            if old is not None and closeness >= ctx.options.reference_floor:
+                rule.receptacle = old.receptacle
+            elif choice:
+                best = max(choice, key=lambda o: ctx.fit(o, rule.like))
+                rule.receptacle = choice[best]
+            rule.like = '' if rule.receptacle else rule.like
+        if rule.receptacle:
+            kept.append(rule)
+    reading.rules[:] = kept
+
+
 def _encode(embedder, texts: Sequence[str], chunk: int = 64) -> np.ndarray:
     """Encode `texts` in chunks of similar length (less padding, several times faster)."""
     order = sorted(range(len(texts)), key=lambda k: (len(texts[k]), texts[k]))
@@ -467,11 +513,25 @@ def _closest_rule(rule: Rule, old_rules: Sequence[Rule], ctx) -> Tuple[Optional[
         if old.negative or not old.phrases or not rule.phrases:
             continue
         sim = float(np.mean([max(ctx.sim(p, q) for q in old.phrases) for p in rule.phrases]))
+        if _same_kind_words(rule, old):
+            sim = max(sim, ctx.options.same_kind)
         if _poles_conflict(rule, old):
             sim -= 0.5
         if sim > best_sim:
             best, best_sim = old, sim
     return best, best_sim
+
+
+def _same_kind_words(rule: Rule, old: Rule) -> bool:
+    """Return True when `rule` names the kind of `old` in fewer words ("formal stuff").
+
+    The update's words, less generic nouns ("stuff", "things"), are all words of the old
+    category; a word the old rule lacks ("small snow gear") makes it narrower instead.
+    """
+    generic = load_vocabulary().generic_nouns
+    new_words = {w for w in name_tokens(rule.category) if w not in generic}
+    old_words = set(name_tokens(old.category))
+    return bool(new_words) and new_words <= old_words
 
 
 def _names_head(phrase: str, o: str) -> bool:

@@ -19,7 +19,8 @@ fillers: [
   neatly, carefully, simply, directly, somewhere, next, together, each, every, both, all,
   recycle, recycled, make, makes, sure, think, guess, said, say, mean, meant, had, backwards,
   swap, switch, reverse, flip, instead-of, way, around, other-way, nope, hey, mmm, um, uh,
-  also, additionally, plus-also, rule, from, now-on, on-second-thought, thought, second]
+  also, additionally, plus-also, rule, from, now-on, on-second-thought, thought, second,
+  perhaps, probably, possibly, suppose, reckon, ideally, honestly, kinda, sorta, wonder]
 
 # Head nouns that only mean "things" ("heavy stuff", "everything else").
 generic_nouns: [items, item, things, thing, stuff, objects, object, belongings, everything,
