@@ -10,6 +10,7 @@ gate:
   head_threshold: 0.9
   receptacle_threshold: 0.8
   text_threshold: 0.85
+  scene_receptacle_threshold: 0.6
 calibration:
   pairs: semantic_pairs_dev.yml
   n_pairs: 40

@@ -29,7 +29,7 @@ LOG = logging.getLogger(__name__)
 
 DEFAULT_OUT = os.path.join('config', 'gate_calibration.yaml')
 GRID = tuple(round(float(v), 3) for v in np.arange(0.60, 0.981, 0.01))
-FIELDS = ('item', 'head', 'receptacle', 'text')
+FIELDS = ('item', 'head', 'receptacle', 'text', 'scene_receptacle')
 
 HEADER = """\
 # Semantic-gate thresholds (cosines of MiniLM all-MiniLM-L6-v2), fitted on a development pair

@@ -4,6 +4,14 @@ Receptacle phrases are grounded to anchors (the scene's receptacles, else the ea
 phrases): exact stems, then the shipped synonym list, then (with a scene) a shared head noun,
 then MiniLM similarity. Items are compared on canonical stems first; embeddings decide only where
 wording differs, and opposite modifiers or an added modifier are never the same category.
+
+With a scene, when a single receptacle is all that differs and one of the two phrases names none
+of the scene's receptacles, it is the other when that is its nearest scene receptacle by MiniLM
+(`scene_receptacle`): a synonym cannot be another receptacle present in the scene. There is no
+such rule for objects: MiniLM puts hyponyms and cohyponyms as close as synonyms (cups/mugs 0.71,
+books/textbooks 0.81, spectacles/glasses 0.74), so it would take real changes for rephrasings.
+An item-only clause shaped like an aside (a condition or a copula) whose words MiniLM puts
+nearer chit-chat than objects ("..., if that makes sense") is not an item.
 """
 
 from __future__ import annotations
@@ -11,7 +19,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable, Dict, FrozenSet, List, Optional, Sequence, Tuple
 
-from planner_pkg.gate.parsing import Item, Request
+from planner_pkg.gate.parsing import SIDE_WORDS, Item, Request
 from planner_pkg.gate.text import Lexicon, fold, stem
 
 Similarity = Callable[[str, str], float]
@@ -26,6 +34,22 @@ class Thresholds:
     head: float = 0.90         # different head nouns (outside the synonym list)
     receptacle: float = 0.80   # grounding a receptacle phrase to an anchor by embedding
     text: float = 0.85         # whole texts, when one of them has no parsable assignment
+    scene_receptacle: float = 0.60   # an unlisted receptacle phrase to its nearest scene name
+
+
+# Prototypes that tell an item-only clause naming objects from chit-chat.
+OBJECT_PROTOTYPES = ('household objects to tidy away', 'things you can pick up and put away',
+                     'toys, books, clothes, dishes and tools')
+CHAT_PROTOTYPES = ('a polite remark', 'no problem, thanks, I hope that is fine',
+                   'just chatting')
+RECEPTACLE_TEMPLATE = 'Put it in the {}.'
+
+
+def is_chatter(item: Item, sim: Similarity) -> bool:
+    """Return True when an item's words read as chit-chat rather than as objects."""
+    objects = max(sim(item.text, p) for p in OBJECT_PROTOTYPES)
+    chat = max(sim(item.text, p) for p in CHAT_PROTOTYPES)
+    return chat > objects
 
 
 @dataclass(frozen=True)
@@ -69,6 +93,15 @@ class Grounder:
         lex = self._lexicon
         folded = fold(list(key), lex.receptacle_synonyms, lex.max_phrase)
         return tuple(fold(folded, lex.synonyms, lex.max_phrase))
+
+    @property
+    def sided(self) -> FrozenSet[str]:
+        """Return the words that set receptacles of one kind apart (left, big, top ...)."""
+        return self._lexicon.antonym_words | SIDE_WORDS
+
+    def names(self) -> Dict[Key, str]:
+        """Return the anchors as key -> name."""
+        return dict(self._anchors)
 
     def ground(self, words: Sequence[str]) -> Key:
         """Return the anchor key of `words`, or its own stems when nothing fits."""
@@ -116,10 +149,13 @@ def item_match(a: Item, b: Item, sim: Similarity, th: Thresholds,
     return score >= th.head, score, 'different_object'
 
 
-def _groups(request: Request, grounder: Grounder) -> Dict[Tuple[Key, bool], List[Item]]:
+def _groups(request: Request, grounder: Grounder, texts: Optional[Dict[Key, str]] = None
+            ) -> Dict[Tuple[Key, bool], List[Item]]:
     groups: Dict[Tuple[Key, bool], List[Item]] = {}
     for assignment in request.assignments:
         place = grounder.ground(assignment.receptacle)
+        if texts is not None:
+            texts.setdefault(place, assignment.receptacle_text)
         if assignment.relation != 'at':
             place = place + (f'@{assignment.relation}',)
         key = (place, assignment.negated)
@@ -130,8 +166,15 @@ def _groups(request: Request, grounder: Grounder) -> Dict[Tuple[Key, bool], List
     return groups
 
 
+def _without_chatter(items: List[Item], sim: Similarity) -> List[Item]:
+    return [x for x in items if not (x.aside and is_chatter(x, sim))]
+
+
 def _match_items(a: List[Item], b: List[Item], sim: Similarity, th: Thresholds,
                  lexicon: Lexicon) -> Tuple[Optional[List[Tuple[Item, Item, float]]], str]:
+    """Pair the items of one receptacle; return (pairs or None, why)."""
+    if len(a) != len(b):
+        a, b = _without_chatter(a, sim), _without_chatter(b, sim)
     if len(a) != len(b):
         return None, 'added_detail' if len(b) > len(a) else 'dropped_detail'
     scored = []
@@ -155,6 +198,32 @@ def _match_items(a: List[Item], b: List[Item], sim: Similarity, th: Thresholds,
     return pairs, 'same'
 
 
+def _scene_synonym(old_key: Tuple[Key, bool], new_key: Tuple[Key, bool],
+                   texts: Dict[Key, str], grounder: 'Grounder', sim: Similarity,
+                   th: Thresholds) -> bool:
+    """Return True when one phrase is a scene name and the other, unlisted, is nearest it."""
+    (old_place, old_neg), (new_place, new_neg) = old_key, new_key
+    if old_neg != new_neg:
+        return False
+    if [p for p in old_place if p.startswith('@')] != [p for p in new_place if p.startswith('@')]:
+        return False
+    old_base = tuple(p for p in old_place if not p.startswith('@'))
+    new_base = tuple(p for p in new_place if not p.startswith('@'))
+    names = grounder.names()
+    if (old_base in names) == (new_base in names) or old_base not in texts \
+            or new_base not in texts:
+        return False
+    listed, unlisted = (old_base, new_base) if old_base in names else (new_base, old_base)
+    if set(listed) <= set(unlisted) or set(unlisted) & grounder.sided:
+        return False   # "the big storage box" is one of its kind, not a synonym
+    phrase = RECEPTACLE_TEMPLATE.format(texts[unlisted])
+    scored = sorted(((sim(phrase, RECEPTACLE_TEMPLATE.format(name)), key)
+                     for key, name in names.items()), reverse=True)
+    if not scored or scored[0][1] != listed or scored[0][0] < th.scene_receptacle:
+        return False
+    return len(scored) == 1 or scored[0][0] - scored[1][0] >= 0.03
+
+
 def compare(old: Request, new: Request, sim: Similarity, th: Thresholds, lexicon: Lexicon,
             scene: Sequence[str] = ()) -> Optional[Comparison]:
     """Compare parsed requests; None when either has no assignment (compare whole texts)."""
@@ -165,7 +234,14 @@ def compare(old: Request, new: Request, sim: Similarity, th: Thresholds, lexicon
     else:
         anchors = [(receptacle_stems(a.receptacle), a.receptacle_text) for a in old.assignments]
     grounder = Grounder(anchors, lexicon, sim, th.receptacle, bool(scene))
-    old_groups, new_groups = _groups(old, grounder), _groups(new, grounder)
+    texts: Dict[Key, str] = {}
+    old_groups, new_groups = _groups(old, grounder, texts), _groups(new, grounder, texts)
+    old_only = set(old_groups) - set(new_groups)
+    new_only = set(new_groups) - set(old_groups)
+    if scene and len(old_only) == 1 and len(new_only) == 1:
+        old_key, new_key = next(iter(old_only)), next(iter(new_only))
+        if _scene_synonym(old_key, new_key, texts, grounder, sim, th):
+            new_groups[old_key] = new_groups.pop(new_key)
     if set(old_groups) != set(new_groups):
         old_places = {k for k, _ in old_groups}
         new_places = {k for k, _ in new_groups}

@@ -45,6 +45,7 @@ class GateConfig:
     head_threshold: float = 0.90
     receptacle_threshold: float = 0.80
     text_threshold: float = 0.85
+    scene_receptacle_threshold: float = 0.60
     baseline_threshold: float = 0.95   # the paper's raw-cosine gate (baseline row)
     max_chars: int = 2000
     rate_limit: int = 30               # requests per window; 0 turns the limiter off
@@ -59,7 +60,7 @@ class GateConfig:
     def __post_init__(self) -> None:
         """Check ranges so a bad file fails at load time with the field named."""
         for name in ('item_threshold', 'head_threshold', 'receptacle_threshold',
-                     'text_threshold', 'baseline_threshold'):
+                     'text_threshold', 'scene_receptacle_threshold', 'baseline_threshold'):
             value = getattr(self, name)
             if not isinstance(value, (int, float)) or not -1.0 <= float(value) <= 1.0:
                 raise ValueError(f'gate config: {name} must be a cosine in [-1, 1], got {value!r}')
@@ -74,13 +75,15 @@ class GateConfig:
     def thresholds(self) -> Thresholds:
         """Return the structural-comparison thresholds."""
         return Thresholds(item=self.item_threshold, head=self.head_threshold,
-                          receptacle=self.receptacle_threshold, text=self.text_threshold)
+                          receptacle=self.receptacle_threshold, text=self.text_threshold,
+                          scene_receptacle=self.scene_receptacle_threshold)
 
     def with_thresholds(self, thresholds: Thresholds) -> 'GateConfig':
         """Return a copy using `thresholds`."""
         return replace(self, item_threshold=thresholds.item, head_threshold=thresholds.head,
                        receptacle_threshold=thresholds.receptacle,
-                       text_threshold=thresholds.text)
+                       text_threshold=thresholds.text,
+                       scene_receptacle_threshold=thresholds.scene_receptacle)
 
     def as_dict(self) -> Dict[str, Any]:
         """Return the fields as a plain mapping."""

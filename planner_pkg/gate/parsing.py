@@ -10,7 +10,7 @@ inherit the previous ones ("..., not on the chair").
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 import functools
 from typing import FrozenSet, List, Optional, Sequence, Tuple
 
@@ -105,6 +105,19 @@ NP_STOP = (frozenset(CLAUSE_WORDS) | SINGLE_PREPS | VERBS | NEG_WORDS | RELATIVE
      'display', 'first', 'stick', 'clear', 'end', 'fit',
      'file', 'rest', 'sort', 'pack'})
 MAX_NP = 5
+# Stemmed filler ('goes' -> 'goe'), for words whose stem is a prefix of the word ('leaves' ->
+# 'leaf' is a noun and stays).
+FILLER_STEMS = FILLER | frozenset(stem(w) for w in FILLER if w.startswith(stem(w)))
+# Words that shape a clause naming no receptacle as an aside rather than a list of objects.
+ASIDE_CUES = frozenset({'if', 'be', 'is', 'am', 'are', 'was', 'were', 'would'})
+# Placement verbs whose object follows them: words before one are not part of the item
+# ("just wondering, put the mail ...").
+OBJECT_VERBS = frozenset(_verb_forms('put') | _verb_forms('place') | _verb_forms('pop')
+                         | _verb_forms('stick') | _verb_forms('store') | _verb_forms('keep')
+                         | _verb_forms('stow') | _verb_forms('stash') | _verb_forms('hang')
+                         | _verb_forms('stack') | _verb_forms('toss') | _verb_forms('throw')
+                         | _verb_forms('chuck') | _verb_forms('shove') | _verb_forms('move')
+                         | _verb_forms('bring') | _verb_forms('take') | _verb_forms('leave'))
 # Imperatives that double as nouns: a verb only as the first word of a clause.
 LEADING_VERBS = frozenset({'pop', 'shelve', 'file', 'box', 'stack', 'stand', 'bin', 'bag',
                            'pile', 'line', 'hang', 'set', 'store', 'stow', 'park', 'dump',
@@ -139,6 +152,9 @@ class Item:
     head: str
     mods: FrozenSet[str]
     head_word: str = ''
+    # Built from a clause that names no receptacle and is shaped like an aside (a condition or a
+    # copula: "if that makes sense", "that would be ace"): may be chit-chat, not objects.
+    aside: bool = field(default=False, compare=False)
 
     @property
     def text(self) -> str:
@@ -192,10 +208,13 @@ def make_item(words: Sequence[str], lexicon: Lexicon) -> Optional[Item]:
     raw = [w for w in words if w.isalnum()]
     raw = [w for i, w in enumerate(raw) if not _modal_can(raw, i)]
     cut = next((i for i, w in enumerate(raw) if w in RELATIVE and i > 0), len(raw))
+    verb = max((i for i, w in enumerate(raw[:cut]) if w in OBJECT_VERBS and i > 0), default=-1)
+    if verb > 0 and any(w not in FILLER for w in raw[verb + 1:cut]):
+        raw, cut = raw[verb + 1:], cut - verb - 1
     parts = []
     for part in (raw[:cut], raw[cut:]):
         folded = fold([stem(w) for w in part], lexicon.synonyms, lexicon.max_phrase)
-        parts.append([w for w in folded if w not in FILLER and stem(w) not in FILLER])
+        parts.append([w for w in folded if w not in FILLER_STEMS])
     pre, post = parts
     content = [w for w in raw if w not in FILLER]
     if not pre and any(w in EVERYTHING for w in raw[:cut]):
@@ -386,7 +405,10 @@ def _parse_cached(text: str, known: FrozenSet[Tuple[str, ...]], lexicon: Lexicon
                                                     a.relation)
                 waiting, last_items = [], [item]
             elif item is not None:
-                pending.append(item)
+                relative = any(w in RELATIVE and i and clause[i - 1] not in FILLER
+                               for i, w in enumerate(clause))
+                aside = bool(set(clause) & ASIDE_CUES) and not relative
+                pending.append(replace(item, aside=aside))
             continue
         # "On the hook, the robe": a receptacle-only clause takes the item-only clause after it.
         forward = k + 1 < len(clauses) and not found[k + 1] and \

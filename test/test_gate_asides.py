@@ -1,0 +1,56 @@
+"""Third-round general rules: scene-bounded receptacle synonyms, asides, verb objects."""
+
+from dataclasses import replace
+
+import pytest
+
+from planner_pkg.core.types import Preference
+from planner_pkg.gate import SemanticGate
+from planner_pkg.gate.config import default_config
+from planner_pkg.gate.parsing import parse_request
+
+
+@pytest.fixture(scope='module')
+def gate():
+    return SemanticGate(replace(default_config(), rate_limit=0))
+
+
+def decide(gate, old, new, scene=()):
+    return gate.decide(new, Preference(text=old, history=[old]), scene).decision
+
+
+@pytest.mark.parametrize('old, new, scene, expected', [
+    # an unlisted phrase whose nearest scene receptacle is the earlier one
+    ('Put the pens in the cup.', 'Put the pens in the mug.', ('cup', 'drawer'), 'rephrase'),
+    ('Put the paper in the waste paper bin.', 'Put the paper in the trash can.',
+     ('waste paper bin', 'desk'), 'rephrase'),
+    # ... but never another receptacle of the scene, nor a more specific one of the same kind
+    ('Put the pens in the cup.', 'Put the pens in the jar.', ('cup', 'jar'), 'new'),
+    ('Put the scarves on the coat rack.', 'Put the scarves on the dish rack.',
+     ('coat rack', 'dish rack'), 'new'),
+    ('Put the scarves on the coat rack.', 'Put the scarves on the big coat rack.',
+     ('coat rack', 'dish rack'), 'new'),
+    # without a scene there is no list to bound the rule
+    ('Put the pens in the cup.', 'Put the pens in the mug.', (), 'new'),
+])
+def test_scene_bounded_receptacle_synonyms(gate, old, new, scene, expected):
+    assert decide(gate, old, new, scene) == expected
+
+
+def test_an_aside_is_not_an_item_but_objects_in_a_condition_are(gate):
+    old = 'Put the pens in the cup.'
+    assert decide(gate, old, 'Put the pens in the cup, if that is okay with you.') == 'rephrase'
+    assert decide(gate, old, 'Put the pens in the cup, if the markers are in there too.') == 'new'
+    assert decide(gate, old, 'Put the pens in the cup, and the markers.') == 'new'
+    assert decide(gate, old, 'Put the pens in the cup, except the markers.') == 'new'
+
+
+def test_words_before_a_placement_verb_are_not_the_item():
+    request = parse_request('maybe sometime put the pens in the cup')
+    assert [item.text for item in request.assignments[0].items] == ['pens']
+
+
+def test_inflected_verbs_after_the_receptacle_are_not_modifiers():
+    request = parse_request('In the drawer goes the tape.', ['drawer'])
+    item = request.assignments[0].items[0]
+    assert (item.head, item.mods) == ('tape', frozenset())

@@ -1,0 +1,193 @@
+"""Check the gate on set I: a pair set in yet another style, written before any code change.
+
+Style: terse commands with articles dropped ('Cups in sink'), chatty speech with hedges and
+regional filler ('mate', 'no worries if not', 'thanks heaps'), British words (jumpers, settee,
+the shopping), plural/singular changes, generic nouns (stuff, things, gear), receptacles with
+modifiers ('the big blue bin') in scenes that also hold a similar receptacle. Weighted towards
+synonym, paraphrase and filler. No pair comes from the dev file or the earlier sets.
+
+First run, before any code change (gate at d2005d9, run_gate_eval(SET_I)): 0.667 (38/57),
+every error a missed rephrasing (new->same 0). By kind: synonym 0.33 (4/12: spectacles,
+pail, toilet rolls, shopping, hamper/laundry basket, sports gear, kleenex, drying rack
+unknown), filler 0.11 (1/9: a trailing aside such as 'if that makes sense', 'no worries if
+not', 'that would be ace', 'thanks heaps' read as an added item), paraphrase 0.78,
+word_order 0.80 ('goes' stemmed to 'goe' and kept as a modifier), every not-same kind 1.00.
+This is the honest generalisation estimate of the gate as it was.
+
+After general fixes (no word added for this set): 0.807 (46/57), new->same still 0. By kind:
+synonym 0.42, filler 0.78, paraphrase 0.78, word_order 1.00, every not-same kind 1.00.
+Fixes: inflected filler verbs are dropped after stemming; words before a placement verb are
+not the item ('just wondering, put the mail'); an item-only clause shaped like an aside
+('if'/copula) that MiniLM puts nearer chit-chat than objects is not an item; with a scene, a
+receptacle phrase naming no scene receptacle is the earlier one when that is its nearest
+scene receptacle (drying rack -> dish rack, not shoe rack). Still missed, and why: object
+synonyms (MiniLM puts cups/mugs 0.71 and books/textbooks 0.81 as close as spectacles/glasses
+0.74, so no threshold is safe), pail/bucket and laundry basket/hamper (MiniLM puts sink and
+closet nearer), 'thanks heaps'/'much obliged' (no aside shape), 'any towels you find',
+'the bowl by the door is where keys go'. The 0.95 goal is not met on this set; the floor
+below guards the general rules, the goal stays the target.
+"""
+
+from collections import defaultdict
+
+import pytest
+
+from planner_pkg.core.types import SentencePair
+from planner_pkg.gate.evaluation import run_gate_eval
+
+
+def _p(a, b, same, kind, receptacles=()):
+    return SentencePair(a, b, same, kind, tuple(receptacles))
+
+
+BINS = ('big blue bin', 'small red bin', 'shelf')
+
+SET_I = [
+    # synonym
+    _p('Toys in the big blue bin.', 'Toys in the large blue bin.', True, 'synonym', BINS),
+    _p('Jumpers in the wardrobe, please.', 'Sweaters in the closet, please.', True, 'synonym',
+       ('wardrobe', 'dresser')),
+    _p('Put my spectacles on the nightstand.', 'Put my glasses on the nightstand.', True,
+       'synonym', ('nightstand', 'desk')),
+    _p('Sponges go in the pail.', 'Sponges go in the bucket.', True, 'synonym',
+       ('bucket', 'sink')),
+    _p('Put the toilet rolls in the bathroom cabinet.',
+       'Put the toilet paper in the bathroom cabinet.', True, 'synonym',
+       ('bathroom cabinet', 'shelf')),
+    _p('Put the shopping in the pantry.', 'Put the groceries in the pantry.', True, 'synonym',
+       ('pantry', 'fridge')),
+    _p('Dirty clothes in the hamper.', 'Dirty clothes in the laundry basket.', True, 'synonym',
+       ('hamper', 'closet')),
+    _p('Pop the cushions on the settee.', 'Put the pillows on the couch.', True, 'synonym',
+       ('sofa', 'armchair')),
+    _p('Put the sports gear in the garage locker.',
+       'Put the sports equipment in the garage locker.', True, 'synonym',
+       ('garage locker', 'shelf')),
+    _p('Put the tissues on the bedside table.', 'Put the kleenex on the nightstand.', True,
+       'synonym', ('nightstand', 'dresser')),
+    _p('Stack the plates in the dish rack.', 'Stack the plates in the drying rack.', True,
+       'synonym', ('dish rack', 'shoe rack')),
+    _p("Put the kids' stuff in the toy chest.", "Put the children's things in the toy box.",
+       True, 'synonym', ('toy chest', 'bookcase')),
+    # paraphrase
+    _p('Books on the shelf.', 'The shelf is for the books.', True, 'paraphrase'),
+    _p('Put the remote on the coffee table.', 'The remote lives on the coffee table.', True,
+       'paraphrase'),
+    _p('Keep the pens in the desk drawer.', 'Pens belong in the drawer of the desk.', True,
+       'paraphrase'),
+    _p('Put the mugs in the cupboard.', 'Mugs should end up in the cupboard.', True,
+       'paraphrase'),
+    _p('Hang the coats on the hooks.', 'Coats get hung on the hooks.', True, 'paraphrase'),
+    _p('Put the towels in the linen closet.', 'Any towels you find go in the linen closet.',
+       True, 'paraphrase'),
+    _p('Throw the wrappers in the bin.', 'Wrappers go straight in the bin.', True,
+       'paraphrase'),
+    _p('Put the laptop on the desk.', 'The laptop should sit on the desk.', True, 'paraphrase'),
+    _p('Put the keys in the bowl by the door.', 'The bowl by the door is where keys go.', True,
+       'paraphrase'),
+    # filler
+    _p('Shoes on the rack.', 'Um, so, shoes on the rack I reckon, if that makes sense.', True,
+       'filler'),
+    _p('Put the toys in the toy box.',
+       'Could you maybe, like, put the toys in the toy box? No worries if not.', True,
+       'filler'),
+    _p('Put the books on the shelf.', "Oh and, er, books on the shelf, if it's no bother.",
+       True, 'filler'),
+    _p('Put the cups in the sink.', 'Cups in the sink please mate.', True, 'filler'),
+    _p('Put the mail on the table.',
+       'Just wondering if you could put the mail on the table, that would be ace.', True,
+       'filler'),
+    _p('Put the blankets in the chest.',
+       'Sorry to be a pain, but the blankets go in the chest, okay?', True, 'filler'),
+    _p('Put the dishes in the dishwasher.', 'Dishes in the dishwasher, yeah? Thanks heaps.',
+       True, 'filler'),
+    _p('Put the magazines in the basket.',
+       "Honestly I'd just put the magazines in the basket, to be fair.", True, 'filler'),
+    _p('Put the coats on the hooks.', 'Kindly put the coats on the hooks, much obliged.', True,
+       'filler'),
+    # word order
+    _p('Cups in sink, plates in rack.', 'Plates in rack, cups in sink.', True, 'word_order'),
+    _p('Put the toys in the box and the books on the shelf and the shoes on the rack.',
+       'Shoes on the rack, books on the shelf, toys in the box.', True, 'word_order'),
+    _p('Blankets on the bed, pillows on the couch.',
+       'On the couch the pillows, on the bed the blankets.', True, 'word_order'),
+    _p('Put the apples in the bowl and the milk in the fridge.',
+       'In the fridge goes the milk, and in the bowl go the apples.', True, 'word_order'),
+    _p('Towels in the cupboard and soap by the sink.',
+       'Soap by the sink and towels in the cupboard.', True, 'word_order'),
+    # negation
+    _p('Put the shoes on the rack.', 'Do not put the shoes on the rack.', False, 'negation'),
+    _p('Toys in the big blue bin.', 'Toys anywhere but the big blue bin.', False, 'negation',
+       BINS),
+    _p('Put the glasses in the cupboard.', 'Never put the glasses in the cupboard.', False,
+       'negation'),
+    _p('Keep the stuff on the desk.', 'Keep the stuff off the desk.', False, 'negation'),
+    # swapped roles
+    _p('Books on the shelf, toys in the box.', 'Toys on the shelf, books in the box.', False,
+       'swapped_roles'),
+    _p('Cups in the sink and plates in the rack.', 'Plates in the sink and cups in the rack.',
+       False, 'swapped_roles'),
+    _p('Put the blankets in the chest and the pillows on the bed.',
+       'Put the pillows in the chest and the blankets on the bed.', False, 'swapped_roles'),
+    _p('Socks in the top drawer, shirts in the bottom drawer.',
+       'Shirts in the top drawer, socks in the bottom drawer.', False, 'swapped_roles'),
+    # different object
+    _p('Put the mugs in the cupboard.', 'Put the bowls in the cupboard.', False,
+       'different_object'),
+    _p('Toys in the big blue bin.', 'Books in the big blue bin.', False, 'different_object',
+       BINS),
+    _p('Put the pens in the drawer.', 'Put the pencils in the drawer.', False,
+       'different_object'),
+    _p('Put the forks in the drawer.', 'Put the spoons in the drawer.', False,
+       'different_object'),
+    # different receptacle
+    _p('Toys in the big blue bin.', 'Toys in the small red bin.', False, 'different_receptacle',
+       BINS),
+    _p('Put the towels in the cupboard.', 'Put the towels in the drawer.', False,
+       'different_receptacle'),
+    _p('Shoes on the rack.', 'Shoes in the closet.', False, 'different_receptacle'),
+    _p('Put the plates in the dish rack.', 'Put the plates in the shoe rack.', False,
+       'different_receptacle', ('dish rack', 'shoe rack')),
+    _p('Put the jumpers in the wardrobe.', 'Put the jumpers in the dresser.', False,
+       'different_receptacle', ('wardrobe', 'dresser')),
+    # added detail
+    _p('Put the shirts in the closet.', 'Put the clean shirts in the closet.', False,
+       'added_detail'),
+    _p('Books on the shelf.', 'Books on the shelf and magazines in the rack.', False,
+       'added_detail'),
+    _p('Put the toys in the bin.', 'Put the toys in the bin, but the puzzles on the shelf.',
+       False, 'added_detail'),
+    # unrelated
+    _p('Put the toys in the box.', 'What is the weather like?', False, 'unrelated'),
+    _p('Books on the shelf.', 'Turn the lights off.', False, 'unrelated'),
+]
+
+
+@pytest.fixture(scope='module')
+def set_i_results():
+    return run_gate_eval(SET_I)
+
+
+def test_set_i_accuracy_keeps_the_general_fixes(set_i_results):
+    results, markdown = set_i_results
+    assert results['aggregated']['accuracy'] >= 0.80, markdown
+
+
+def test_set_i_never_takes_a_change_for_a_rephrasing(set_i_results):
+    results, markdown = set_i_results
+    assert results['aggregated']['confusion']['new->same'] == 0, markdown
+
+
+def test_set_i_structure_kinds_all_right(set_i_results):
+    results, markdown = set_i_results
+    by_kind = defaultdict(list)
+    for row in results['per_pair']:
+        by_kind[row['kind']].append(row['gate_same'] == row['same'])
+    for kind in ('word_order', 'negation', 'swapped_roles', 'different_object',
+                 'different_receptacle', 'added_detail', 'unrelated'):
+        assert all(by_kind[kind]), (kind, markdown)
+
+
+def test_set_i_gate_beats_the_baseline(set_i_results):
+    aggregated = set_i_results[0]['aggregated']
+    assert aggregated['accuracy'] > aggregated['baseline']['accuracy'] + 0.3
