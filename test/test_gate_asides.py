@@ -54,3 +54,16 @@ def test_inflected_verbs_after_the_receptacle_are_not_modifiers():
     request = parse_request('In the drawer goes the tape.', ['drawer'])
     item = request.assignments[0].items[0]
     assert (item.head, item.mods) == ('tape', frozenset())
+
+
+@pytest.mark.parametrize('old, new, expected', [
+    ('Put the loo roll in the cupboard.', 'Put the toilet paper in the cupboard.', 'rephrase'),
+    ('Hang the coat hangers on the rail.', 'Hang the clothes hangers on the rail.', 'rephrase'),
+    ('Put the telly on the cabinet.', 'Put the television on the cabinet.', 'rephrase'),
+    ('Put the camping gear in the shed.', 'Put the camping kit in the shed, ta very much.',
+     'rephrase'),
+    ('Put the camping gear in the shed.', 'Put the fishing gear in the shed.', 'new'),
+    ('Put the mop in the pail.', 'Put the mop in the bucket, no problem at all.', 'rephrase'),
+])
+def test_household_words_and_chat_phrases(gate, old, new, expected):
+    assert decide(gate, old, new) == expected

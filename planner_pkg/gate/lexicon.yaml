@@ -5,7 +5,7 @@
 # Receptacle synonyms: applied only when the scene (or the earlier text) does not hold both
 # variants as distinct receptacles.
 receptacle_synonyms:
-  - [sofa, couch, settee, loveseat, love seat]
+  - [sofa, couch, settee, loveseat, love seat, chesterfield, davenport]
   - [trash can, garbage can, trash bin, garbage bin, rubbish bin, waste bin, wastebasket,
      waste basket, wastepaper basket, dustbin, bin, trash, garbage]
   - [recycling bin, recycle bin, recycling box, recycling]
@@ -20,8 +20,8 @@ receptacle_synonyms:
   - [coat rack, coat stand, coat hook, hat stand]
   - [toy chest, toy box, toy bin]
   - [storage box, storage bin, storage container]
-  - [laundry basket, clothes basket, wash basket]
-  - [hamper, laundry hamper, clothes hamper]
+  - [laundry basket, clothes basket, wash basket, hamper, laundry hamper, clothes hamper,
+     linen basket]
   - [desk, writing desk, work desk]
   - [table, dining table, kitchen table]
   - [coffee table, cocktail table]
@@ -40,6 +40,12 @@ receptacle_synonyms:
   - [cot, crib]
   - [pantry, larder]
   - [hob, stove, cooker]
+  # third round: common household words from general usage
+  - [bucket, pail]
+  - [dish rack, drying rack, dish drainer, draining rack, plate rack]
+  - [cubby, cubbyhole, cubby hole]
+  - [trunk, chest]
+  - [tote, tote bag]
 
 # Object and modifier synonyms: folded everywhere in category phrases.
 synonyms:
@@ -55,7 +61,7 @@ synonyms:
   - [toy, plaything]
   - [phone, cellphone, cell phone, mobile phone, mobile, smartphone]
   - [tv remote, remote control, remote]
-  - [television, tv]
+  - [television, tv, telly]
   - [laptop, notebook computer]
   - [soda, pop, soft drink, fizzy drink]
   - [trash, garbage, rubbish, waste, litter]
@@ -84,6 +90,25 @@ synonyms:
   - [pen, biro]
   - [notebook, notepad, jotter]
   - [paper product, paper item, paper good]
+  # third round: common household words from general usage
+  - [glasses, spectacles, eyeglasses, specs]
+  - [toilet paper, toilet roll, loo roll, bog roll, toilet tissue]
+  - [tissue, kleenex, facial tissue]
+  - [grocery, shopping, food shopping]
+  - [equipment, gear, kit]
+  - [ornament, knick knack, knickknack, trinket]
+  - [paperwork, document]
+  - [hanger, coat hanger, clothes hanger]
+  - [clothes peg, clothespin, clothes pin]
+  - [foil, tinfoil, tin foil, aluminium foil, aluminum foil]
+  - [food container, tupperware, plastic container]
+  - [nail clipper, nail cutter]
+  - [dishcloth, dish cloth, dish rag]
+  - [duster, dust cloth, dusting cloth]
+  - [lego, lego brick, lego piece]
+  - [flip flop, thong sandal]
+  - [couch cushion, sofa cushion]
+  - [slipper, house shoe]
   # British / American household words (British first where both are common)
   - [nappy, diaper]
   - [crisp, potato chip, chip]

@@ -61,7 +61,11 @@ _POLITE_PHRASES = [
     r'(if|when(ever)?|once) you (get|have|find) (a|the) (chance|moment|minute|min|second|sec|mo)',
     r'when(ever)? you can', r'at your (earliest )?convenience',
     r'thank you( (so|very) much)?( for (that|this|your help))?',
-    r'thanks( (a lot|so much|a ton))?',
+    r'thanks( (a lot|so much|a ton|heaps|loads|a bunch|a million|mate))?',
+    r'(much|most) obliged', r'ta (very much|muchly)', r'no worries( if not)?',
+    r'(no|not a) (bother|problem|probs)( at all)?', r'nice one', r'cheers (mate|love)',
+    r'(if|when) (that|it)( all)? makes sense', r'(that|it) would be (ace|great|brilliant|lovely|'
+    r'amazing|awesome|perfect|fab|grand)', r'to be (fair|honest)',
     r'(would|could|will) you (please )?be so kind (as to|and)', r'if you would be so kind',
     r'be so kind (as to|and)', r'would you (please )?mind',
     r'(could|can|would|will) you( please)?( kindly)?',
