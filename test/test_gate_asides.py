@@ -67,3 +67,15 @@ def test_inflected_verbs_after_the_receptacle_are_not_modifiers():
 ])
 def test_household_words_and_chat_phrases(gate, old, new, expected):
     assert decide(gate, old, new) == expected
+
+
+def test_notes_questions_and_dismissive_clauses():
+    arrow = parse_request('mugs -> cupboard, plates -> rack')
+    assert [a.receptacle for a in arrow.assignments] == [('cupboard',), ('rack',)]
+    question = parse_request('Could the spoons maybe go in the drawer?')
+    assert [i.text for i in question.assignments[0].items] == ['spoons']
+    can = parse_request('Can the towels go on the rail?')
+    assert [i.text for i in can.assignments[0].items] == ['towels']
+    shrug = parse_request('Pens in the jar, whatever.')
+    assert [i.text for i in shrug.assignments[0].items] == ['pens']
+    assert parse_request('Pens in the jar, and whatever else in the box.').assignments[1].items

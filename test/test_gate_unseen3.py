@@ -1,4 +1,4 @@
-"""Check the gate on set I: a pair set in yet another style, written before any code change.
+"""Check the gate on sets I and J, in yet other styles, each written before the code it tests.
 
 Style: terse commands with articles dropped ('Cups in sink'), chatty speech with hedges and
 regional filler ('mate', 'no worries if not', 'thanks heaps'), British words (jumpers, settee,
@@ -33,6 +33,14 @@ not in this set) and chat phrases (much obliged, thanks heaps, no worries, no bo
 fair ...): 0.965 (55/57), new->same 0; misses 'any towels you find' and 'the bowl by the door
 is where keys go'. Some list entries come from this set's misses, so 0.965 is a regression
 figure, not a generalisation estimate (the first run, 0.667, is).
+
+Set J (22 pairs: text-message notes 'dishes -> sink, thx!!', questions 'Can the toys go ...?',
+dismissive 'honestly whatever', American words), written after those changes and run once
+before any further change: 0.864 (19/22), new->same 0 (filler 0.60, paraphrase 0.67, synonym
+1.00, every not-same kind 1.00). The honest estimate of the gate after this round. Misses:
+the arrow read as nothing, a question's leading 'can' read as the noun, 'whatever' read as
+'anything'; after the general fixes (arrows mean 'in', a clause-initial 'can' before a
+determiner is the modal, a clause of dismissive words and filler is dropped): J 1.000.
 """
 
 from collections import defaultdict
@@ -170,18 +178,62 @@ SET_I = [
 ]
 
 
-@pytest.fixture(scope='module')
-def set_i_results():
-    return run_gate_eval(SET_I)
+SET_J = [
+    _p('Put the sneakers in the closet.', 'sneakers go in closet pls', True, 'filler'),
+    _p('Put the dishes in the sink.', 'ok so dishes -> sink, thx!!', True, 'filler'),
+    _p('Put the toys in the toy bin.', 'Can the toys go in the toy bin?', True, 'paraphrase'),
+    _p('Put the laundry in the washer.', 'Laundry belongs in the washing machine.', True,
+       'synonym', ('washing machine', 'dryer')),
+    _p('Put the garbage in the trash can.', 'Garbage goes in the trash bin, honestly whatever.',
+       True, 'filler'),
+    _p('Put the cushions on the armchair.', 'Put the throw pillows on the armchair.', True,
+       'synonym', ('armchair', 'sofa')),
+    _p('Put the bottles in the recycling.', 'Bottles into the recycling bin, ta.', True,
+       'synonym', ('recycling bin', 'trash can')),
+    _p('Put the sweaters in the bottom drawer.', 'The bottom drawer is for sweaters.', True,
+       'paraphrase'),
+    _p('Put the hats on the hook.', 'hats on hook', True, 'paraphrase'),
+    _p('Put the jackets in the closet and the boots on the mat.',
+       'Boots on the mat, jackets in the closet.', True, 'word_order'),
+    _p('Store the pans in the cabinet.', 'Pans should be stored away in the cabinet, I think.',
+       True, 'filler'),
+    _p('Put the mail on the desk.', 'Letters and mail on the desk.', False, 'added_detail'),
+    _p('Put the mail on the desk.', 'Put the mail on the counter.', False,
+       'different_receptacle'),
+    _p('Put the sweaters in the bottom drawer.', 'Put the sweaters in the top drawer.', False,
+       'different_receptacle'),
+    _p('Put the mugs on the shelf.', 'Put the mugs anywhere except the shelf.', False,
+       'negation'),
+    _p('Put the hats on the hook and the scarves in the basket.',
+       'Put the scarves on the hook and the hats in the basket.', False, 'swapped_roles'),
+    _p('Put the apples in the fridge.', 'Put the oranges in the fridge.', False,
+       'different_object'),
+    _p('Put the pots in the cupboard.', 'Put the pot lids in the cupboard.', False,
+       'different_object'),
+    _p('Put the books on the shelf.', 'Can you play some music?', False, 'unrelated'),
+    _p('Put the toys in the toy bin.', 'Put the broken toys in the toy bin.', False,
+       'added_detail'),
+    _p('Put the remote on the coffee table.', 'Put the tv remote on the coffee table.', True,
+       'synonym'),
+    _p('Put the pens in the pencil case.', 'Pop the pens in the pencil case, if you would.',
+       True, 'filler'),
+]
+
+SETS = {'I': SET_I, 'J': SET_J}
 
 
-def test_set_i_accuracy_meets_goal(set_i_results):
-    results, markdown = set_i_results
+@pytest.fixture(scope='module', params=sorted(SETS))
+def set_results(request):
+    return run_gate_eval(SETS[request.param])
+
+
+def test_set_accuracy_meets_goal(set_results):
+    results, markdown = set_results
     assert results['aggregated']['accuracy'] >= 0.95, markdown
 
 
-def test_set_i_every_kind_mostly_right(set_i_results):
-    results, markdown = set_i_results
+def test_set_every_kind_mostly_right(set_results):
+    results, markdown = set_results
     by_kind = defaultdict(list)
     for row in results['per_pair']:
         by_kind[row['kind']].append(row['gate_same'] == row['same'])
@@ -189,13 +241,13 @@ def test_set_i_every_kind_mostly_right(set_i_results):
         assert sum(hits) / len(hits) >= 0.75, (kind, markdown)
 
 
-def test_set_i_never_takes_a_change_for_a_rephrasing(set_i_results):
-    results, markdown = set_i_results
+def test_set_never_takes_a_change_for_a_rephrasing(set_results):
+    results, markdown = set_results
     assert results['aggregated']['confusion']['new->same'] == 0, markdown
 
 
-def test_set_i_structure_kinds_all_right(set_i_results):
-    results, markdown = set_i_results
+def test_set_structure_kinds_all_right(set_results):
+    results, markdown = set_results
     by_kind = defaultdict(list)
     for row in results['per_pair']:
         by_kind[row['kind']].append(row['gate_same'] == row['same'])
@@ -204,6 +256,6 @@ def test_set_i_structure_kinds_all_right(set_i_results):
         assert all(by_kind[kind]), (kind, markdown)
 
 
-def test_set_i_gate_beats_the_baseline(set_i_results):
-    aggregated = set_i_results[0]['aggregated']
+def test_set_gate_beats_the_baseline(set_results):
+    aggregated = set_results[0]['aggregated']
     assert aggregated['accuracy'] > aggregated['baseline']['accuracy'] + 0.3

@@ -126,6 +126,8 @@ LEADING_VERBS = frozenset({'pop', 'shelve', 'file', 'box', 'stack', 'stand', 'bi
 DISCOURSE = frozenset({'right', 'ta', 'cheers', 'great', 'perfect', 'cool', 'fine', 'good',
                        'lovely', 'brilliant', 'awesome', 'sorry', 'look', 'listen', 'oh', 'ah',
                        'anyway', 'alright', 'okay', 'ok', 'so', 'well', 'now'})
+# Dismissive words that make up a clause with filler only ("..., honestly whatever").
+DISMISSIVE = frozenset({'whatever', 'whichever', 'anyhow'})
 # Words before a modal 'can' ("you can put ..."); elsewhere 'can' is the noun.
 _MODAL_SUBJECTS = frozenset({'you', 'i', 'we', 'they', 'he', 'she', 'it', 'who', 'which',
                              'that', 'one'})
@@ -200,6 +202,8 @@ def _modal_can(raw: Sequence[str], i: int) -> bool:
     if raw[i] != 'can':
         return False
     after = raw[i + 1] if i + 1 < len(raw) else ''
+    if all(w in FILLER for w in raw[:i]) and after in DETERMINERS | PRONOUNS:
+        return True   # a question: "Can the toys go in the bin?"
     return after in VERBS or (i > 0 and raw[i - 1] in _MODAL_SUBJECTS)
 
 
@@ -339,7 +343,15 @@ def _split_clauses(toks: Sequence[str]) -> List[List[str]]:
                 clauses.append([])
         else:
             clauses[-1].append(tok)
-    return [c for c in clauses if c and not all(t in DISCOURSE for t in c)]
+    return [c for c in clauses if c and not _discourse_only(c)]
+
+
+def _discourse_only(clause: Sequence[str]) -> bool:
+    """Return True for a clause of discourse words and filler ("honestly, whatever")."""
+    if not any(t in DISCOURSE or t in DISMISSIVE for t in clause):
+        return False
+    return all(t in DISCOURSE or t in DISMISSIVE or t in FILLER and t not in NEG_WORDS
+               and t not in PRONOUNS for t in clause)
 
 
 def _resolve_ones(items: List[Item], previous: Optional[Sequence[Item]],

@@ -118,6 +118,7 @@ def tokens(text: str) -> Tuple[str, ...]:
     s = text.lower().replace('\u2019', "'").replace('\u2018', "'").replace('`', "'")
     s = re.sub(r'(?<=\w)-(?=\w)', ' ', s)
     s = s.replace('&', ' and ')
+    s = re.sub(r'\s*(-->|->|=>|\u2192)\s*', ' in ', s)   # "dishes -> sink": notes style
     s = _POLITE_RE.sub(' ', s)
     for pattern, repl in _CONTRACTIONS:
         s = re.sub(pattern, repl, s)
