@@ -7,16 +7,12 @@ they are regression tests now, not unseen sets.
 The test asserts the issue's goal (>= 0.95) over each set and per-kind sanity.
 """
 
-from collections import defaultdict
-
+from gate_pair_sets import assert_every_kind_mostly_right, pair
 import pytest
 
-from planner_pkg.core.types import SentencePair
 from planner_pkg.gate.evaluation import run_gate_eval
 
-
-def _p(a, b, same, kind, receptacles=()):
-    return SentencePair(a, b, same, kind, tuple(receptacles))
+_p = pair
 
 
 HELD_OUT = [
@@ -464,11 +460,7 @@ def test_held_out_accuracy_meets_goal(held_out_results):
 
 def test_held_out_every_kind_mostly_right(held_out_results):
     results, markdown = held_out_results
-    by_kind = defaultdict(list)
-    for row in results['per_pair']:
-        by_kind[row['kind']].append(row['gate_same'] == row['same'])
-    for kind, hits in by_kind.items():
-        assert sum(hits) / len(hits) >= 0.75, (kind, markdown)
+    assert_every_kind_mostly_right(results, markdown)
 
 
 def test_gate_beats_the_baseline(held_out_results):

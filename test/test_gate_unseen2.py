@@ -19,16 +19,12 @@ unknown (paraphrase) and '..., No, not there.' read as a rephrasing (negation); 
 the word and the 'not there' rule: 1.000.
 """
 
-from collections import defaultdict
-
+from gate_pair_sets import assert_every_kind_mostly_right, pair
 import pytest
 
-from planner_pkg.core.types import SentencePair
 from planner_pkg.gate.evaluation import run_gate_eval
 
-
-def _p(a, b, same, kind, receptacles=()):
-    return SentencePair(a, b, same, kind, tuple(receptacles))
+_p = pair
 
 
 SET_F = [
@@ -305,11 +301,7 @@ def test_unseen_accuracy_meets_goal(unseen_results):
 
 def test_unseen_every_kind_mostly_right(unseen_results):
     results, markdown = unseen_results
-    by_kind = defaultdict(list)
-    for row in results['per_pair']:
-        by_kind[row['kind']].append(row['gate_same'] == row['same'])
-    for kind, hits in by_kind.items():
-        assert sum(hits) / len(hits) >= 0.75, (kind, markdown)
+    assert_every_kind_mostly_right(results, markdown)
 
 
 def test_gate_beats_the_baseline(unseen_results):

@@ -43,16 +43,12 @@ the arrow read as nothing, a question's leading 'can' read as the noun, 'whateve
 determiner is the modal, a clause of dismissive words and filler is dropped): J 1.000.
 """
 
-from collections import defaultdict
-
+from gate_pair_sets import assert_every_kind_mostly_right, hits_by_kind, pair
 import pytest
 
-from planner_pkg.core.types import SentencePair
 from planner_pkg.gate.evaluation import run_gate_eval
 
-
-def _p(a, b, same, kind, receptacles=()):
-    return SentencePair(a, b, same, kind, tuple(receptacles))
+_p = pair
 
 
 BINS = ('big blue bin', 'small red bin', 'shelf')
@@ -234,11 +230,7 @@ def test_set_accuracy_meets_goal(set_results):
 
 def test_set_every_kind_mostly_right(set_results):
     results, markdown = set_results
-    by_kind = defaultdict(list)
-    for row in results['per_pair']:
-        by_kind[row['kind']].append(row['gate_same'] == row['same'])
-    for kind, hits in by_kind.items():
-        assert sum(hits) / len(hits) >= 0.75, (kind, markdown)
+    assert_every_kind_mostly_right(results, markdown)
 
 
 def test_set_never_takes_a_change_for_a_rephrasing(set_results):
@@ -248,9 +240,7 @@ def test_set_never_takes_a_change_for_a_rephrasing(set_results):
 
 def test_set_structure_kinds_all_right(set_results):
     results, markdown = set_results
-    by_kind = defaultdict(list)
-    for row in results['per_pair']:
-        by_kind[row['kind']].append(row['gate_same'] == row['same'])
+    by_kind = hits_by_kind(results)
     for kind in ('word_order', 'negation', 'swapped_roles', 'different_object',
                  'different_receptacle', 'added_detail', 'unrelated'):
         assert all(by_kind[kind]), (kind, markdown)
