@@ -74,6 +74,7 @@ class Options:
     reference_floor: float = 0.5   # "same place as the Y": an earlier rule this close to Y
     non_floor: float = 0.45        # "anything that isn't X" leaves objects that fit X this well
     same_kind: float = 0.9         # an update rule this close to an old one names the same kind
+    pole_doubt: float = 0.3        # a narrower update's attribute rejects objects leaning away
 
 
 @dataclass
@@ -447,7 +448,7 @@ class OfflinePlanner:
                 held = self._rule_score(o, current, ctx) if current is not None else \
                     opt.else_score
                 if fit >= held + opt.cover_margin and fit >= opt.cover_floor and \
-                        _beats_siblings(o, rule, ctx):
+                        _beats_siblings(o, rule, ctx) and _has_poles(o, rule, ctx):
                     claim(o, fit, rule)
         for o, (_, rule) in claims.items():
             choice[o] = rule.receptacle
@@ -522,6 +523,18 @@ def _closest_rule(rule: Rule, old_rules: Sequence[Rule], ctx) -> Tuple[Optional[
     return best, best_sim
 
 
+def _has_poles(o: str, rule: Rule, ctx) -> bool:
+    """Return False when `o` leans to the rival side of an attribute the rule names.
+
+    "Sweet snacks" narrows snacks by taste: peanuts fit "snacks", but their name or their
+    embedding says savoury, so they are not taken.
+    """
+    for axis, pole in _rule_poles(rule).items():
+        if _affinity(o, pole, axis, ctx, ctx.options) < -ctx.options.pole_doubt:
+            return False
+    return True
+
+
 def _same_kind_words(rule: Rule, old: Rule) -> bool:
     """Return True when `rule` names the kind of `old` in fewer words ("formal stuff").
 
@@ -540,7 +553,14 @@ def _names_head(phrase: str, o: str) -> bool:
     A noun that only modifies the object ("dresses": "dress socks") does not count.
     """
     words, name = name_tokens(phrase), name_tokens(o)
-    return bool(words) and bool(name) and words[-1] == name[-1] and mentions_object(phrase, o)
+    if not words or not name:
+        return False
+    if words[-1] == name[-1]:
+        return mentions_object(phrase, o)
+    # A closed compound ends in the noun: "dresses" names a "peach sundress".
+    head, last = words[-1], name[-1]
+    return len(head) >= 4 and last.endswith(head) and len(last) - len(head) >= 3 and \
+        all(w in name for w in words[:-1])
 
 
 def _beats_siblings(o: str, rule: Rule, ctx) -> bool:
@@ -556,6 +576,9 @@ def _beats_siblings(o: str, rule: Rule, ctx) -> bool:
         named, siblings = sibling_members(phrase)
         if not named:
             return True
+        kinds = _member_index().get(' '.join(name_tokens(phrase)), ())
+        if any(mentions_object(m, o) for m in kinds):
+            return True  # "coats" names a whole category and the parka is one of its kinds
         own = max([ctx.sim(o, phrase)] + [ctx.sim(o, m) for m in named])
         if not siblings or own >= max(ctx.sim(o, m) for m in siblings):
             return True

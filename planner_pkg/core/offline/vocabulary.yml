@@ -145,6 +145,11 @@ attributes:
                      sneakers, joggers, leggings, henley, polo, flannel, tank, cargo,
                      everyday, lounge],
              text: casual everyday clothing such as jeans, a t-shirt, a hoodie or sweatpants}
+  taste:
+    sweet: {words: [sweet, sugary, sweetened, candied, frosted],
+            text: sweet sugary treats such as candy, chocolate, cookies and fruit snacks}
+    savory: {words: [savory, savoury, salty, salted, spicy],
+             text: salty savory snacks such as chips, crackers, pretzels, nuts and jerky}
   perishability:
     perishable: {words: [fresh, perishable, produce, raw, ripe, frozen, refrigerated, meat,
                          fish, dairy, milk, yogurt, cheese, lettuce, berries],
