@@ -6,7 +6,7 @@ import pytest
 
 from planner_pkg.core.data import load_scenarios
 from planner_pkg.core.offline import OfflinePlanner
-from planner_pkg.core.offline.language import read_preference
+from planner_pkg.core.offline.language import read_preference, singular
 from planner_pkg.core.offline.planner import _names_head, _rule_poles
 from planner_pkg.core.types import Preference, Scene
 from planner_pkg.evaluation.runner import run_dynamic
@@ -84,6 +84,10 @@ def test_a_closed_compound_names_its_head_noun_but_a_modifier_does_not():
     assert not _names_head('dresses', 'dress socks')
     assert not _names_head('dresses', 'address book')
     assert not _names_head('red dresses', 'sundress')
+    # '-ies' plurals of '-ie' nouns: "movies" names a "home movie"
+    assert [singular(w) for w in ('movies', 'hoodies', 'berries', 'candies')] == [
+        'movie', 'hoodie', 'berry', 'candy']
+    assert _names_head('movies', 'home movie')
 
 
 def test_a_phrase_naming_a_whole_category_takes_its_listed_kinds(planner):
@@ -112,12 +116,12 @@ def test_a_narrower_update_keeps_to_its_attribute(planner):
 @pytest.mark.parametrize('seed', [0, 1])
 def test_third_held_out_set_stays_above_its_measured_floor(planner, seed):
     # First run (before any change for this set): 0.500 conflicting / 0.869 refinement.
-    # After the general fixes: 0.906 / 0.925 for seeds 0 and 1; the floors sit a little below.
+    # After the general fixes: 0.906 / 0.946 for seeds 0 and 1; the floors sit a little below.
     scenarios = load_scenarios(UNSEEN)
     assert {s.kind for s in scenarios} == {'conflicting', 'refinement'}
     result = run_dynamic(scenarios, planner, seed=seed, progress=False)
     by_kind = result['aggregated']['by_kind']
     assert by_kind['conflicting']['n'] == 8 and by_kind['refinement']['n'] == 8
     assert by_kind['conflicting']['accuracy'] >= 0.89
-    assert by_kind['refinement']['accuracy'] >= 0.91
+    assert by_kind['refinement']['accuracy'] >= 0.93
     assert by_kind['conflicting']['open_loop_accuracy'] < 0.3

@@ -30,7 +30,10 @@ irregular_plurals: {shelves: shelf, knives: knife, leaves: leaf, dishes: dish, g
   boxes: box, benches: bench, couches: couch, loaves: loaf, halves: half, wolves: wolf,
   children: child, feet: foot, teeth: tooth, mice: mouse, geese: goose, men: man,
   women: woman, people: person, cookies: cookie, hooks: hook, shoes: shoe, clothes: clothes,
-  series: series, species: species, jeans: jeans, pants: pants, shorts: shorts, glasses-case: glasses-case}
+  series: series, species: species, jeans: jeans, pants: pants, shorts: shorts, glasses-case: glasses-case,
+  movies: movie, hoodies: hoodie, brownies: brownie, smoothies: smoothie, beanies: beanie,
+  zombies: zombie, selfies: selfie, veggies: veggie, onesies: onesie, calories: calorie,
+  goalies: goalie, rookies: rookie, pies: pie, ties: tie, lies: lie, sweeties: sweetie}
 
 # Receptacle words people use for one another.
 receptacle_synonyms:
