@@ -113,15 +113,26 @@ def test_a_narrower_update_keeps_to_its_attribute(planner):
     assert {axis: pole.name for axis, pole in _rule_poles(rule).items()} == {'taste': 'sweet'}
 
 
+def test_a_restatement_that_keeps_its_place_yields_to_a_narrower_clause(planner):
+    _, final = _final(planner, 'Put toys in the bin and books on the shelf.',
+                      'Keep the toys in the bin, but the stuffed animals go on the bed.',
+                      ['plush bunny', 'toy car', 'novel'], ['bin', 'shelf', 'bed'])
+    assert final == {'plush bunny': 'bed', 'toy car': 'bin', 'novel': 'shelf'}
+    _, final = _final(planner, 'Put candy in the basket and chips on the shelf.',
+                      'Keep the candy in the basket, but the lollipops go in the jar.',
+                      ['lollipop', 'Starburst', 'Doritos'], ['basket', 'shelf', 'jar'])
+    assert final == {'lollipop': 'jar', 'Starburst': 'basket', 'Doritos': 'shelf'}
+
+
 @pytest.mark.parametrize('seed', [0, 1])
 def test_third_held_out_set_stays_above_its_measured_floor(planner, seed):
     # First run (before any change for this set): 0.500 conflicting / 0.869 refinement.
-    # After the general fixes: 0.906 / 0.946 for seeds 0 and 1; the floors sit a little below.
+    # After the general fixes: 0.906 / 0.958 for seeds 0 and 1; the floors sit a little below.
     scenarios = load_scenarios(UNSEEN)
     assert {s.kind for s in scenarios} == {'conflicting', 'refinement'}
     result = run_dynamic(scenarios, planner, seed=seed, progress=False)
     by_kind = result['aggregated']['by_kind']
     assert by_kind['conflicting']['n'] == 8 and by_kind['refinement']['n'] == 8
     assert by_kind['conflicting']['accuracy'] >= 0.89
-    assert by_kind['refinement']['accuracy'] >= 0.93
+    assert by_kind['refinement']['accuracy'] >= 0.94
     assert by_kind['conflicting']['open_loop_accuracy'] < 0.3

@@ -440,7 +440,10 @@ class OfflinePlanner:
                     claim(o, 2.0, rule)  # the object's own name: "textbooks" -> "textbook"
                     continue
                 if restated and current is old:
-                    claim(o, 1.0 + closeness, rule)
+                    # "Keep the toys in the bin, but the stuffed animals ...": a restatement
+                    # that moves nothing yields to the update's other clauses.
+                    claim(o, 1.0 + closeness if rule.receptacle != old.receptacle else 0.0,
+                          rule)
                     continue
                 if restated and current is not None:
                     continue  # a restated rule speaks for its own group only
