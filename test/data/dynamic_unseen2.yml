@@ -15,6 +15,8 @@
 # After general fixes to the reader and to update semantics (same commands):
 #   seed 0 and seed 1: conflicting 0.938, refinement 0.922; test/test_offline_unseen.py
 #   keeps floors of 0.92 / 0.90. Being fixed against, this set is no longer unseen.
+# After the fixes for test/data/dynamic_unseen3.yml (compound heads, whole-category
+# phrases, attribute poles in narrower updates): conflicting 0.969, refinement 0.938.
 - source_index: 1
   kind: conflicting
   room: living room

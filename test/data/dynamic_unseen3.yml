@@ -13,6 +13,11 @@
 #   python -m planner_pkg.evaluation.cli dynamic --backend embedding --seed 0|1 \
 #     --scenarios test/data/dynamic_unseen3.yml --out /tmp/u3 --no-progress
 #   seed 0 and seed 1: conflicting 0.500, refinement 0.869 (open loop 0.198 / 0.759).
+# After general fixes to the reader and to update semantics (same commands):
+#   seed 0 and seed 1: conflicting 0.906, refinement 0.958; test/test_offline_unseen3.py
+#   keeps floors of 0.89 / 0.94. Being fixed against, this set is no longer unseen. The
+#   remaining conflicting misses are objects the first plan already put in the wrong group
+#   (an update that moves groups carries them along); "toy vehicles" still takes a toy drum.
 - source_index: 4
   kind: conflicting
   room: living room
