@@ -2,19 +2,16 @@
 
 import os
 
+from offline_helpers import final_places, rules_of
 import pytest
 
 from planner_pkg.core.data import load_scenarios
 from planner_pkg.core.offline import OfflinePlanner
-from planner_pkg.core.offline.language import read_preference
-from planner_pkg.core.types import Preference, Scene
 from planner_pkg.evaluation.runner import run_dynamic
 
 UNSEEN = os.path.join(os.path.dirname(__file__), 'data', 'dynamic_unseen2.yml')
 
 
-def rules_of(text, receptacles):
-    return [(r.category, r.kind, r.receptacle) for r in read_preference(text, receptacles).rules]
 
 
 def test_a_modifier_alone_names_the_one_receptacle_that_carries_it():
@@ -46,15 +43,7 @@ def planner():
     return OfflinePlanner()
 
 
-def _final(planner, original, update, objects, receptacles):
-    """Return the final places once the first plan ran and the update replanned everything."""
-    preference = Preference(text=original, history=[original])
-    first = planner.plan(Scene.of(objects, receptacles), preference).as_dict()
-    second = planner.plan(Scene.of([], receptacles), preference.with_update(update),
-                          placed=first)
-    final = dict(first)
-    final.update(second.as_dict())
-    return first, final
+_final = final_places
 
 
 def test_everything_in_an_update_takes_every_object(planner):

@@ -2,20 +2,18 @@
 
 import os
 
+from offline_helpers import final_places, rules_of
 import pytest
 
 from planner_pkg.core.data import load_scenarios
 from planner_pkg.core.offline import OfflinePlanner
 from planner_pkg.core.offline.language import read_preference, singular
 from planner_pkg.core.offline.planner import _names_head, _rule_poles
-from planner_pkg.core.types import Preference, Scene
 from planner_pkg.evaluation.runner import run_dynamic
 
 UNSEEN = os.path.join(os.path.dirname(__file__), 'data', 'dynamic_unseen3.yml')
 
 
-def rules_of(text, receptacles):
-    return [(r.category, r.kind, r.receptacle) for r in read_preference(text, receptacles).rules]
 
 
 @pytest.fixture(scope='module')
@@ -23,15 +21,7 @@ def planner():
     return OfflinePlanner()
 
 
-def _final(planner, original, update, objects, receptacles):
-    """Return (first plan, final places) once the first plan ran and the update replanned."""
-    preference = Preference(text=original, history=[original])
-    first = planner.plan(Scene.of(objects, receptacles), preference).as_dict()
-    second = planner.plan(Scene.of([], receptacles), preference.with_update(update),
-                          placed=first)
-    final = dict(first)
-    final.update(second.as_dict())
-    return first, final
+_final = final_places
 
 
 def test_terse_arrows_and_hedges_read_as_clauses():
