@@ -110,17 +110,21 @@ def object_geometry(spec: ObjectSpec) -> ObjectGeometry:
                           com=(0.0, 0.0, 0.025 * s), grasp_width=0.05 * s)
 
 
+def half_extents(part: Part) -> Tuple[float, float, float]:
+    """Return the half sizes of one part's own bounding box along its local axes."""
+    if part.geom == pb.GEOM_BOX:
+        return tuple(part.dims)
+    if part.geom == pb.GEOM_SPHERE:
+        return (part.dims[0],) * 3
+    r, length = part.dims
+    return (r, r, length / 2 + (r if part.geom == pb.GEOM_CAPSULE else 0.0))
+
+
 def local_bounds(parts: Sequence[Part]) -> Tuple[np.ndarray, np.ndarray]:
     """Return the (low, high) corners of the parts' bounding box in the body frame."""
     pts = []
     for part in parts:
-        if part.geom == pb.GEOM_BOX:
-            half = part.dims
-        elif part.geom == pb.GEOM_SPHERE:
-            half = (part.dims[0],) * 3
-        else:
-            r, length = part.dims
-            half = (r, r, length / 2 + (r if part.geom == pb.GEOM_CAPSULE else 0.0))
+        half = half_extents(part)
         rot = np.array(pb.getMatrixFromQuaternion(part.orn)).reshape(3, 3)
         for sx in (-1, 1):
             for sy in (-1, 1):
@@ -139,13 +143,7 @@ def point_cloud(geo: ObjectGeometry, step: float = 0.005) -> np.ndarray:
     """
     clouds = []
     for part in geo.parts:
-        if part.geom == pb.GEOM_BOX:
-            half = part.dims
-        elif part.geom == pb.GEOM_SPHERE:
-            half = (part.dims[0],) * 3
-        else:
-            r, length = part.dims
-            half = (r, r, length / 2 + (r if part.geom == pb.GEOM_CAPSULE else 0.0))
+        half = half_extents(part)
         axes = [np.linspace(-h, h, max(2, int(math.ceil(2 * h / step)) + 1)) for h in half]
         pts = np.stack(np.meshgrid(*axes, indexing='ij'), axis=-1).reshape(-1, 3)
         if part.geom == pb.GEOM_SPHERE:
