@@ -2,12 +2,10 @@
 
 import os
 
-from offline_helpers import final_places, rules_of
+from offline_helpers import dynamic_by_kind, final_places, rules_of
 import pytest
 
-from planner_pkg.core.data import load_scenarios
 from planner_pkg.core.offline import OfflinePlanner
-from planner_pkg.evaluation.runner import run_dynamic
 
 UNSEEN = os.path.join(os.path.dirname(__file__), 'data', 'dynamic_unseen2.yml')
 
@@ -80,11 +78,7 @@ def test_one_part_of_an_old_multi_category_clause_moves_alone(planner):
 def test_held_out_dynamic_set_stays_above_its_measured_floor(planner, seed):
     # Measured 0.938 conflicting / 0.922 refinement for seeds 0 and 1 (first run, before the
     # fixes of these tests: 0.750 / 0.854); the floors sit a little below.
-    scenarios = load_scenarios(UNSEEN)
-    assert {s.kind for s in scenarios} == {'conflicting', 'refinement'}
-    result = run_dynamic(scenarios, planner, seed=seed, progress=False)
-    by_kind = result['aggregated']['by_kind']
-    assert by_kind['conflicting']['n'] == 8 and by_kind['refinement']['n'] == 8
+    by_kind = dynamic_by_kind(planner, UNSEEN, seed)
     assert by_kind['conflicting']['accuracy'] >= 0.92
     assert by_kind['refinement']['accuracy'] >= 0.90
     assert by_kind['conflicting']['open_loop_accuracy'] < 0.5

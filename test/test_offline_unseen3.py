@@ -2,14 +2,12 @@
 
 import os
 
-from offline_helpers import final_places, rules_of
+from offline_helpers import dynamic_by_kind, final_places, rules_of
 import pytest
 
-from planner_pkg.core.data import load_scenarios
 from planner_pkg.core.offline import OfflinePlanner
 from planner_pkg.core.offline.language import read_preference, singular
 from planner_pkg.core.offline.planner import _names_head, _rule_poles
-from planner_pkg.evaluation.runner import run_dynamic
 
 UNSEEN = os.path.join(os.path.dirname(__file__), 'data', 'dynamic_unseen3.yml')
 
@@ -118,11 +116,7 @@ def test_a_restatement_that_keeps_its_place_yields_to_a_narrower_clause(planner)
 def test_third_held_out_set_stays_above_its_measured_floor(planner, seed):
     # First run (before any change for this set): 0.500 conflicting / 0.869 refinement.
     # After the general fixes: 0.906 / 0.958 for seeds 0 and 1; the floors sit a little below.
-    scenarios = load_scenarios(UNSEEN)
-    assert {s.kind for s in scenarios} == {'conflicting', 'refinement'}
-    result = run_dynamic(scenarios, planner, seed=seed, progress=False)
-    by_kind = result['aggregated']['by_kind']
-    assert by_kind['conflicting']['n'] == 8 and by_kind['refinement']['n'] == 8
+    by_kind = dynamic_by_kind(planner, UNSEEN, seed)
     assert by_kind['conflicting']['accuracy'] >= 0.89
     assert by_kind['refinement']['accuracy'] >= 0.94
     assert by_kind['conflicting']['open_loop_accuracy'] < 0.3

@@ -1,5 +1,6 @@
 """Closed-loop cases of the offline planner: mixed example groups and narrower updates."""
 
+from offline_helpers import final_places
 import pytest
 
 from planner_pkg.core.offline import OfflinePlanner, offline_summary
@@ -23,13 +24,7 @@ def planner():
 
 def _replan(planner, summary, update, objects=OBJECTS):
     """Return (first plan, final places) after the update arrives once the first plan ran."""
-    preference = Preference(text=summary, history=[summary], examples=EXAMPLES)
-    first = planner.plan(Scene.of(objects, RECEPTACLES), preference).as_dict()
-    second = planner.plan(Scene.of([], RECEPTACLES), preference.with_update(update),
-                          placed=first)
-    final = dict(first)
-    final.update(second.as_dict())
-    return first, final
+    return final_places(planner, summary, update, objects, RECEPTACLES, EXAMPLES)
 
 
 def test_a_mixed_group_is_named_with_each_of_its_categories(planner):
