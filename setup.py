@@ -18,10 +18,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 NODES = ['summarizer', 'semantic_gate', 'replanner', 'executor', 'say', 'bringup']
 CONSOLE_SCRIPTS = [f'{name} = planner_pkg.nodes.{name}:main' for name in NODES] + [
-    'planner-demo = planner_pkg.nodes.demo:main',
+    'planner-demo = planner_pkg.tools.demo:main',
     'planner-eval = planner_pkg.evaluation.cli:main',
-    'planner-gate-calibrate = planner_pkg.gate.calibrate:main',
-    'sim-bench = sim_bridge.bench:main',
+    'planner-gate-calibrate = planner_pkg.tools.calibrate_gate:main',
+    'sim-bench = planner_pkg.tools.bench_sim:main',
 ]
 ROS_RUN_SCRIPTS = NODES + ['planner-demo', 'planner-eval']
 

@@ -1,6 +1,6 @@
 # Semantic-gate thresholds (cosines of MiniLM all-MiniLM-L6-v2), fitted on a development pair
 # file. Regenerate with:
-#   python -m planner_pkg.gate.calibrate --pairs planner_pkg/data/semantic_pairs_dev.yml
+#   python -m planner_pkg.tools.calibrate_gate --pairs planner_pkg/data/semantic_pairs_dev.yml
 #     --out config/gate_calibration.yaml
 # (or the console script `planner-gate-calibrate`). Keys under `gate:` are GateConfig fields
 # (other keys there survive a re-run); `calibration:` records the fit, ignored when loading.

@@ -34,10 +34,10 @@ timed eval_replay "$VENV/bin/planner-eval" replay --out "$OUT/eval_replay" --no-
 step 'semantic gate: dev pairs, baseline vs gate'
 timed eval_gate "$VENV/bin/planner-eval" gate --out "$OUT/eval_gate" --no-progress
 step 'semantic gate: model load and decision latency'
-timed gate_latency "$PY" -m planner_pkg.gate.bench
+timed gate_latency "$PY" -m planner_pkg.tools.bench_gate
 step 'sim_bridge: pick-and-place success and wall time per action'
-timed sim_bench "$PY" -m sim_bridge.bench --trials 20 --seed 7 --out "$OUT/sim_bench"
+timed sim_bench "$PY" -m planner_pkg.tools.bench_sim --trials 20 --seed 7 --out "$OUT/sim_bench"
 step 'node graph: feedback -> plan latency, boundary overhead, demo wall time and peak RSS'
-timed graph_bench "$PY" -m planner_pkg.nodes.bench_graph --requests 100 --demo \
+timed graph_bench "$PY" -m planner_pkg.tools.bench_graph --requests 100 --demo \
   --out "$OUT/graph_bench"
 printf '\nall results in %s\n' "$OUT"

@@ -113,7 +113,7 @@ def test_compare_command_tables_every_strategy(tmp_path):
 
 
 def test_gate_command(tmp_path):
-    pytest.importorskip('planner_pkg.gate.evaluation')
+    pytest.importorskip('planner_pkg.evaluation.gate_eval')
     out = tmp_path / 'gate'
     assert main(['gate', '--limit', '6', '--out', str(out), '--no-progress']) == 0
     results = read(out)

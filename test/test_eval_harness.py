@@ -6,7 +6,7 @@ import pytest
 
 from planner_pkg.core.data import dataset_path, load_scenarios
 from planner_pkg.core.llm import make_llm
-from planner_pkg.core.planner import STRATEGIES, make_planner
+from planner_pkg.core.llm_planner import STRATEGIES, make_planner
 from planner_pkg.core.types import Placement
 from planner_pkg.evaluation.runner import (
     interrupt_after,

@@ -3,9 +3,10 @@
 import yaml
 
 from planner_pkg.core.types import SentencePair
-from planner_pkg.gate import GateConfig, run_gate_eval
-from planner_pkg.gate.calibrate import _best_run, calibrate, main
+from planner_pkg.evaluation.gate_eval import run_gate_eval
+from planner_pkg.gate import GateConfig
 from planner_pkg.gate.config import find_config
+from planner_pkg.tools.calibrate_gate import _best_run, calibrate, main
 
 PAIRS = [
     SentencePair('Put the books in the basket.', 'Put the textbooks in the basket.', False,
@@ -45,7 +46,7 @@ def test_calibration_command_writes_a_loadable_file(tmp_path, capsys):
     assert main(['--pairs', str(pairs_path), '--out', str(out), '--sweeps', '1']) == 0
     text = out.read_text()
     assert text.startswith('# Semantic-gate thresholds')
-    assert 'python -m planner_pkg.gate.calibrate' in text
+    assert 'python -m planner_pkg.tools.calibrate_gate' in text
     config = GateConfig.from_yaml(str(out))
     data = yaml.safe_load(text)
     assert config.head_threshold == data['gate']['head_threshold']

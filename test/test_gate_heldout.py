@@ -10,7 +10,7 @@ The test asserts the issue's goal (>= 0.95) over each set and per-kind sanity.
 from gate_pair_sets import assert_every_kind_mostly_right, pair
 import pytest
 
-from planner_pkg.gate.evaluation import run_gate_eval
+from planner_pkg.evaluation.gate_eval import run_gate_eval
 
 _p = pair
 

@@ -22,7 +22,7 @@ the word and the 'not there' rule: 1.000.
 from gate_pair_sets import assert_every_kind_mostly_right, pair
 import pytest
 
-from planner_pkg.gate.evaluation import run_gate_eval
+from planner_pkg.evaluation.gate_eval import run_gate_eval
 
 _p = pair
 

@@ -46,7 +46,7 @@ determiner is the modal, a clause of dismissive words and filler is dropped): J 
 from gate_pair_sets import assert_every_kind_mostly_right, hits_by_kind, pair
 import pytest
 
-from planner_pkg.gate.evaluation import run_gate_eval
+from planner_pkg.evaluation.gate_eval import run_gate_eval
 
 _p = pair
 

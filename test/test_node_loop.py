@@ -26,10 +26,10 @@ from planner_pkg.nodes.common import (
     TOPIC_STATUS,
 )
 from planner_pkg.nodes.executor import ExecutorNode
-from planner_pkg.nodes.fake_world import FakeWorld
 from planner_pkg.nodes.replanner import ReplannerNode
 from planner_pkg.nodes.semantic_gate import SemanticGateNode
 from planner_pkg.nodes.summarizer import SummarizerNode
+from sim_bridge.fake_world import FakeWorld
 
 OBJECTS = ['red toy car', 'banana', 'toy robot', 'apple', 'blue toy block']
 RECEPTACLES = ['storage box', 'coffee table', 'shelf']

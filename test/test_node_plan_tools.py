@@ -1,6 +1,6 @@
 """The demo's scripted rephrasing keeps every clause whole (pure helpers, no rclpy)."""
 
-from planner_pkg.nodes.plan_tools import reworded
+from planner_pkg.runtime.plan_diff import reworded
 
 
 def test_reworded_reverses_clauses_and_keeps_groups_together():
@@ -22,7 +22,7 @@ def test_reworded_single_clause_becomes_a_question():
 
 
 def test_format_diff_names_dropped_objects_on_one_line():
-    from planner_pkg.nodes.plan_tools import diff_plans, format_diff
+    from planner_pkg.runtime.plan_diff import diff_plans, format_diff
 
     old = [('toy car', 'box'), ('book', 'shelf'), ('magazine', 'shelf'), ('pear', 'bowl')]
     new = [('magazine', 'bin'), ('kiwi', 'bowl')]

@@ -4,9 +4,9 @@ import threading
 
 import pytest
 
+from planner_pkg.core.errors import PlanCancelled
 from planner_pkg.core.offline import (
     OfflinePlanner,
-    PlanCancelled,
     choose_receptacles,
     offline_summary,
 )

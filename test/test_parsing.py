@@ -5,7 +5,7 @@ import json
 import pytest
 
 from planner_pkg.core.data import dataset_path
-from planner_pkg.core.parsing import parse_plan, parse_summary
+from planner_pkg.core.replies import parse_plan, parse_summary
 from planner_pkg.core.types import Placement
 
 

@@ -6,11 +6,11 @@ import threading
 
 import pytest
 
+from planner_pkg.core.errors import PlanCancelled
 from planner_pkg.core.llm import LLMConfigError, LLMError, make_llm
-from planner_pkg.core.planner import (
+from planner_pkg.core.llm_planner import (
     STRATEGIES,
     LLMPlanner,
-    PlanCancelled,
     make_planner,
     summarize,
 )
@@ -248,7 +248,7 @@ def test_make_planner_backends(monkeypatch, caplog, tmp_path):
     assert isinstance(make_planner('embedding'), OfflinePlanner)
     monkeypatch.delenv('GEMINI_API_KEY', raising=False)
     monkeypatch.delenv('GOOGLE_API_KEY', raising=False)
-    with caplog.at_level(logging.INFO, logger='planner_pkg.core.planner'):
+    with caplog.at_level(logging.INFO, logger='planner_pkg.core.llm_planner'):
         assert isinstance(make_planner('auto'), OfflinePlanner)
     assert 'auto -> embedding' in caplog.text
     monkeypatch.setenv('GEMINI_API_KEY', 'k')

@@ -9,7 +9,8 @@ from PIL import Image
 import pybullet as pb
 import pytest
 
-from sim_bridge import ObjectSpec, ReceptacleSpec, SceneSpec, World, bench, load_scene
+from planner_pkg.tools import bench_sim as bench
+from sim_bridge import ObjectSpec, ReceptacleSpec, SceneSpec, World, load_scene
 from sim_bridge.spec import guess_object, scene_from_names
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))

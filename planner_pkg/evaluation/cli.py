@@ -180,7 +180,7 @@ def _llm_options(args: argparse.Namespace) -> Dict[str, Any]:
 
 def _planner_and_summarizer(args: argparse.Namespace):
     from planner_pkg.core.llm import make_llm
-    from planner_pkg.core.planner import make_planner, resolve_backend, summarize
+    from planner_pkg.core.llm_planner import make_planner, resolve_backend, summarize
 
     backend = resolve_backend(args.backend)
     args.backend = backend
@@ -259,7 +259,7 @@ def cmd_dynamic(args: argparse.Namespace) -> Dict[str, Any]:
 
 def cmd_gate(args: argparse.Namespace) -> Dict[str, Any]:
     """Run `planner-eval gate` (the gate's own evaluation, written through the report)."""
-    from planner_pkg.gate.evaluation import run_gate_eval
+    from planner_pkg.evaluation.gate_eval import run_gate_eval
 
     pairs = load_pairs(args.pairs or dataset_path('semantic_pairs_dev'))
     if args.limit:
@@ -345,7 +345,7 @@ def cmd_compare(args: argparse.Namespace) -> Dict[str, Any]:
 
 def resolve_backend_name(backend: str) -> str:
     """Return the backend `auto` stands for, or `backend` itself."""
-    from planner_pkg.core.planner import resolve_backend
+    from planner_pkg.core.llm_planner import resolve_backend
 
     return resolve_backend(backend)
 

@@ -19,8 +19,8 @@ import time
 from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
 
 from planner_pkg.core.llm import LLM, LLMError
-from planner_pkg.core.parsing import parse_plan
 from planner_pkg.core.prompts import calls, load_template, quote_list
+from planner_pkg.core.replies import parse_plan
 from planner_pkg.core.types import Placement, Preference, Scenario, Scene
 
 LOG = logging.getLogger(__name__)

@@ -55,7 +55,7 @@ class GateConfig:
     lexicon: str = ''                  # path; '' = the shipped planner_pkg/gate/lexicon.yaml
     torch_threads: int = 0             # torch intra-op threads set by the gate (process-wide);
     #                                    0 leaves torch's default. 1 is far faster on a busy
-    #                                    2-core machine (see planner_pkg/gate/bench.py)
+    #                                    2-core machine (see planner_pkg/tools/bench_gate.py)
 
     def __post_init__(self) -> None:
         """Check ranges so a bad file fails at load time with the field named."""

@@ -20,6 +20,7 @@ from planner_msgs.msg import Plan as PlanMsg
 from planner_msgs.msg import Scene as SceneMsg
 from rclpy.node import Node
 
+from planner_pkg.core.protocols import World
 from planner_pkg.nodes.common import (
     ACTION_DONE_QOS,
     STATE_QOS,
@@ -34,8 +35,8 @@ from planner_pkg.nodes.common import (
     one_of,
     run_node,
 )
-from planner_pkg.nodes.sequencer import NextStep, StepSequencer
-from planner_pkg.ros_conversions import action_done_msg, plan_from_msg, scene_to_msg
+from planner_pkg.nodes.conversions import action_done_msg, plan_from_msg, scene_to_msg
+from planner_pkg.runtime.sequencer import NextStep, StepSequencer
 
 NODE_NAME = 'executor'
 
@@ -61,31 +62,22 @@ PARAMS = [
 ]
 
 
-def make_world(values: Dict[str, Any]):
-    """Build the world the parameters describe (sim_bridge imported only for pybullet)."""
+def make_world(values: Dict[str, Any]) -> World:
+    """Build the world the parameters describe (pybullet is imported only for `pybullet`)."""
+    import sim_bridge
+
     objects, receptacles = list(values['objects']), list(values['receptacles'])
     if values['sim'] == 'fake':
-        from planner_pkg.nodes.fake_world import FakeWorld
         if not objects:
-            objects, receptacles = _names_from_scene_file(config_path(values['scene_file'],
-                                                                      'scenes'))
-        return FakeWorld(objects, receptacles, step_time=values['fake_step_time'])
-    from sim_bridge import World
+            spec = sim_bridge.load_scene(config_path(values['scene_file'], 'scenes'))
+            objects = [o.name for o in spec.objects]
+            receptacles = [r.name for r in spec.receptacles]
+        return sim_bridge.FakeWorld(objects, receptacles, step_time=values['fake_step_time'])
     if objects:
-        return World.from_names(objects, receptacles, seed=values['seed'], gui=values['gui'])
-    return World.from_file(config_path(values['scene_file'], 'scenes'), seed=values['seed'],
-                           gui=values['gui'])
-
-
-def _names_from_scene_file(path: str):
-    import yaml
-
-    with open(path, encoding='utf-8') as stream:
-        data = yaml.safe_load(stream) or {}
-
-    def names(key):
-        return [e['name'] if isinstance(e, dict) else str(e) for e in data.get(key) or []]
-    return names('objects'), names('receptacles')
+        return sim_bridge.World.from_names(objects, receptacles, seed=values['seed'],
+                                           gui=values['gui'])
+    return sim_bridge.World.from_file(config_path(values['scene_file'], 'scenes'),
+                                      seed=values['seed'], gui=values['gui'])
 
 
 def _slug(text: str) -> str:
@@ -95,7 +87,7 @@ def _slug(text: str) -> str:
 class ExecutorNode(Node):
     """Execute the newest plan on the world, one uninterrupted step at a time."""
 
-    def __init__(self, world: Optional[object] = None,
+    def __init__(self, world: Optional[World] = None,
                  sequencer: Optional[StepSequencer] = None, start: bool = True,
                  **node_kwargs: Any) -> None:
         super().__init__(NODE_NAME, **node_kwargs)

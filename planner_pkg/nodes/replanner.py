@@ -17,6 +17,7 @@ from planner_msgs.msg import Preference as PreferenceMsg
 from planner_msgs.msg import Scene as SceneMsg
 from rclpy.node import Node
 
+from planner_pkg.core.errors import PlanCancelled
 from planner_pkg.core.types import Plan, Preference, Scene
 from planner_pkg.nodes.common import (
     ACTION_DONE_QOS,
@@ -36,13 +37,13 @@ from planner_pkg.nodes.common import (
     resolve_backend,
     run_node,
 )
-from planner_pkg.nodes.coordinator import PlanCoordinator, PlanRequest
-from planner_pkg.ros_conversions import (
+from planner_pkg.nodes.conversions import (
     locations_from_msg,
     plan_to_msg,
     preference_from_msg,
     status_msg,
 )
+from planner_pkg.runtime.coordinator import PlanCoordinator, PlanRequest
 
 NODE_NAME = 'replanner'
 
@@ -78,21 +79,13 @@ class DelayedPlanner:
         """Wait, then plan; raise the core's PlanCancelled if cancelled meanwhile."""
         event = cancel or threading.Event()
         if event.wait(self.delay):
-            raise _plan_cancelled()('cancelled by a newer preference')
+            raise PlanCancelled('cancelled by a newer preference')
         return self._planner.plan(scene, preference, placed=placed, cancel=cancel)
-
-
-def _plan_cancelled() -> type:
-    try:
-        from planner_pkg.core.planner import PlanCancelled
-    except ImportError:
-        from planner_pkg.core.offline import PlanCancelled
-    return PlanCancelled
 
 
 def build_planner(values: Dict[str, Any], logger=None) -> object:
     """Build the planner the parameters name (the core imported lazily)."""
-    from planner_pkg.core.planner import make_planner
+    from planner_pkg.core.llm_planner import make_planner
 
     backend, why = resolve_backend(values['backend'])
     if logger is not None:

@@ -29,8 +29,8 @@ from planner_pkg.nodes.common import (
     TOPIC_GATE,
     TOPIC_PLAN,
 )
-from planner_pkg.nodes.plan_tools import diff_plans, format_diff, format_steps
-from planner_pkg.ros_conversions import steps_of
+from planner_pkg.nodes.conversions import steps_of
+from planner_pkg.runtime.plan_diff import diff_plans, format_diff, format_steps
 
 NODE_NAME = 'say'
 

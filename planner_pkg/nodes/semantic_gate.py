@@ -30,7 +30,7 @@ from planner_pkg.nodes.common import (
     declare_parameters,
     run_node,
 )
-from planner_pkg.ros_conversions import gate_decision_msg, preference_from_msg, preference_to_msg
+from planner_pkg.nodes.conversions import gate_decision_msg, preference_from_msg, preference_to_msg
 
 NODE_NAME = 'semantic_gate'
 

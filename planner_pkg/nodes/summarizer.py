@@ -31,7 +31,7 @@ from planner_pkg.nodes.common import (
     resolve_backend,
     run_node,
 )
-from planner_pkg.ros_conversions import preference_to_msg
+from planner_pkg.nodes.conversions import preference_to_msg
 
 NODE_NAME = 'summarizer'
 
@@ -71,7 +71,7 @@ def load_example_placements(values: dict) -> Tuple[List[Placement], List[str]]:
 
 def build_summarize(values: dict, logger=None) -> Summarize:
     """Return a summarize(examples, receptacles) function for the configured backend."""
-    from planner_pkg.core.planner import summarize
+    from planner_pkg.core.llm_planner import summarize
 
     backend, why = resolve_backend(values['backend'])
     if logger is not None:

@@ -8,9 +8,7 @@ from __future__ import annotations
 
 from typing import Any, Callable, Dict
 
-from planner_pkg.core.llm.base import LLM, can_score, with_retries
-from planner_pkg.core.llm.cache import CachedLLM
-from planner_pkg.core.llm.errors import (
+from planner_pkg.core.errors import (
     AuthenticationError,
     BackendUnavailableError,
     LLMConfigError,
@@ -23,6 +21,8 @@ from planner_pkg.core.llm.errors import (
     ServerError,
     ServerUnreachableError,
 )
+from planner_pkg.core.llm.base import LLM, can_score, with_retries
+from planner_pkg.core.llm.cache import CachedLLM
 
 __all__ = [
     'AuthenticationError', 'BackendUnavailableError', 'BACKENDS', 'CachedLLM', 'LLM',

@@ -1,30 +1,20 @@
-"""The small protocol every LLM backend implements, and the retry helper they share."""
+"""What every LLM backend shares: the `LLM` protocol (from core.protocols) and retries."""
 
 from __future__ import annotations
 
 import hashlib
 import logging
 import time
-from typing import Callable, List, Optional, Protocol, Sequence, TypeVar, runtime_checkable
+from typing import Callable, List, Optional, Sequence, TypeVar
 
-from planner_pkg.core.llm.errors import LLMError
+from planner_pkg.core.errors import LLMError
+from planner_pkg.core.protocols import LLM
+
+__all__ = ['LLM', 'can_score', 'prompt_digest', 'truncate_at_stop', 'with_retries']
 
 LOG = logging.getLogger(__name__)
 
 T = TypeVar('T')
-
-
-@runtime_checkable
-class LLM(Protocol):
-    """Generate text for a prompt; `score` is optional (see `can_score`)."""
-
-    name: str
-    model: str
-
-    def generate(self, prompt: str, stop: Optional[Sequence[str]] = None,
-                 max_tokens: int = 256, temperature: float = 0.0) -> str:
-        """Return the completion of `prompt` (without the prompt)."""
-        ...
 
 
 def can_score(llm: object) -> bool:

@@ -6,8 +6,7 @@ import logging
 import os
 from typing import Any, Optional, Sequence
 
-from planner_pkg.core.llm.base import prompt_digest, truncate_at_stop, with_retries
-from planner_pkg.core.llm.errors import (
+from planner_pkg.core.errors import (
     AuthenticationError,
     BackendUnavailableError,
     LLMError,
@@ -18,6 +17,7 @@ from planner_pkg.core.llm.errors import (
     ServerError,
     ServerUnreachableError,
 )
+from planner_pkg.core.llm.base import prompt_digest, truncate_at_stop, with_retries
 
 LOG = logging.getLogger(__name__)
 

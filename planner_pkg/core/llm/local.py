@@ -16,8 +16,8 @@ import os
 import threading
 from typing import Any, List, Optional, Sequence
 
+from planner_pkg.core.errors import BackendUnavailableError, LLMConfigError, LLMError
 from planner_pkg.core.llm.base import prompt_digest, truncate_at_stop
-from planner_pkg.core.llm.errors import BackendUnavailableError, LLMConfigError, LLMError
 
 LOG = logging.getLogger(__name__)
 

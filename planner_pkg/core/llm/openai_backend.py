@@ -6,14 +6,14 @@ import logging
 import os
 from typing import Any, Optional, Sequence
 
-from planner_pkg.core.llm.base import prompt_digest, truncate_at_stop, with_retries
-from planner_pkg.core.llm.errors import (
+from planner_pkg.core.errors import (
     BackendUnavailableError,
     LLMConfigError,
     LLMError,
     MissingKeyError,
     RefusalError,
 )
+from planner_pkg.core.llm.base import prompt_digest, truncate_at_stop, with_retries
 from planner_pkg.core.llm.gemini import status_error, transport_error
 
 LOG = logging.getLogger(__name__)

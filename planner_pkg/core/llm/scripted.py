@@ -24,8 +24,8 @@ from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import yaml
 
+from planner_pkg.core.errors import LLMConfigError, NoRecordedReplyError
 from planner_pkg.core.llm.base import prompt_digest, truncate_at_stop
-from planner_pkg.core.llm.errors import LLMConfigError, NoRecordedReplyError
 
 
 def _read_structured(path: str) -> Any:

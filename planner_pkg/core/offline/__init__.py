@@ -1,6 +1,6 @@
 """The `embedding` offline planner and the offline summariser (no generative model)."""
 
-from planner_pkg.core.offline.planner import OfflinePlanner, PlanCancelled, choose_receptacles
+from planner_pkg.core.offline.planner import OfflinePlanner, choose_receptacles
 from planner_pkg.core.offline.summary import offline_summary
 
-__all__ = ['OfflinePlanner', 'PlanCancelled', 'choose_receptacles', 'offline_summary']
+__all__ = ['choose_receptacles', 'OfflinePlanner', 'offline_summary']

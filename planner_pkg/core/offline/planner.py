@@ -25,6 +25,7 @@ from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
+from planner_pkg.core.errors import check_cancel
 from planner_pkg.core.offline.language import (
     Reading,
     Rule,
@@ -38,10 +39,6 @@ from planner_pkg.core.offline.vocabulary import AttributePole, load_vocabulary
 from planner_pkg.core.types import Placement, Plan, PlanDiagnostics, Preference, Scene
 
 LOG = logging.getLogger(__name__)
-
-
-class PlanCancelled(Exception):
-    """Planning was cancelled (a newer preference arrived)."""
 
 
 @dataclass
@@ -158,16 +155,16 @@ class OfflinePlanner:
         history = list(preference.history) or ([preference.text] if preference.text else [])
         readings = [read_preference(t, receptacles, k) for k, t in enumerate(history)]
         examples = [e for e in preference.examples if e.receptacle in receptacles]
-        _check(cancel)
+        check_cancel(cancel)
         ctx = self._embed(objects, receptacles, readings, examples)
-        _check(cancel)
+        check_cancel(cancel)
         original = readings[0] if readings else Reading([])
         _follow_references(original, [], {}, ctx)
         scores, member = self._score(objects, receptacles, original, examples, ctx)
         choice = {o: receptacles[int(np.argmax(scores[i]))] for i, o in enumerate(objects)}
         rules = list(original.rules)
         for reading in readings[1:]:
-            _check(cancel)
+            check_cancel(cancel)
             _follow_references(reading, rules, choice, ctx)
             choice, member = self._apply_update(objects, receptacles, reading, rules, choice,
                                                 member, scores, ctx)
@@ -504,11 +501,6 @@ def _encode(embedder, texts: Sequence[str], chunk: int = 64) -> np.ndarray:
         part = order[start:start + chunk]
         out[part] = embedder.encode([texts[k] for k in part])
     return out
-
-
-def _check(cancel: Optional[threading.Event]) -> None:
-    if cancel is not None and cancel.is_set():
-        raise PlanCancelled('planning was cancelled')
 
 
 def _closest_rule(rule: Rule, old_rules: Sequence[Rule], ctx) -> Tuple[Optional[Rule], float]:

@@ -1,6 +1,6 @@
 """Fit the gate's cosine thresholds on a development pair file and write them to YAML.
 
-    python -m planner_pkg.gate.calibrate --pairs PATH [--out config/gate_calibration.yaml]
+    python -m planner_pkg.tools.calibrate_gate --pairs PATH [--out config/gate_calibration.yaml]
 
 Coordinate ascent over each threshold on a grid. A threshold keeps its prior value (the
 GateConfig default) when the prior already reaches the best dev accuracy, since a small dev set
@@ -34,7 +34,7 @@ FIELDS = ('item', 'head', 'receptacle', 'text', 'scene_receptacle')
 HEADER = """\
 # Semantic-gate thresholds (cosines of MiniLM all-MiniLM-L6-v2), fitted on a development pair
 # file. Regenerate with:
-#   python -m planner_pkg.gate.calibrate --pairs planner_pkg/data/semantic_pairs_dev.yml
+#   python -m planner_pkg.tools.calibrate_gate --pairs planner_pkg/data/semantic_pairs_dev.yml
 #     --out config/gate_calibration.yaml
 # (or the console script `planner-gate-calibrate`). Keys under `gate:` are GateConfig fields
 # (other keys there survive a re-run); `calibration:` records the fit, ignored when loading.

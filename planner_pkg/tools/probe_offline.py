@@ -1,6 +1,6 @@
 """Measure the offline planner with the evaluation harness's own protocols, with error listing.
 
-    python -m planner_pkg.core.offline.probe --preference human|examples|summary [--dynamic]
+    python -m planner_pkg.tools.probe_offline --preference human|examples|summary [--dynamic]
         [--half first|second] [--verbose]
 
 The figures are those of `planner_pkg.evaluation.runner` (the same functions the `planner-eval`

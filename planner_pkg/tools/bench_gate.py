@@ -1,6 +1,6 @@
 """Benchmark the gate: model load time and per-decision latency after warm-up.
 
-    python -m planner_pkg.gate.bench [--requests 300] [--warmup 30] [--threads N]
+    python -m planner_pkg.tools.bench_gate [--requests 300] [--warmup 30] [--threads N]
 
 Every timed request is a distinct text (no embedding cache hits for the new text), decided
 against a preference with a summary and two accepted updates, in a five-receptacle scene.

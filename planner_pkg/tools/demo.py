@@ -50,7 +50,8 @@ from planner_pkg.nodes.common import (
     config_path,
     load_examples,
 )
-from planner_pkg.nodes.plan_tools import (
+from planner_pkg.nodes.conversions import steps_of
+from planner_pkg.runtime.plan_diff import (
     acceptable,
     diff_plans,
     format_diff,
@@ -58,7 +59,6 @@ from planner_pkg.nodes.plan_tools import (
     reworded,
     unsatisfied,
 )
-from planner_pkg.ros_conversions import steps_of
 
 NODE_NAME = 'demo_user'
 

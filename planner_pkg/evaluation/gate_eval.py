@@ -1,7 +1,7 @@
 """Gate accuracy on sentence pairs: the paper's cosine baseline and the gate, side by side.
 
 Command line (until `planner-eval gate` wraps it):
-    python -m planner_pkg.gate.evaluation --pairs PATH [--out DIR] [--config YAML]
+    python -m planner_pkg.evaluation.gate_eval --pairs PATH [--out DIR] [--config YAML]
 """
 
 from __future__ import annotations

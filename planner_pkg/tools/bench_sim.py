@@ -1,6 +1,6 @@
 """Benchmark the pick-and-place skill on random objects of every shape class.
 
-    python -m sim_bridge.bench --trials N --seed S [--out DIR] [--objects K]
+    python -m planner_pkg.tools.bench_sim --trials N --seed S [--out DIR] [--objects K]
 
 Each trial builds a fresh table (its own seed) with one random object of each shape class and
 three or four random receptacles, puts every object into a random receptacle that has been sent
@@ -177,7 +177,8 @@ def table(results: Dict) -> str:
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Run the benchmark from the command line."""
-    parser = argparse.ArgumentParser(prog='python -m sim_bridge.bench', description=__doc__,
+    parser = argparse.ArgumentParser(prog='python -m planner_pkg.tools.bench_sim',
+                                     description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument('--trials', type=int, default=10)
     parser.add_argument('--seed', type=int, default=0)

@@ -1,6 +1,6 @@
 """Benchmark the node graph across processes (scripted LLM, in-memory world).
 
-    python -m planner_pkg.nodes.bench_graph [--requests 100] [--demo] [--out DIR]
+    python -m planner_pkg.tools.bench_graph [--requests 100] [--demo] [--out DIR]
 
 1. Feedback -> new /plan latency: the real executor, replanner, semantic_gate and summarizer
    run as separate processes on an isolated domain; a probe sends `--requests` distinct new
@@ -181,7 +181,7 @@ def bench_demo(folder: str) -> Dict[str, float]:
     """Run planner-demo --no-snapshots as a child; return its peak RSS and wall time."""
     started = time.monotonic()
     with open(os.path.join(folder, 'demo.log'), 'w', encoding='utf-8') as log:
-        code = subprocess.call([sys.executable, '-m', 'planner_pkg.nodes.demo', '--no-snapshots',
+        code = subprocess.call([sys.executable, '-m', 'planner_pkg.tools.demo', '--no-snapshots',
                                 '--out', os.path.join(folder, 'demo')], stdout=log,
                                stderr=subprocess.STDOUT)
     wall = time.monotonic() - started

@@ -16,9 +16,9 @@ import threading
 import time
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
+from planner_pkg.core.errors import PlanCancelled, check_cancel
 from planner_pkg.core.grounding import Grounder
 from planner_pkg.core.llm import LLM, LLMConfigError, can_score, make_llm
-from planner_pkg.core.parsing import parse_plan, parse_summary
 from planner_pkg.core.prompts import (
     PLACEMENT_STRATEGIES,
     Template,
@@ -26,13 +26,8 @@ from planner_pkg.core.prompts import (
     load_template,
     quote_list,
 )
+from planner_pkg.core.replies import parse_plan, parse_summary
 from planner_pkg.core.types import Placement, Plan, PlanDiagnostics, Preference, Scene
-
-try:  # one cancellation type for every planner
-    from planner_pkg.core.offline.planner import PlanCancelled
-except ImportError:  # pragma: no cover - the offline planner ships with the package
-    class PlanCancelled(Exception):
-        """Planning was cancelled (a newer preference arrived)."""
 
 LOG = logging.getLogger(__name__)
 
@@ -216,13 +211,13 @@ class LLMPlanner:
 
     def _call(self, prompt: str, template: Template, temperature: float,
               diagnostics: PlanDiagnostics, cancel: Optional[threading.Event]) -> str:
-        _check(cancel)
+        check_cancel(cancel)
         reply = self.llm.generate(prompt, stop=template.stop,
                                   max_tokens=self.max_tokens or template.max_tokens,
                                   temperature=temperature)
         diagnostics.llm_calls += 1
         diagnostics.raw_outputs.append(reply)
-        _check(cancel)
+        check_cancel(cancel)
         return reply
 
     def _ask(self, objects: Sequence[str], scope: Sequence[str], receptacles: Sequence[str],
@@ -274,7 +269,7 @@ class LLMPlanner:
         result = {}
         options = [f' "{r}")' for r in receptacles]
         for obj in objects:
-            _check(cancel)
+            check_cancel(cancel)
             prompt = self.template.render(
                 preference_block=block, objects_str=quote_list(objects),
                 receptacles_str=quote_list(receptacles), first_object=obj)
@@ -282,14 +277,14 @@ class LLMPlanner:
             diagnostics.llm_calls += 1
             best = max(range(len(receptacles)), key=lambda i: scores[i])
             result[obj] = receptacles[best]
-        _check(cancel)
+        check_cancel(cancel)
         return result
 
     def _fill(self, missing: Sequence[str], receptacles: Sequence[str], preference: Preference,
               diagnostics: PlanDiagnostics,
               cancel: Optional[threading.Event]) -> Dict[str, str]:
         """Choose a receptacle for each object the LLM never placed (constrained choice)."""
-        _check(cancel)
+        check_cancel(cancel)
         if self._fallback is None:
             from planner_pkg.core.offline import OfflinePlanner
             self._fallback = OfflinePlanner(embedder=self._embedder)
@@ -318,11 +313,6 @@ class LLMPlanner:
                 diagnostics.add('self_repair', f'"{obj}": "{fixed[obj]}" -> "{rec}"')
                 fixed[obj] = rec
         return fixed
-
-
-def _check(cancel: Optional[threading.Event]) -> None:
-    if cancel is not None and cancel.is_set():
-        raise PlanCancelled('planning was cancelled')
 
 
 def summarize(examples: Sequence[Placement], receptacles: Sequence[str],

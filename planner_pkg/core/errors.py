@@ -1,6 +1,22 @@
-"""Errors of the LLM backends: one class per failure, each with one clear sentence."""
+"""Errors of the planning core: cancellation, and one class per LLM backend failure.
+
+Every message is one sentence a user can act on; nodes put it on `/planner_status` as is.
+"""
 
 from __future__ import annotations
+
+import threading
+from typing import Optional
+
+
+class PlanCancelled(Exception):
+    """Planning was cancelled (a newer preference arrived, or the call timed out)."""
+
+
+def check_cancel(cancel: Optional[threading.Event]) -> None:
+    """Raise `PlanCancelled` when `cancel` is set (planners call it between their steps)."""
+    if cancel is not None and cancel.is_set():
+        raise PlanCancelled('planning was cancelled')
 
 
 class LLMError(RuntimeError):
