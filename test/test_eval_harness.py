@@ -4,9 +4,9 @@ import json
 
 import pytest
 
+from planner_pkg.core.backends import make_llm, make_planner
 from planner_pkg.core.data import dataset_path, load_scenarios
-from planner_pkg.core.llm import make_llm
-from planner_pkg.core.llm_planner import STRATEGIES, make_planner
+from planner_pkg.core.prompts import strategies
 from planner_pkg.core.types import Placement
 from planner_pkg.evaluation.runner import (
     interrupt_after,
@@ -15,6 +15,8 @@ from planner_pkg.evaluation.runner import (
     run_single,
     score_placements,
 )
+
+STRATEGIES = strategies()
 
 
 def P(o, r):

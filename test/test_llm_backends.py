@@ -4,6 +4,7 @@ import json
 
 import pytest
 
+from planner_pkg.core.backends import make_llm
 from planner_pkg.core.data import dataset_path
 from planner_pkg.core.llm import (
     CachedLLM,
@@ -14,7 +15,6 @@ from planner_pkg.core.llm import (
     NoRecordedReplyError,
     ServerUnreachableError,
     can_score,
-    make_llm,
     with_retries,
 )
 from planner_pkg.core.llm.base import truncate_at_stop
@@ -114,7 +114,7 @@ def test_cache_via_factory_and_score_passthrough(tmp_path):
 
 
 def test_factory_errors():
-    with pytest.raises(LLMConfigError, match='unknown LLM backend'):
+    with pytest.raises(LLMConfigError, match='unknown planner backend'):
         make_llm('nope')
     with pytest.raises(LLMConfigError, match='bad options'):
         make_llm('scripted', colour='blue')

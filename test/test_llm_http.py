@@ -8,13 +8,13 @@ import time
 
 import pytest
 
+from planner_pkg.core.backends import make_llm
 from planner_pkg.core.llm import (
     AuthenticationError,
     LLMTimeoutError,
     MissingKeyError,
     RefusalError,
     ServerUnreachableError,
-    make_llm,
 )
 
 

@@ -6,7 +6,8 @@ The first run ever de-quantises the GGUF file (most of a minute) and caches the 
 
 import pytest
 
-from planner_pkg.core.llm import LLMConfigError, can_score, make_llm
+from planner_pkg.core.backends import make_llm
+from planner_pkg.core.llm import LLMConfigError, can_score
 
 
 @pytest.fixture(scope='module')

@@ -6,15 +6,14 @@ import threading
 
 import pytest
 
+from planner_pkg.core.backends import make_llm, make_planner, summarize
 from planner_pkg.core.errors import PlanCancelled
-from planner_pkg.core.llm import LLMConfigError, LLMError, make_llm
-from planner_pkg.core.llm_planner import (
-    STRATEGIES,
-    LLMPlanner,
-    make_planner,
-    summarize,
-)
+from planner_pkg.core.llm import LLMConfigError, LLMError
+from planner_pkg.core.llm_planner import LLMPlanner
+from planner_pkg.core.prompts import strategies
 from planner_pkg.core.types import Placement, Preference, Scene
+
+STRATEGIES = strategies()
 
 SCENE = Scene.of(['teddy bear', 'banana', 'toy train', 'pear'], ['toy chest', 'fruit bowl'])
 PREF = Preference('Put toys in the toy chest and fruit in the fruit bowl.')
@@ -248,7 +247,7 @@ def test_make_planner_backends(monkeypatch, caplog, tmp_path):
     assert isinstance(make_planner('embedding'), OfflinePlanner)
     monkeypatch.delenv('GEMINI_API_KEY', raising=False)
     monkeypatch.delenv('GOOGLE_API_KEY', raising=False)
-    with caplog.at_level(logging.INFO, logger='planner_pkg.core.llm_planner'):
+    with caplog.at_level(logging.INFO, logger='planner_pkg.core.backends'):
         assert isinstance(make_planner('auto'), OfflinePlanner)
     assert 'auto -> embedding' in caplog.text
     monkeypatch.setenv('GEMINI_API_KEY', 'k')

@@ -6,7 +6,7 @@ A malformed file raises `DataError` naming the entry and the field.
 from __future__ import annotations
 
 import os
-from typing import Any, Dict, List, Sequence
+from typing import Any, Dict, List, Sequence, Tuple
 
 import yaml
 
@@ -33,6 +33,41 @@ def dataset_path(name: str) -> str:
     if not os.path.exists(path):
         raise DataError(f'no shipped dataset {name!r}; known: {", ".join(sorted(_SHIPPED))}')
     return path
+
+
+def load_examples(path: str) -> Dict[str, Any]:
+    """Read an example-placements file (config/examples/*.yaml).
+
+    Returns a dict with `examples` (list of (object, receptacle)), `receptacles` (may be
+    empty), `scene` (scene name or '') and `demo` (the scripted user's plan, may be {}).
+    """
+    with open(path, encoding='utf-8') as stream:
+        data = yaml.safe_load(stream) or {}
+    if not isinstance(data, dict) or not isinstance(data.get('examples'), list):
+        raise DataError(f'{path}: expected a mapping with an `examples` list')
+    examples = []
+    for i, pair in enumerate(data['examples']):
+        if isinstance(pair, dict):
+            pair = (pair.get('object'), pair.get('receptacle'))
+        if (not isinstance(pair, (list, tuple)) or len(pair) != 2
+                or not all(isinstance(x, str) and x.strip() for x in pair)):
+            raise DataError(f'{path}: examples item {i} should be [object, receptacle]')
+        examples.append((pair[0].strip(), pair[1].strip()))
+    return {'examples': examples, 'receptacles': list(data.get('receptacles') or []),
+            'scene': str(data.get('scene') or ''), 'demo': dict(data.get('demo') or {})}
+
+
+def parse_inline_examples(items: Sequence[str]) -> List[Tuple[str, str]]:
+    """Parse `object -> receptacle` strings (the summarizer's `examples` parameter)."""
+    out = []
+    for item in items:
+        if '->' not in item:
+            raise DataError(f'example {item!r} should read "object -> receptacle"')
+        obj, receptacle = (part.strip() for part in item.split('->', 1))
+        if not obj or not receptacle:
+            raise DataError(f'example {item!r} should read "object -> receptacle"')
+        out.append((obj, receptacle))
+    return out
 
 
 def _read_yaml_list(path: str) -> List[Any]:

@@ -1,83 +1,40 @@
-"""The planner facade: `make_planner`, the LLM planner with its prompting strategies, `summarize`.
+"""The LLM planner: one prompting strategy, a tolerant reader, grounding, re-ask and fill.
 
-`make_planner('embedding')` returns the offline planner (no generative model). Any other
-backend gives an `LLMPlanner`: it renders the strategy's prompt, reads the reply with the
-tolerant parser, grounds every name to the scene, asks once more for the objects the reply
-left out, and fills whatever is still missing with the offline planner's constrained choice,
-so the plan is always complete and valid. `plan.diagnostics` records every repair.
+`LLMPlanner` renders the strategy's prompt, reads the reply with the tolerant parser, grounds
+every name to the scene, asks once more for the objects the reply left out, and fills whatever
+is still missing with the offline planner's constrained choice, so the plan is always complete
+and valid. `plan.diagnostics` records every repair. Build one with
+`planner_pkg.core.backends.make_planner`.
 """
 
 from __future__ import annotations
 
 from collections import Counter
 import logging
-import os
 import threading
 import time
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
-from planner_pkg.core.errors import PlanCancelled, check_cancel
+from planner_pkg.core.errors import LLMConfigError, check_cancel
 from planner_pkg.core.grounding import Grounder
-from planner_pkg.core.llm import LLM, LLMConfigError, can_score, make_llm
+from planner_pkg.core.llm.base import can_score
 from planner_pkg.core.prompts import (
-    PLACEMENT_STRATEGIES,
     Template,
     calls,
     load_template,
     quote_list,
+    strategies,
+    strategy_template,
 )
-from planner_pkg.core.replies import parse_plan, parse_summary
+from planner_pkg.core.protocols import LLM
+from planner_pkg.core.replies import parse_plan
 from planner_pkg.core.types import Placement, Plan, PlanDiagnostics, Preference, Scene
 
 LOG = logging.getLogger(__name__)
 
-STRATEGIES = PLACEMENT_STRATEGIES
-LLM_BACKENDS = ('gemini', 'openai', 'local', 'scripted', 'replay')
-BACKENDS = ('auto', 'embedding') + LLM_BACKENDS
-_PLANNER_OPTIONS = ('samples', 'sample_temperature', 'temperature', 'reask', 'fallback',
-                    'grounder', 'embedder', 'max_tokens', 'choice')
 COMMONSENSE = 'Put objects into their appropriate receptacles.'
 
-__all__ = ['BACKENDS', 'LLMPlanner', 'PlanCancelled', 'STRATEGIES', 'make_planner',
-           'resolve_backend', 'summarize']
-
-
-def resolve_backend(backend: str) -> str:
-    """Return the backend to use: 'auto' is gemini when a Gemini key is set, else embedding."""
-    if backend != 'auto':
-        return backend
-    if any(os.environ.get(k, '').strip() for k in ('GEMINI_API_KEY', 'GOOGLE_API_KEY')):
-        LOG.info('backend auto -> gemini (GEMINI_API_KEY/GOOGLE_API_KEY is set)')
-        return 'gemini'
-    LOG.info('backend auto -> embedding (no GEMINI_API_KEY/GOOGLE_API_KEY set)')
-    return 'embedding'
-
-
-def make_planner(backend: str = 'embedding', strategy: str = 'few_shot',
-                 self_repair: bool = False, llm: Optional[LLM] = None, **options: Any):
-    """Return a planner: the offline one for 'embedding', else an `LLMPlanner`.
-
-    Options the planner takes (`samples`, `sample_temperature`, `temperature`, `reask`,
-    `fallback`, `grounder`, `embedder`, `max_tokens`) go to it; the rest build the LLM with
-    `make_llm(backend, **rest)` unless `llm` is given.
-    """
-    backend = resolve_backend(backend)
-    if backend not in BACKENDS:
-        raise LLMConfigError(f'unknown planner backend {backend!r}; choose one of '
-                             f'{", ".join(BACKENDS)}.')
-    if backend == 'embedding' and llm is None:
-        from planner_pkg.core.offline import OfflinePlanner
-        unused = sorted(k for k in options if k != 'embedder')
-        if unused:
-            LOG.debug('the embedding planner ignores options %s', ', '.join(unused))
-        return OfflinePlanner(embedder=options.get('embedder'))
-    if strategy not in STRATEGIES:
-        raise LLMConfigError(f'unknown strategy {strategy!r}; choose one of '
-                             f'{", ".join(STRATEGIES)}.')
-    planner_options = {k: options.pop(k) for k in _PLANNER_OPTIONS if k in options}
-    if llm is None:
-        llm = make_llm(backend, **options)
-    return LLMPlanner(llm, strategy=strategy, self_repair=self_repair, **planner_options)
+__all__ = ['LLMPlanner', 'preference_summary']
 
 
 def preference_summary(preference: Preference) -> str:
@@ -94,33 +51,37 @@ class LLMPlanner:
     """Plan with an LLM and one prompting strategy; the plan is always complete and valid."""
 
     def __init__(self, llm: LLM, strategy: str = 'few_shot', self_repair: bool = False,
-                 samples: int = 5, sample_temperature: float = 0.7, temperature: float = 0.0,
-                 reask: bool = True, fallback: Any = None, grounder: Optional[Grounder] = None,
-                 embedder: Any = None, max_tokens: Optional[int] = None,
+                 samples: Optional[int] = None, sample_temperature: float = 0.7,
+                 temperature: float = 0.0, reask: bool = True, fallback: Any = None,
+                 grounder: Optional[Grounder] = None, embedder: Any = None,
+                 max_tokens: Optional[int] = None,
                  choice: str = 'generate') -> None:
         """Use `llm` with `strategy`.
 
-        Self-consistency draws `samples` replies at `sample_temperature` and votes per
-        object; the other strategies make one call at `temperature`. `fallback` is any
-        object with `assign(objects, receptacles, preference)` (default: the offline planner).
-        `choice='score'` (few_shot only, for backends that can score, such as a small local
-        model) picks each object's receptacle by the log-probability of its call instead.
+        A strategy whose front matter sets `samples` (self-consistency) draws that many
+        replies at `sample_temperature` (or `samples` here) and votes per object; the others
+        make one call at `temperature`. `fallback` is any object with
+        `assign(objects, receptacles, preference)` (default: the offline planner).
+        `choice='score'` (strategies with `scoring: true`, backends that can score, such as a
+        small local model) picks each object's receptacle by the log-probability of its call.
         """
-        if strategy not in STRATEGIES:
-            raise LLMConfigError(f'unknown strategy {strategy!r}; choose one of '
-                                 f'{", ".join(STRATEGIES)}.')
+        template = strategy_template(strategy)
         if choice not in ('generate', 'score'):
             raise LLMConfigError(f"choice must be 'generate' or 'score', not {choice!r}.")
-        if choice == 'score' and (strategy != 'few_shot' or not can_score(llm)):
-            raise LLMConfigError(f"choice='score' needs the few_shot strategy and a backend "
-                                 f'that can score continuations ({llm.name} with {strategy}).')
+        if choice == 'score' and (not template.scoring or not can_score(llm)):
+            scorers = ', '.join(s for s in strategies() if strategy_template(s).scoring)
+            raise LLMConfigError(f"choice='score' needs a strategy that scores ({scorers}) and "
+                                 f'a backend that can score continuations ({llm.name} with '
+                                 f'{strategy}).')
         self.choice = choice
         self.llm = llm
         self.name = llm.name
         self.strategy = strategy + ('+self_repair' if self_repair else '')
         self.base_strategy = strategy
         self.self_repair = self_repair
-        self.samples = max(1, int(samples)) if strategy == 'self_consistency' else 1
+        # A strategy that votes says how many samples in its front matter; `samples` overrides.
+        self.samples = (max(1, int(samples or template.samples))
+                        if template.samples is not None else 1)
         self.sample_temperature = float(sample_temperature)
         self.temperature = float(temperature)
         self.reask = reask
@@ -128,7 +89,7 @@ class LLMPlanner:
         self._embedder = embedder
         self._fallback = fallback
         self.grounder = grounder or Grounder(embedder=embedder)
-        self.template = load_template(strategy)
+        self.template = template
         self._block = load_template('preference')
         self._replan_block = load_template('replan')
         self._repair = load_template('self_repair')
@@ -313,37 +274,3 @@ class LLMPlanner:
                 diagnostics.add('self_repair', f'"{obj}": "{fixed[obj]}" -> "{rec}"')
                 fixed[obj] = rec
         return fixed
-
-
-def summarize(examples: Sequence[Placement], receptacles: Sequence[str],
-              backend: str = 'embedding', llm: Optional[LLM] = None, **options: Any) -> str:
-    """Return a one-sentence preference summarising the example placements (TidyBot-style).
-
-    'embedding' uses the offline summariser; other backends ask the LLM with the
-    `summary` template (or `template=<name>`). The other options build the LLM.
-    """
-    backend = resolve_backend(backend)
-    examples = list(examples)
-    if not examples:
-        return ''
-    template = load_template(options.pop('template', 'summary'))
-    embedder = options.pop('embedder', None)
-    if backend == 'embedding' and llm is None:
-        from planner_pkg.core.offline import offline_summary
-        return offline_summary(examples, receptacles, embedder=embedder)
-    for key in _PLANNER_OPTIONS:
-        options.pop(key, None)
-    if llm is None:
-        llm = make_llm(backend, **options)
-    objects = list(dict.fromkeys(e.object_name for e in examples))
-    prompt = template.render(objects_str=quote_list(objects),
-                             receptacles_str=quote_list(receptacles),
-                             placements_str=calls(examples))
-    reply = llm.generate(prompt, stop=template.stop, max_tokens=template.max_tokens,
-                         temperature=0.0)
-    summary = parse_summary(reply)
-    if not summary:
-        LOG.warning('the %s summary reply was empty; using the offline summary', llm.name)
-        from planner_pkg.core.offline import offline_summary
-        return offline_summary(examples, receptacles, embedder=embedder)
-    return summary

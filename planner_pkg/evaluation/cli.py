@@ -17,25 +17,27 @@ import os
 import sys
 from typing import Any, Dict, Optional, Sequence
 
+from planner_pkg.core.backends import (
+    BACKEND_NAMES,
+    BACKENDS,
+    OFFLINE,
+    get_backend,
+    llm_from_settings,
+    make_planner,
+    resolve_backend,
+    settings,
+    summarize,
+)
 from planner_pkg.core.data import DataError, dataset_path, load_pairs, load_scenarios
-from planner_pkg.core.llm import LLMError
+from planner_pkg.core.errors import LLMError
+from planner_pkg.core.prompts import strategies, strategy_template
 from planner_pkg.evaluation.report import gate_chart, markdown_table, write_report
 from planner_pkg.evaluation.runner import PREFERENCE_MODES, run_dynamic, run_replay, run_single
 
 LOG = logging.getLogger('planner_eval')
 
-STRATEGIES = ('few_shot', 'self_consistency', 'cot', 'iterative_cot', 'least_to_most')
-BACKENDS = ('embedding', 'auto', 'gemini', 'openai', 'local', 'scripted', 'replay')
-
-# The paper's figures (gemini-1.0-pro, temperature 0): single, conflicting, refined; and the
-# single-preference accuracy with the self-repair post-pass. From ../shared/DESIGN.md.
-PAPER = {
-    'few_shot': (0.862, 0.516, 0.467, 0.63),
-    'self_consistency': (0.781, 0.80, 0.773, 0.624),
-    'cot': (0.752, 0.769, 0.887, 0.645),
-    'iterative_cot': (0.809, 0.788, 0.873, 0.608),
-    'least_to_most': (0.68, 0.776, 0.841, 0.685),
-}
+# The paper's open-loop TidyBot figures (conflicting, refined); per-strategy figures live in
+# each strategy's prompt front matter (`paper:`). From docs/DESIGN.md.
 PAPER_OPEN_LOOP = (0.326, 0.25)
 
 
@@ -56,11 +58,12 @@ def _add_common(parser: argparse.ArgumentParser, command: str) -> None:
 
 
 def _add_planner(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument('--backend', default='embedding', choices=BACKENDS,
-                        help='planner backend: embedding (offline, default), auto (gemini when '
-                             'GEMINI_API_KEY/GOOGLE_API_KEY is set, else embedding), gemini, '
-                             'openai, local, scripted, replay')
-    parser.add_argument('--strategy', default='few_shot', choices=STRATEGIES,
+    backends = ', '.join(f'{name} ({b.summary})' for name, b in BACKENDS.items())
+    parser.add_argument('--backend', default=OFFLINE, choices=BACKEND_NAMES,
+                        help=f'planner backend (default {OFFLINE}): auto (gemini when '
+                             f'GEMINI_API_KEY/GOOGLE_API_KEY is set, else {OFFLINE}), '
+                             f'{backends}')
+    parser.add_argument('--strategy', default='few_shot', choices=strategies(),
                         help='prompting strategy of an LLM backend (default few_shot)')
     parser.add_argument('--self-repair', action='store_true',
                         help='run the self-repair post-pass on every LLM plan')
@@ -68,26 +71,22 @@ def _add_planner(parser: argparse.ArgumentParser) -> None:
                         help='the preference planned under: human (the annotator notes, '
                              'default), summary (summarised from the seen examples by the '
                              'same backend), examples (the seen examples only)')
-    parser.add_argument('--model', default=None,
-                        help='model name (gemini, openai) or model path (local)')
-    parser.add_argument('--base-url', default=None,
-                        help='server URL of the openai backend (Ollama, vLLM, llama.cpp, ...)')
-    parser.add_argument('--api-key-env', default=None,
-                        help='environment variable holding the openai key (OPENAI_API_KEY)')
-    parser.add_argument('--mode', default=None, choices=('chat', 'completion'),
-                        help='openai call style (default chat)')
-    parser.add_argument('--llm-file', default=None, metavar='PATH',
-                        help='replies file of the scripted backend, recordings of replay')
+    for setting in settings():  # every backend setting, from the registry
+        flags = ['--' + setting.name.replace('_', '-')]
+        if setting.name == 'scripted_file':
+            flags.append('--llm-file')  # the name used before the registry
+        parser.add_argument(*flags, dest=setting.name, type=setting.kind, default=None,
+                            choices=setting.choices or None, help=setting.help)
     parser.add_argument('--cache', default=None, metavar='SQLITE',
                         help='persistent reply cache: a rerun costs no LLM calls')
     parser.add_argument('--samples', type=int, default=None,
-                        help='self-consistency samples (default 5)')
+                        help='samples of a voting strategy (default: its front matter, '
+                             'e.g. 5 for self_consistency)')
     parser.add_argument('--choice', default='generate', choices=('generate', 'score'),
                         help='generate (default): parse the reply; score: pick each '
                              "receptacle by the model's log-probability of the call "
-                             '(few_shot with a backend that scores, e.g. local)')
-    parser.add_argument('--timeout', type=float, default=None,
-                        help='seconds per LLM call (gemini, openai)')
+                             '(a strategy with scoring, e.g. few_shot, and a backend that '
+                             'scores, e.g. local)')
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -147,7 +146,7 @@ def build_parser() -> argparse.ArgumentParser:
                          help='TidyBot-format scenarios (default: the shipped benchmark)')
     compare.add_argument('--dynamic-scenarios', default=None, metavar='PATH',
                          help='dynamic-format scenarios (default: the shipped dynamic_dev)')
-    compare.add_argument('--strategies', default=','.join(STRATEGIES),
+    compare.add_argument('--strategies', default=','.join(strategies()),
                          help='comma-separated strategies (default: all five)')
     compare.add_argument('--seed', type=int, default=0,
                          help='seed of the interruption points (default 0)')
@@ -156,33 +155,8 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _llm_options(args: argparse.Namespace) -> Dict[str, Any]:
-    options: Dict[str, Any] = {}
-    backend = args.backend
-    if args.model:
-        options['path' if backend == 'local' else 'model'] = args.model
-    if args.llm_file:
-        options['path'] = args.llm_file
-    if backend == 'replay' and 'path' not in options:
-        options['path'] = dataset_path('davinci')
-    if args.base_url:
-        options['base_url'] = args.base_url
-    if args.api_key_env:
-        options['api_key_env'] = args.api_key_env
-    if args.mode:
-        options['mode'] = args.mode
-    if args.timeout:
-        options['timeout'] = args.timeout
-    if args.cache:
-        options['cache'] = args.cache
-    return options
-
-
 def _planner_and_summarizer(args: argparse.Namespace):
-    from planner_pkg.core.llm import make_llm
-    from planner_pkg.core.llm_planner import make_planner, resolve_backend, summarize
-
-    backend = resolve_backend(args.backend)
+    backend, _ = resolve_backend(args.backend)
     args.backend = backend
     llm = None
     planner_options: Dict[str, Any] = {}
@@ -190,8 +164,8 @@ def _planner_and_summarizer(args: argparse.Namespace):
         planner_options['samples'] = args.samples
     if args.choice != 'generate':
         planner_options['choice'] = args.choice
-    if backend != 'embedding':
-        llm = make_llm(backend, **_llm_options(args))
+    if get_backend(backend).generative:
+        llm = llm_from_settings(backend, vars(args), cache=args.cache)
     planner = make_planner(backend, strategy=args.strategy, self_repair=args.self_repair,
                            llm=llm, **planner_options)
 
@@ -207,8 +181,8 @@ def _scenarios(path: Optional[str], default: str, limit: Optional[int]):
 
 
 def _label(args: argparse.Namespace) -> str:
-    if args.backend == 'embedding':
-        return 'embedding (offline)'
+    if not get_backend(args.backend).generative:
+        return f'{args.backend} (offline)'
     return f'{args.backend} {args.strategy}' + (' + self-repair' if args.self_repair else '')
 
 
@@ -271,10 +245,9 @@ def cmd_gate(args: argparse.Namespace) -> Dict[str, Any]:
 def cmd_replay(args: argparse.Namespace) -> Dict[str, Any]:
     """Run `planner-eval replay`."""
     from planner_pkg.core.grounding import Grounder
-    from planner_pkg.core.llm import make_llm
 
     scenarios = _scenarios(args.scenarios, 'tidybot', args.limit)
-    llm = make_llm('replay', path=args.completions or dataset_path('davinci'))
+    llm = llm_from_settings('replay', {'scripted_file': args.completions or ''})
     results = run_replay(scenarios, llm, grounder=Grounder(), progress=not args.no_progress)
     agg = results['aggregated']
     markdown = (f"TidyBot summarisation pipeline replayed from {llm.model} recordings, "
@@ -295,15 +268,15 @@ def cmd_compare(args: argparse.Namespace) -> Dict[str, Any]:
     """Run `planner-eval compare`: single and dynamic per strategy, one paper-shaped table."""
     single_set = _scenarios(args.scenarios, 'tidybot', args.limit)
     dynamic_set = _scenarios(args.dynamic_scenarios, 'dynamic_dev', args.limit)
-    strategies = [s.strip() for s in args.strategies.split(',') if s.strip()]
-    unknown = sorted(set(strategies) - set(STRATEGIES))
-    if unknown or not strategies:
-        raise ValueError(f'unknown strategies {unknown}; choose from {", ".join(STRATEGIES)}')
-    if resolve_backend_name(args.backend) == 'embedding':
-        strategies = strategies[:1]
+    chosen = [s.strip() for s in args.strategies.split(',') if s.strip()]
+    unknown = sorted(set(chosen) - set(strategies()))
+    if unknown or not chosen:
+        raise ValueError(f'unknown strategies {unknown}; choose from {", ".join(strategies())}')
+    if not get_backend(resolve_backend(args.backend)[0]).generative:
+        chosen = chosen[:1]
     rows: Dict[str, Dict[str, Any]] = {}
     open_loop: Dict[str, float] = {}
-    for strategy in strategies:
+    for strategy in chosen:
         args.strategy = strategy
         planner, summarizer = _planner_and_summarizer(args)
         single = run_single(single_set, planner, preference=args.preference,
@@ -313,7 +286,7 @@ def cmd_compare(args: argparse.Namespace) -> Dict[str, Any]:
         by_kind = dynamic['aggregated']['by_kind']
         label = _label(args)
         rows[label] = {
-            'strategy': strategy if args.backend != 'embedding' else 'offline',
+            'strategy': strategy if get_backend(args.backend).generative else 'offline',
             'single': single['aggregated']['accuracy'],
             'conflicting': by_kind.get('conflicting', {}).get('accuracy'),
             'refinement': by_kind.get('refinement', {}).get('accuracy'),
@@ -326,9 +299,10 @@ def cmd_compare(args: argparse.Namespace) -> Dict[str, Any]:
     table = [['open loop (first plan kept)', None, open_loop.get('conflicting'),
               open_loop.get('refinement'), None, PAPER_OPEN_LOOP[0], PAPER_OPEN_LOOP[1]]]
     for label, row in rows.items():
-        paper = PAPER.get(row['strategy'], (None,) * 4)
-        table.append([label, row['single'], row['conflicting'], row['refinement'], paper[0],
-                      paper[1], paper[2]])
+        paper = (strategy_template(row['strategy']).paper
+                 if row['strategy'] in strategies() else {})
+        table.append([label, row['single'], row['conflicting'], row['refinement'],
+                      paper.get('single'), paper.get('conflicting'), paper.get('refined')])
     markdown = (f'Placement accuracy by prompting strategy ({args.backend}); single: '
                 f'{len(single_set)} scenarios, {args.preference} preference; dynamic: '
                 f'{len(dynamic_set)} scenarios, seed {args.seed}. Paper: gemini-1.0-pro.\n\n')
@@ -341,13 +315,6 @@ def cmd_compare(args: argparse.Namespace) -> Dict[str, Any]:
                               for label, row in rows.items()},
                'open_loop': open_loop, 'per_strategy': rows}
     return _finish(args, 'compare', results, markdown, chart, f'strategies: {args.backend}')
-
-
-def resolve_backend_name(backend: str) -> str:
-    """Return the backend `auto` stands for, or `backend` itself."""
-    from planner_pkg.core.llm_planner import resolve_backend
-
-    return resolve_backend(backend)
 
 
 def _finish(args: argparse.Namespace, command: str, results: Dict[str, Any], markdown: str,

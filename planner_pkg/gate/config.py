@@ -3,38 +3,15 @@
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, fields, replace
-import os
-from pathlib import Path
-import sys
-from typing import Any, Dict, List, Optional
+from typing import Any, Dict
 
 import yaml
 
+from planner_pkg.core.resources import find_config
 from planner_pkg.gate.compare import Thresholds
 
 CALIBRATION_FILE = 'gate_calibration.yaml'
 SAFETY_FILE = 'safety_policy.yaml'
-
-
-def config_dirs() -> List[Path]:
-    """Return where the package's `config/` files may live: override, source tree, installs."""
-    dirs = []
-    override = os.environ.get('PLANNER_CONFIG_DIR')
-    if override:
-        dirs.append(Path(override))
-    dirs.append(Path(__file__).resolve().parents[2] / 'config')
-    prefixes = [sys.prefix] + os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep)
-    dirs.extend(Path(p) / 'share' / 'planner_pkg' / 'config' for p in prefixes if p)
-    return dirs
-
-
-def find_config(name: str) -> Optional[str]:
-    """Return the first existing `config/<name>` of `config_dirs()`, or None."""
-    for folder in config_dirs():
-        candidate = folder / name
-        if candidate.is_file():
-            return str(candidate)
-    return None
 
 
 @dataclass

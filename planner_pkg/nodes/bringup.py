@@ -15,9 +15,13 @@ import rclpy
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 
-from planner_pkg.nodes.common import default_params_file, wants_help
+from planner_pkg.nodes.common import EXIT_BAD_START, default_params_file, wants_help
+from planner_pkg.nodes.log_bridge import bridge_logging, quiet_libraries
 
 NODE_ORDER = ('executor', 'replanner', 'semantic_gate', 'summarizer')
+# Which node logs the core's records in one process: the node that owns that part.
+LOG_ROUTES = {'': 'replanner', 'planner_pkg.gate': 'semantic_gate',
+              'planner_pkg.runtime.sequencer': 'executor', 'sim_bridge': 'executor'}
 
 
 def graph_args(args: Optional[Sequence[str]], params_file: Optional[str] = None,
@@ -54,6 +58,10 @@ def build_nodes(context=None, include: Sequence[str] = NODE_ORDER,
     except Exception:
         destroy_nodes(nodes)
         raise
+    fallback = next(iter(nodes.values()), None)
+    if fallback is not None:
+        bridge_logging({prefix: nodes.get(name, fallback).get_logger()
+                        for prefix, name in LOG_ROUTES.items()})
     return nodes
 
 
@@ -68,11 +76,17 @@ def main(args=None) -> None:
     if wants_help(args, 'bringup', 'the summarizer, semantic_gate, replanner and executor in '
                   'one process (MultiThreadedExecutor), configured by config/planner.yaml'):
         return
+    quiet_libraries()
     rclpy.init(args=graph_args(args))
+    bridge_logging({'': rclpy.logging.get_logger('bringup')})
     nodes: Dict[str, Node] = {}
     executor = MultiThreadedExecutor(num_threads=4)
     try:
-        nodes = build_nodes()
+        try:
+            nodes = build_nodes()
+        except Exception as exc:  # noqa: BLE001 - every start-up failure is one line
+            print(f'bringup: cannot start: {exc}', file=sys.stderr)
+            raise SystemExit(EXIT_BAD_START) from None
         for node in nodes.values():
             executor.add_node(node)
         nodes['executor'].get_logger().info('bringup: graph running; send requests with '

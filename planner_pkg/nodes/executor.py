@@ -21,6 +21,7 @@ from planner_msgs.msg import Scene as SceneMsg
 from rclpy.node import Node
 
 from planner_pkg.core.protocols import World
+from planner_pkg.core.resources import config_path
 from planner_pkg.nodes.common import (
     ACTION_DONE_QOS,
     STATE_QOS,
@@ -28,37 +29,34 @@ from planner_pkg.nodes.common import (
     TOPIC_PLAN,
     TOPIC_SCENE,
     TOPIC_STATUS,
-    ParamSpec,
-    at_least,
-    config_path,
-    declare_parameters,
-    one_of,
     run_node,
 )
 from planner_pkg.nodes.conversions import action_done_msg, plan_from_msg, scene_to_msg
+from planner_pkg.nodes.parameters import ParamSpec, declare_parameters
 from planner_pkg.runtime.sequencer import NextStep, StepSequencer
 
 NODE_NAME = 'executor'
 
 PARAMS = [
     ParamSpec('sim', 'pybullet', 'World to drive: pybullet (sim_bridge.World) or fake '
-              '(in-memory, for tests).', one_of(('pybullet', 'fake'))),
+              '(in-memory, for tests).', choices=('pybullet', 'fake')),
     ParamSpec('scene_file', 'living_room', 'Scene file: a path, or a name under '
               'config/scenes/ of the installed package (used when objects is empty).'),
     ParamSpec('objects', [], 'Object names for a generated scene (overrides scene_file).',
               kind='string_array'),
     ParamSpec('receptacles', [], 'Receptacle names for a generated scene (with objects).',
               kind='string_array'),
-    ParamSpec('seed', 0, 'Random seed of the simulated world.', at_least(0)),
+    ParamSpec('seed', 0, 'Random seed of the simulated world.', low=0, high=2 ** 31 - 1),
     ParamSpec('gui', False, 'Open the PyBullet GUI instead of headless DIRECT mode.'),
     ParamSpec('replan_wait', 10.0, 'Longest wait in seconds at an action boundary while the '
               'replanner is planning a newer plan; then the current plan continues.',
-              at_least(0.0)),
+              low=0.0, high=3600.0, live=True),
     ParamSpec('max_retries', 1, 'Times a failed step is retried before moving on.',
-              at_least(0)),
-    ParamSpec('snapshot_dir', '', 'Folder for a PNG snapshot after every step ("" = none).'),
+              low=0, high=100, live=True),
+    ParamSpec('snapshot_dir', '', 'Folder for a PNG snapshot after every step ("" = none).',
+              live=True),
     ParamSpec('fake_step_time', 0.05, 'Seconds one step takes in the fake world.',
-              at_least(0.0)),
+              low=0.0, high=600.0),
 ]
 
 
@@ -91,7 +89,7 @@ class ExecutorNode(Node):
                  sequencer: Optional[StepSequencer] = None, start: bool = True,
                  **node_kwargs: Any) -> None:
         super().__init__(NODE_NAME, **node_kwargs)
-        self.params = declare_parameters(self, PARAMS)
+        self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
         self.world = world if world is not None else make_world(self.params)
         self.sequencer = sequencer or StepSequencer(replan_wait=self.params['replan_wait'],
                                                     max_retries=self.params['max_retries'])
@@ -111,6 +109,16 @@ class ExecutorNode(Node):
             self._arm.start()
 
     # -- ROS side ------------------------------------------------------------------------
+
+    def _on_params(self, changed: Dict[str, Any]) -> None:
+        """Apply live parameters at the next action boundary."""
+        self.params.update(changed)
+        if 'replan_wait' in changed:
+            self.sequencer.replan_wait = float(changed['replan_wait'])
+        if 'max_retries' in changed:
+            self.sequencer.max_retries = int(changed['max_retries'])
+        self.get_logger().info('parameters applied from the next step on: '
+                               + ', '.join(f'{k}={v!r}' for k, v in changed.items()))
 
     def _on_plan(self, msg: PlanMsg) -> None:
         if self.sequencer.offer_plan(plan_from_msg(msg)):

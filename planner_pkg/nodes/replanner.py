@@ -17,24 +17,19 @@ from planner_msgs.msg import Preference as PreferenceMsg
 from planner_msgs.msg import Scene as SceneMsg
 from rclpy.node import Node
 
+from planner_pkg.core.backends import get_backend, llm_from_settings, make_planner, resolve_backend
 from planner_pkg.core.errors import PlanCancelled
+from planner_pkg.core.prompts import strategies
+from planner_pkg.core.protocols import Planner
 from planner_pkg.core.types import Plan, Preference, Scene
 from planner_pkg.nodes.common import (
     ACTION_DONE_QOS,
-    BACKENDS,
     STATE_QOS,
-    STRATEGIES,
     TOPIC_ACTION_DONE,
     TOPIC_PLAN,
     TOPIC_PREFERENCE,
     TOPIC_SCENE,
     TOPIC_STATUS,
-    ParamSpec,
-    at_least,
-    declare_parameters,
-    llm_options,
-    one_of,
-    resolve_backend,
     run_node,
 )
 from planner_pkg.nodes.conversions import (
@@ -43,57 +38,55 @@ from planner_pkg.nodes.conversions import (
     preference_from_msg,
     status_msg,
 )
+from planner_pkg.nodes.parameters import ParamSpec, backend_params, declare_parameters
 from planner_pkg.runtime.coordinator import PlanCoordinator, PlanRequest
 
 NODE_NAME = 'replanner'
 
-PARAMS = [
-    ParamSpec('backend', 'auto', 'Planner backend: auto (gemini when GEMINI_API_KEY or '
-              'GOOGLE_API_KEY is set, else embedding), embedding, gemini, openai, local, '
-              'scripted, replay.', one_of(BACKENDS)),
-    ParamSpec('strategy', 'few_shot', 'Prompting strategy of an LLM backend.',
-              one_of(STRATEGIES)),
-    ParamSpec('self_repair', False, 'Run the self-repair post-pass on LLM plans.'),
-    ParamSpec('model', '', 'Model name or path for the LLM backend ("" = its default).'),
-    ParamSpec('scripted_file', '', 'Replies file for the scripted or replay backend.'),
-    ParamSpec('base_url', '', 'Server URL for the openai backend ("" = its default).'),
-    ParamSpec('api_key_env', 'OPENAI_API_KEY', 'Environment variable holding the key of the '
-              'openai backend (a self-hosted server may need none).'),
+PARAMS = backend_params('Planner') + [
+    ParamSpec('strategy', 'few_shot', 'Prompting strategy of an LLM backend (applied from '
+              'the next plan on).', choices=strategies(), live=True),
+    ParamSpec('self_repair', False, 'Run the self-repair post-pass on LLM plans (applied '
+              'from the next plan on).', live=True),
     ParamSpec('plan_timeout', 60.0, 'Seconds before a planner call is abandoned (status '
-              'failed); 0 disables the timeout.', at_least(0.0)),
+              'failed); 0 disables the timeout. Applied from the next call on.', low=0.0,
+              high=3600.0, live=True),
     ParamSpec('llm_delay', 0.0, 'Extra seconds every planner call takes (a test aid to '
-              'exercise supersession; keep 0).', at_least(0.0)),
+              'exercise supersession; keep 0).', low=0.0, high=600.0, live=True),
 ]
 
 
 class DelayedPlanner:
     """Wrap a planner so every call first waits `delay` seconds (cancellable)."""
 
-    def __init__(self, planner: object, delay: float) -> None:
+    def __init__(self, planner: Planner, delay: float) -> None:
         self._planner = planner
         self.delay = delay
-        self.name = getattr(planner, 'name', 'unknown')
-        self.strategy = getattr(planner, 'strategy', '')
+        self.name = planner.name
+        self.strategy = planner.strategy
 
     def plan(self, scene: Scene, preference: Preference, placed=None, cancel=None) -> Plan:
-        """Wait, then plan; raise the core's PlanCancelled if cancelled meanwhile."""
+        """Wait, then plan; raise PlanCancelled if cancelled meanwhile."""
         event = cancel or threading.Event()
         if event.wait(self.delay):
             raise PlanCancelled('cancelled by a newer preference')
         return self._planner.plan(scene, preference, placed=placed, cancel=cancel)
 
 
-def build_planner(values: Dict[str, Any], logger=None) -> object:
-    """Build the planner the parameters name (the core imported lazily)."""
-    from planner_pkg.core.llm_planner import make_planner
-
+def build_planner(values: Dict[str, Any], logger=None) -> Planner:
+    """Build the planner the parameters name; warn about a strategy the backend ignores."""
     backend, why = resolve_backend(values['backend'])
     if logger is not None:
         logger.info(why)
-    options = llm_options(backend, values['model'], values['scripted_file'],
-                          values['base_url'], api_key_env=values['api_key_env'])
-    planner = make_planner(backend=backend, strategy=values['strategy'],
-                           self_repair=values['self_repair'], **options)
+    if not get_backend(backend).generative:
+        if logger is not None and values['strategy'] != 'few_shot':
+            logger.warning(f'strategy {values["strategy"]} is ignored: the {backend} backend '
+                           'has no prompting strategies')
+        planner = make_planner(backend)
+    else:
+        planner = make_planner(backend, strategy=values['strategy'],
+                               self_repair=values['self_repair'],
+                               llm=llm_from_settings(backend, values))
     if values['llm_delay'] > 0:
         planner = DelayedPlanner(planner, values['llm_delay'])
     return planner
@@ -102,9 +95,10 @@ def build_planner(values: Dict[str, Any], logger=None) -> object:
 class ReplannerNode(Node):
     """Plan on worker threads; publish /plan and /planner_status."""
 
-    def __init__(self, planner: Optional[object] = None, **node_kwargs: Any) -> None:
+    def __init__(self, planner: Optional[Planner] = None, **node_kwargs: Any) -> None:
         super().__init__(NODE_NAME, **node_kwargs)
-        self.params = declare_parameters(self, PARAMS)
+        self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
+        self._own_planner = planner is None
         if planner is None:
             planner = build_planner(self.params, self.get_logger())
         self.planner = planner
@@ -125,8 +119,23 @@ class ReplannerNode(Node):
                                  STATE_QOS)
         self.create_subscription(ActionDone, TOPIC_ACTION_DONE, self._on_done, ACTION_DONE_QOS)
         self._publish_status('idle', 0, 'waiting for /scene and /preference')
-        self.get_logger().info(f'planner {getattr(self.planner, "name", "?")} / '
-                               f'{getattr(self.planner, "strategy", "?")} ready')
+        self.get_logger().info(f'planner {self.planner.name} / {self.planner.strategy} ready')
+
+    def _on_params(self, changed: Dict[str, Any]) -> None:
+        """Apply live parameters: the next plan uses them, the call in flight is left alone."""
+        self.params.update(changed)
+        if 'plan_timeout' in changed:
+            self.coordinator.timeout = float(changed['plan_timeout'])
+        if self._own_planner and {'strategy', 'self_repair', 'llm_delay'} & set(changed):
+            try:
+                planner = build_planner(self.params, self.get_logger())
+            except Exception as exc:  # noqa: BLE001 - keep the old planner, say why
+                self.get_logger().error(f'planner not changed: {exc}')
+                return
+            self.planner = planner
+            self.coordinator.planner = planner
+        self.get_logger().info('parameters applied from the next plan on: '
+                               + ', '.join(f'{k}={v!r}' for k, v in changed.items()))
 
     # -- inputs --------------------------------------------------------------------------
 
@@ -176,8 +185,8 @@ class ReplannerNode(Node):
             plan.revision = self.revision
             plan.preference_revision = request.preference.revision
             plan.preference = plan.preference or request.preference.text
-            plan.backend = plan.backend or getattr(self.planner, 'name', '')
-            plan.strategy = plan.strategy or getattr(self.planner, 'strategy', '')
+            plan.backend = plan.backend or self.planner.name
+            plan.strategy = plan.strategy or self.planner.strategy
             msg = plan_to_msg(plan)
             msg.header.stamp = self.get_clock().now().to_msg()
             self._plan_pub.publish(msg)

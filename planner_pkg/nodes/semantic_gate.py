@@ -16,6 +16,7 @@ from planner_msgs.msg import Scene as SceneMsg
 from rclpy.node import Node
 from std_msgs.msg import String
 
+from planner_pkg.core.protocols import Gate
 from planner_pkg.core.types import Preference
 from planner_pkg.nodes.common import (
     FEEDBACK_QOS,
@@ -25,12 +26,10 @@ from planner_pkg.nodes.common import (
     TOPIC_GATE,
     TOPIC_PREFERENCE,
     TOPIC_SCENE,
-    ParamSpec,
-    at_least,
-    declare_parameters,
     run_node,
 )
 from planner_pkg.nodes.conversions import gate_decision_msg, preference_from_msg, preference_to_msg
+from planner_pkg.nodes.parameters import ParamSpec, declare_parameters
 
 NODE_NAME = 'semantic_gate'
 
@@ -38,13 +37,13 @@ PARAMS = [
     ParamSpec('config_file', '', 'Gate configuration YAML (thresholds, safety policy, rate '
               'limit); "" = the calibrated defaults shipped with planner_pkg.gate.'),
     ParamSpec('rate_limit', -1, 'Requests accepted per rate window; -1 keeps the gate '
-              'config value, 0 turns the limiter off.', at_least(-1)),
+              'config value, 0 turns the limiter off.', low=-1, high=100000),
     ParamSpec('warm_up', True, 'Load the sentence-embedding model at start-up instead of on '
               'the first request.'),
 ]
 
 
-def build_gate(values: dict) -> object:
+def build_gate(values: dict) -> Gate:
     """Build the `SemanticGate` the parameters describe (imported lazily)."""
     import dataclasses
 
@@ -63,7 +62,7 @@ def build_gate(values: dict) -> object:
 class SemanticGateNode(Node):
     """Gate /user_feedback; publish /gate_decision and, on `new`, /preference."""
 
-    def __init__(self, gate: Optional[object] = None, **node_kwargs: Any) -> None:
+    def __init__(self, gate: Optional[Gate] = None, **node_kwargs: Any) -> None:
         super().__init__(NODE_NAME, **node_kwargs)
         self.params = declare_parameters(self, PARAMS)
         self.gate = gate if gate is not None else build_gate(self.params)
@@ -82,15 +81,10 @@ class SemanticGateNode(Node):
         self.get_logger().info('semantic gate ready')
 
     def _warm_up(self) -> None:
-        warm = getattr(self.gate, 'warm_up', None)
-        if callable(warm):
-            warm()
-            return
         try:
-            from planner_pkg.core.embeddings import shared_embedder
-            shared_embedder().encode(['put the toys in the box'])
+            self.gate.warm_up()
         except Exception as exc:  # noqa: BLE001 - warm-up is an optimisation only
-            self.get_logger().warning(f'embedding warm-up skipped: {exc}')
+            self.get_logger().warning(f'warm-up skipped: {exc}')
 
     def _on_preference(self, msg: PreferenceMsg) -> None:
         with self._lock:

@@ -15,23 +15,14 @@ from planner_msgs.msg import Preference as PreferenceMsg
 from planner_msgs.msg import Scene as SceneMsg
 from rclpy.node import Node
 
+from planner_pkg.core.backends import get_backend, llm_from_settings, resolve_backend
+from planner_pkg.core.backends import summarize as summarize_examples
+from planner_pkg.core.data import load_examples, parse_inline_examples
+from planner_pkg.core.resources import config_path
 from planner_pkg.core.types import Placement, Preference
-from planner_pkg.nodes.common import (
-    BACKENDS,
-    STATE_QOS,
-    TOPIC_PREFERENCE,
-    TOPIC_SCENE,
-    ParamSpec,
-    config_path,
-    declare_parameters,
-    llm_options,
-    load_examples,
-    one_of,
-    parse_inline_examples,
-    resolve_backend,
-    run_node,
-)
+from planner_pkg.nodes.common import STATE_QOS, TOPIC_PREFERENCE, TOPIC_SCENE, run_node
 from planner_pkg.nodes.conversions import preference_to_msg
+from planner_pkg.nodes.parameters import ParamSpec, backend_params, declare_parameters
 
 NODE_NAME = 'summarizer'
 
@@ -42,15 +33,7 @@ PARAMS = [
               kind='string_array'),
     ParamSpec('use_scene_receptacles', True, 'Summarise over the receptacles of /scene (wait '
               'for it); false uses the receptacles of the examples file.'),
-    ParamSpec('backend', 'auto', 'Summary backend: auto (gemini when a key is set, else '
-              'embedding), embedding, gemini, openai, local, scripted, replay.',
-              one_of(BACKENDS)),
-    ParamSpec('model', '', 'Model name or path for the LLM backend ("" = its default).'),
-    ParamSpec('scripted_file', '', 'Replies file for the scripted or replay backend.'),
-    ParamSpec('base_url', '', 'Server URL for the openai backend ("" = its default).'),
-    ParamSpec('api_key_env', 'OPENAI_API_KEY', 'Environment variable holding the key of the '
-              'openai backend (a self-hosted server may need none).'),
-]
+] + backend_params('Summary')
 
 Summarize = Any  # Callable[[Sequence[Placement], Sequence[str]], str]
 
@@ -71,16 +54,13 @@ def load_example_placements(values: dict) -> Tuple[List[Placement], List[str]]:
 
 def build_summarize(values: dict, logger=None) -> Summarize:
     """Return a summarize(examples, receptacles) function for the configured backend."""
-    from planner_pkg.core.llm_planner import summarize
-
     backend, why = resolve_backend(values['backend'])
     if logger is not None:
         logger.info(why)
-    options = llm_options(backend, values['model'], values['scripted_file'],
-                          values['base_url'], api_key_env=values['api_key_env'])
+    llm = llm_from_settings(backend, values) if get_backend(backend).generative else None
 
     def run(examples: Sequence[Placement], receptacles: Sequence[str]) -> str:
-        return summarize(examples, receptacles, backend=backend, **options)
+        return summarize_examples(examples, receptacles, backend=backend, llm=llm)
     return run
 
 

@@ -16,6 +16,7 @@ import threading
 import time
 from typing import Callable, Dict, List, Mapping, Optional
 
+from planner_pkg.core.protocols import Planner
 from planner_pkg.core.types import Plan, Preference, Scene
 
 LOG = logging.getLogger(__name__)
@@ -35,8 +36,8 @@ class PlanRequest:
 class _Call:
     request: PlanRequest
     cancel: threading.Event
-    thread: threading.Thread
     started: float
+    thread: Optional[threading.Thread] = None
     abandoned: bool = False
     timer: Optional[threading.Timer] = None
 
@@ -48,7 +49,7 @@ PublishStatus = Callable[[str, int, str], None]  # state, preference revision, d
 class PlanCoordinator:
     """Serialise planner calls on worker threads; drop superseded results."""
 
-    def __init__(self, planner: object, publish_plan: PublishPlan,
+    def __init__(self, planner: Planner, publish_plan: PublishPlan,
                  publish_status: PublishStatus, timeout: float = 60.0,
                  clock: Callable[[], float] = time.monotonic) -> None:
         self.planner = planner
@@ -92,21 +93,19 @@ class PlanCoordinator:
         req, self._pending = self._pending, None
         if req is None or self._closed:
             return
-        cancel = threading.Event()
-        thread = threading.Thread(target=self._run, name=f'plan-{req.generation}', daemon=True)
-        call = _Call(req, cancel, thread, self._clock())
+        call = _Call(req, threading.Event(), self._clock())
+        call.thread = threading.Thread(target=self._run, args=(call,),
+                                       name=f'plan-{req.generation}', daemon=True)
         self._call = call
         self._publish_status('planning', req.preference.revision,
                              f'planning for preference revision {req.preference.revision}')
-        thread._plan_call = call  # type: ignore[attr-defined]
         if self.timeout > 0:
             call.timer = threading.Timer(self.timeout, self._on_timeout, args=(call,))
             call.timer.daemon = True
             call.timer.start()
-        thread.start()
+        call.thread.start()
 
-    def _run(self) -> None:
-        call: _Call = threading.current_thread()._plan_call  # type: ignore[attr-defined]
+    def _run(self, call: _Call) -> None:
         req = call.request
         plan: Optional[Plan] = None
         error: Optional[BaseException] = None
@@ -168,5 +167,5 @@ class PlanCoordinator:
                 call.cancel.set()
                 if call.timer is not None:
                     call.timer.cancel()
-        if call is not None and call.thread.is_alive():
+        if call is not None and call.thread is not None and call.thread.is_alive():
             call.thread.join(join_timeout)

@@ -35,6 +35,8 @@ from rclpy.node import Node
 from rclpy.utilities import remove_ros_args
 from std_msgs.msg import String
 
+from planner_pkg.core.data import load_examples
+from planner_pkg.core.resources import config_path
 from planner_pkg.nodes.bringup import build_nodes, destroy_nodes, graph_args
 from planner_pkg.nodes.common import (
     ACTION_DONE_QOS,
@@ -47,10 +49,9 @@ from planner_pkg.nodes.common import (
     TOPIC_PLAN,
     TOPIC_PREFERENCE,
     TOPIC_STATUS,
-    config_path,
-    load_examples,
 )
 from planner_pkg.nodes.conversions import steps_of
+from planner_pkg.nodes.log_bridge import quiet_libraries
 from planner_pkg.runtime.plan_diff import (
     acceptable,
     diff_plans,
@@ -320,6 +321,7 @@ def main(args=None) -> None:
     ros_args = graph_args(args, extra=_ros_overrides(options, examples_path, spec['scene'],
                                                      steps_dir))
     started = time.monotonic()
+    quiet_libraries()
     rclpy.init(args=ros_args)
     timeline = Timeline()
     executor = MultiThreadedExecutor(num_threads=4)

@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field, fields
 import hashlib
 import logging
 import time
-from typing import Callable, List, Optional, Sequence, TypeVar
+from typing import Any, Callable, Dict, List, Optional, Sequence, TypeVar
 
 from planner_pkg.core.errors import LLMError
 from planner_pkg.core.protocols import LLM
 
-__all__ = ['LLM', 'can_score', 'prompt_digest', 'truncate_at_stop', 'with_retries']
+__all__ = ['BackendOptions', 'can_score', 'LLM', 'prompt_digest', 'setting', 'truncate_at_stop',
+           'with_retries']
 
 LOG = logging.getLogger(__name__)
 
@@ -63,3 +65,33 @@ def with_retries(call: Callable[[], T], attempts: int = 3, backoff: float = 0.5,
             sleep(delay)
             delay = min(max_backoff, delay * 2)
     raise AssertionError('unreachable')  # pragma: no cover
+
+
+def setting(default: Any, help: str, choices: Sequence[str] = ()) -> Any:
+    """Declare one backend setting: a dataclass field with the help the nodes and CLI show."""
+    return field(default=default, metadata={'help': help, 'choices': tuple(choices)})
+
+
+@dataclass
+class BackendOptions:
+    """The settings of one backend, named like the node parameters and planner-eval flags.
+
+    A subclass per backend lives in that backend's module. Its fields are the settings the
+    backend reads (an empty string or 0 means "the backend's default"); `create` builds the
+    backend from constructor keywords and `build` from the settings.
+    """
+
+    @classmethod
+    def create(cls, **kwargs: Any) -> LLM:
+        """Build the backend from its constructor keywords."""
+        raise NotImplementedError
+
+    def kwargs(self) -> Dict[str, Any]:
+        """Return the constructor keywords of the settings that are set."""
+        return {f.name: getattr(self, f.name) for f in fields(self)
+                if getattr(self, f.name) not in ('', None, 0, 0.0)
+                or isinstance(getattr(self, f.name), bool)}
+
+    def build(self) -> LLM:
+        """Build the backend these settings describe (no network, no model load yet)."""
+        return self.create(**self.kwargs())

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 import logging
 import os
 from typing import Any, Optional, Sequence
@@ -17,7 +18,13 @@ from planner_pkg.core.errors import (
     ServerError,
     ServerUnreachableError,
 )
-from planner_pkg.core.llm.base import prompt_digest, truncate_at_stop, with_retries
+from planner_pkg.core.llm.base import (
+    BackendOptions,
+    prompt_digest,
+    setting,
+    truncate_at_stop,
+    with_retries,
+)
 
 LOG = logging.getLogger(__name__)
 
@@ -60,6 +67,19 @@ def status_error(code: Optional[int], where: str, message: str) -> LLMError:
     if code is not None and code >= 500:
         return ServerError(f'{where} failed (HTTP {code}): {message}')
     return LLMError(f'{where} refused the request (HTTP {code}): {message}')
+
+
+@dataclass
+class GeminiOptions(BackendOptions):
+    """Settings of the gemini backend; the key comes from GEMINI_API_KEY or GOOGLE_API_KEY."""
+
+    model: str = setting('', f'Gemini model name ("" = {DEFAULT_MODEL}).')
+    timeout: float = setting(0.0, 'Seconds per HTTP call (0 = 60).')
+
+    @classmethod
+    def create(cls, **kwargs: Any) -> 'GeminiLLM':
+        """Build a `GeminiLLM`."""
+        return GeminiLLM(**kwargs)
 
 
 class GeminiLLM:

@@ -9,15 +9,16 @@ converted weights are saved once under `~/.cache/planner_pkg/local/` and reloade
 from __future__ import annotations
 
 import copy
+from dataclasses import dataclass
 import hashlib
 import inspect
 import logging
 import os
 import threading
-from typing import Any, List, Optional, Sequence
+from typing import Any, Dict, List, Optional, Sequence
 
 from planner_pkg.core.errors import BackendUnavailableError, LLMConfigError, LLMError
-from planner_pkg.core.llm.base import prompt_digest, truncate_at_stop
+from planner_pkg.core.llm.base import BackendOptions, prompt_digest, setting, truncate_at_stop
 
 LOG = logging.getLogger(__name__)
 
@@ -42,6 +43,23 @@ def default_cache_dir() -> str:
     base = os.environ.get('PLANNER_CACHE_DIR') or os.path.join(
         os.path.expanduser('~'), '.cache', 'planner_pkg')
     return os.path.join(base, 'local')
+
+
+@dataclass
+class LocalOptions(BackendOptions):
+    """Settings of the local backend: a causal LM on this machine."""
+
+    model: str = setting('', 'Model directory or .gguf file ("" = the packaged Gemma 3 '
+                         '270M, a smoke-test model).')
+
+    @classmethod
+    def create(cls, **kwargs: Any) -> 'LocalLLM':
+        """Build a `LocalLLM`."""
+        return LocalLLM(**kwargs)
+
+    def kwargs(self) -> Dict[str, Any]:
+        """Return the constructor keywords: the model setting is the model's path."""
+        return {'path': self.model} if self.model else {}
 
 
 class LocalLLM:

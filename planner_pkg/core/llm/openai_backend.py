@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 import logging
 import os
 from typing import Any, Optional, Sequence
@@ -13,13 +14,36 @@ from planner_pkg.core.errors import (
     MissingKeyError,
     RefusalError,
 )
-from planner_pkg.core.llm.base import prompt_digest, truncate_at_stop, with_retries
+from planner_pkg.core.llm.base import (
+    BackendOptions,
+    prompt_digest,
+    setting,
+    truncate_at_stop,
+    with_retries,
+)
 from planner_pkg.core.llm.gemini import status_error, transport_error
 
 LOG = logging.getLogger(__name__)
 
 OPENAI_URL = 'https://api.openai.com/v1'
 MODES = ('chat', 'completion')
+
+
+@dataclass
+class OpenAIOptions(BackendOptions):
+    """Settings of the openai backend (any OpenAI-compatible server)."""
+
+    model: str = setting('', 'Model name on the server ("" = $OPENAI_MODEL or gpt-4o-mini).')
+    base_url: str = setting('', f'Server URL ("" = $OPENAI_BASE_URL or {OPENAI_URL}).')
+    api_key_env: str = setting('', 'Environment variable holding the key ("" = '
+                               'OPENAI_API_KEY; a self-hosted server may need none).')
+    mode: str = setting('', 'Call style: chat or completion ("" = chat).', MODES)
+    timeout: float = setting(0.0, 'Seconds per HTTP call (0 = 60).')
+
+    @classmethod
+    def create(cls, **kwargs: Any) -> 'OpenAILLM':
+        """Build an `OpenAILLM`."""
+        return OpenAILLM(**kwargs)
 
 
 class OpenAILLM:

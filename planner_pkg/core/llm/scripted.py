@@ -16,6 +16,7 @@ A scripted file (YAML or JSON) looks like::
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 import json
 import os
 import re
@@ -25,7 +26,7 @@ from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 import yaml
 
 from planner_pkg.core.errors import LLMConfigError, NoRecordedReplyError
-from planner_pkg.core.llm.base import prompt_digest, truncate_at_stop
+from planner_pkg.core.llm.base import BackendOptions, prompt_digest, setting, truncate_at_stop
 
 
 def _read_structured(path: str) -> Any:
@@ -76,6 +77,25 @@ class _Rule:
         reply = self.replies[self.calls % len(self.replies)]
         self.calls += 1
         return reply
+
+
+@dataclass
+class ScriptedOptions(BackendOptions):
+    """Settings of the scripted backend: canned replies from a file."""
+
+    scripted_file: str = setting('', 'Replies file of the scripted backend (YAML or JSON).')
+
+    @classmethod
+    def create(cls, **kwargs: Any) -> 'ScriptedLLM':
+        """Build a `ScriptedLLM`."""
+        return ScriptedLLM(**kwargs)
+
+    def kwargs(self) -> Dict[str, Any]:
+        """Return the constructor keywords; the file is required."""
+        if not self.scripted_file:
+            raise LLMConfigError('the scripted backend needs its replies file '
+                                 '(parameter scripted_file, flag --scripted-file).')
+        return {'path': self.scripted_file}
 
 
 class ScriptedLLM:
@@ -140,6 +160,23 @@ class ScriptedLLM:
         if self._scores is None:
             return [0.0] * len(continuations)
         return list(self._scores(prompt, continuations))
+
+
+@dataclass
+class ReplayOptions(BackendOptions):
+    """Settings of the replay backend: exact-prompt replay of recorded replies."""
+
+    scripted_file: str = setting('', 'Recorded replies (JSON prompt -> reply; "" = '
+                                 "TidyBot's recorded davinci replies).")
+
+    @classmethod
+    def create(cls, **kwargs: Any) -> 'ReplayLLM':
+        """Build a `ReplayLLM`."""
+        return ReplayLLM(**kwargs)
+
+    def kwargs(self) -> Dict[str, Any]:
+        """Return the constructor keywords: the recordings file, if one is set."""
+        return {'path': self.scripted_file} if self.scripted_file else {}
 
 
 class ReplayLLM:

@@ -1,8 +1,16 @@
 """Prompt templates shipped as package data, one file per strategy, loaded by name.
 
-A template file starts with a YAML front matter between `---` lines (description, kind,
-output, stop, max_tokens) and continues with the prompt text. `{name}` placeholders are
-filled by `Template.render`; any other brace in the text is left alone.
+A template file starts with a YAML front matter between `---` lines and continues with the
+prompt text. `{name}` placeholders are filled by `Template.render`; any other brace in the
+text is left alone. Front-matter keys: `description`, `kind`, `output` (`plan`, or
+`continuation` when the reply continues the first call), `stop`, `max_tokens`.
+
+The prompting strategies are the registry of this folder: every file with `kind: strategy`
+is one, ordered by its `order` key; `strategies()` lists them for the planner, the nodes, the
+CLI and the docs. A strategy's front matter also carries its settings: `samples: N` (draw N
+replies at the sampling temperature and vote per object), `scoring: true` (the strategy can
+choose by log-probability, `choice='score'`), and `paper:` (the paper's gemini-1.0-pro
+figures, shown beside ours). A new strategy is one `.txt` file here.
 """
 
 from __future__ import annotations
@@ -11,13 +19,13 @@ from dataclasses import dataclass, field
 import functools
 from importlib import resources
 import re
-from typing import Any, Dict, Iterable, List, Sequence, Tuple
+from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
 
 import yaml
 
+from planner_pkg.core.errors import LLMConfigError
 from planner_pkg.core.types import Placement
 
-PLACEMENT_STRATEGIES = ('few_shot', 'self_consistency', 'cot', 'iterative_cot', 'least_to_most')
 _PLACEHOLDER = re.compile(r'\{([a-z_]+)\}')
 
 
@@ -49,6 +57,22 @@ class Template:
         """Return 'continuation' (the reply continues the first call) or 'plan'."""
         return str(self.meta.get('output', 'plan'))
 
+    @property
+    def samples(self) -> Optional[int]:
+        """Return how many replies the strategy votes over (None: one reply, no vote)."""
+        samples = self.meta.get('samples')
+        return None if samples is None else max(1, int(samples))
+
+    @property
+    def scoring(self) -> bool:
+        """Return True when the strategy can choose receptacles by log-probability."""
+        return bool(self.meta.get('scoring', False))
+
+    @property
+    def paper(self) -> Dict[str, float]:
+        """Return the paper's figures for the strategy (single, conflicting, refined, ...)."""
+        return dict(self.meta.get('paper') or {})
+
     def render(self, **values: Any) -> str:
         """Return the text with every placeholder filled; a missing value is a KeyError."""
         missing = [p for p in self.placeholders if p not in values]
@@ -62,6 +86,23 @@ def available() -> List[str]:
     """Return the names of the shipped templates."""
     return sorted(entry.name[:-4] for entry in resources.files(__name__).iterdir()
                   if entry.name.endswith('.txt'))
+
+
+@functools.lru_cache(maxsize=None)
+def strategies() -> Tuple[str, ...]:
+    """Return the names of the prompting strategies (templates of kind `strategy`), in order."""
+    found = [load_template(name) for name in available()]
+    ranked = sorted((t for t in found if t.meta.get('kind') == 'strategy'),
+                    key=lambda t: (int(t.meta.get('order', 99)), t.name))
+    return tuple(t.name for t in ranked)
+
+
+def strategy_template(name: str) -> Template:
+    """Return the template of strategy `name`; raise LLMConfigError for an unknown one."""
+    if name not in strategies():
+        raise LLMConfigError(f'unknown strategy {name!r}; choose one of '
+                             f'{", ".join(strategies())}.')
+    return load_template(name)
 
 
 @functools.lru_cache(maxsize=None)
