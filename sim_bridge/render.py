@@ -1,17 +1,16 @@
-"""Headless pictures of the world: TinyRenderer images with name labels drawn by PIL."""
+"""Headless pictures of a scene: TinyRenderer images with name labels drawn by PIL, and GIFs."""
 
 from __future__ import annotations
 
 import math
 import os
-from typing import TYPE_CHECKING, List, Sequence, Tuple
+from typing import List, Sequence, Tuple
 
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 import pybullet as pb
 
-if TYPE_CHECKING:  # pragma: no cover
-    from sim_bridge.world import World
+from sim_bridge.scene_builder import Scene
 
 VIEWS = {
     # eye, target, up
@@ -30,17 +29,17 @@ def _camera(view: str, width: int, height: int):
     return v, p
 
 
-def render(world: 'World', view: str = 'front', width: int = 800, height: int = 600,
+def render(scene: Scene, view: str = 'front', width: int = 800, height: int = 600,
            labels: bool = True) -> np.ndarray:
-    """Return an RGB image (H, W, 3) of the world, optionally with name labels."""
+    """Return an RGB image (H, W, 3) of the scene, optionally with name labels."""
     v, p = _camera(view, width, height)
     img = pb.getCameraImage(width, height, v, p, renderer=pb.ER_TINY_RENDERER,
                             lightDirection=(0.4, -0.3, 1.0), shadow=0,
-                            physicsClientId=world.client)
+                            physicsClientId=scene.client)
     rgb = np.reshape(np.asarray(img[2], dtype=np.uint8), (height, width, 4))[:, :, :3]
     if not labels:
         return rgb
-    return np.asarray(_draw_labels(world, Image.fromarray(rgb), v, p))
+    return np.asarray(_draw_labels(scene, Image.fromarray(rgb), v, p))
 
 
 def _project(point: Sequence[float], v, p, width: int, height: int) -> Tuple[float, float]:
@@ -60,27 +59,27 @@ def _font(size: int):
     return ImageFont.load_default()
 
 
-def _draw_labels(world: 'World', image: Image.Image, v, p) -> Image.Image:
+def _draw_labels(scene: Scene, image: Image.Image, v, p) -> Image.Image:
     draw = ImageDraw.Draw(image)
     w, h = image.size
     font = _font(max(10, h // 48))
     rec_font = _font(max(11, h // 40))
     taken: List[Tuple[float, float, float, float]] = []
-    for rec in world.spec.receptacles:
+    for rec in scene.spec.receptacles:
         c, s = math.cos(rec.yaw), math.sin(rec.yaw)
         # Label the receptacle at its edge nearest the robot, so objects inside stay visible.
         lx = -rec.inner[0] / 2 - 0.03
         point = (rec.position[0] + c * lx, rec.position[1] + s * lx, rec.floor + rec.wall)
         x, y = _project(point, v, p, w, h)
         _label(draw, x, y, rec.name.upper(), rec.colour, rec_font, taken)
-    for name in world.object_names:
-        lo, hi = pb.getAABB(world.body_id(name), physicsClientId=world.client)
+    for name in scene.object_names:
+        lo, hi = pb.getAABB(scene.bodies[name], physicsClientId=scene.client)
         point = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, hi[2] + 0.01)
         x, y = _project(point, v, p, w, h)
         if not (0 <= x < w and 0 <= y < h):
             continue
         draw.ellipse((x - 3, y - 3, x + 3, y + 3), fill=(0, 0, 0))
-        _label(draw, x, y - 4, name, world.objects[name].colour, font, taken)
+        _label(draw, x, y - 4, name, scene.objects[name].colour, font, taken)
     return image
 
 
@@ -104,11 +103,11 @@ def _label(draw: ImageDraw.ImageDraw, x: float, y: float, text: str, colour, fon
               fill=(255, 255, 255) if dark else (0, 0, 0))
 
 
-def save_snapshot(world: 'World', path: str, view: str = 'front', width: int = 800,
+def save_snapshot(scene: Scene, path: str, view: str = 'front', width: int = 800,
                   height: int = 600) -> str:
-    """Write a labelled PNG of the world and return its path."""
+    """Write a labelled PNG of the scene and return its path."""
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    Image.fromarray(render(world, view, width, height)).save(path)
+    Image.fromarray(render(scene, view, width, height)).save(path)
     return path
 
 
@@ -121,3 +120,18 @@ def save_gif(frames: Sequence[np.ndarray], path: str, fps: int = 10) -> str:
     images[0].save(path, save_all=True, append_images=images[1:], duration=int(1000 / fps),
                    loop=0)
     return path
+
+
+class Recorder:
+    """Keep a small unlabelled frame of the scene every `every` physics steps (for a GIF)."""
+
+    def __init__(self, scene: Scene, view: str, every: int):
+        self.scene = scene
+        self.view = view
+        self.every = every
+        self.frames: List[np.ndarray] = []
+
+    def __call__(self, step_count: int) -> None:
+        """Take a frame if `step_count` is one of every `every` steps."""
+        if step_count % self.every == 0:
+            self.frames.append(render(self.scene, self.view, 320, 240, labels=False))

@@ -197,11 +197,12 @@ def test_three_large_objects_share_one_tray():
 def test_long_carry_keeps_the_arm_in_its_home_posture(world):
     """A carry from one side of the base to the other stays in one arm configuration."""
     a, b = (0.0, -0.55, 0.12), (-0.1, 0.6, 0.06)
-    to_a = world._transit(world._ee_pose(), (a, world._comfortable(0.0, -math.pi / 2)), None)
+    kin, paths = world.kinematics, world.paths
+    to_a = paths.transit(world.motion.ee_pose(), (a, kin.comfortable(0.0, -math.pi / 2)), None)
     assert to_a is not None
-    plan = world._transit(to_a[-1], (b, world._comfortable(0.3, math.atan2(b[1], b[0]))))
+    plan = paths.transit(to_a[-1], (b, kin.comfortable(0.3, math.atan2(b[1], b[0]))))
     assert plan is not None
-    assert math.dist(world._fk(plan[-1][2])[0], b) < 0.006
+    assert math.dist(kin.fk(plan[-1][2])[0], b) < 0.006
     q_end = plan[-1][2]
     assert abs(q_end[0] - math.atan2(0.6, -0.1)) < 1.0 and abs(q_end[2]) < 1.0
     steps = [max(abs(a - b) for a, b in zip(p[2], q[2])) for p, q in zip(plan, plan[1:])]
@@ -211,9 +212,9 @@ def test_long_carry_keeps_the_arm_in_its_home_posture(world):
 def test_ik_recovers_from_a_twisted_seed(world):
     """A seed where joints 0 and 2 trade places still gives a sane solution."""
     twisted = [2.9, 0.2, -2.2, -2.0, 0.0, 2.2, 0.8]
-    q = world._ik((0.45, 0.3, 0.05), 0.5, twisted)
+    q = world.kinematics.ik((0.45, 0.3, 0.05), 0.5, twisted)
     assert q is not None
-    pos, _ = world._fk(q)
+    pos, _ = world.kinematics.fk(q)
     assert math.dist(pos, (0.45, 0.3, 0.05)) < 0.006
 
 
@@ -268,7 +269,7 @@ def test_banana_lies_flat_and_does_not_roll_over():
     with World.from_names(['banana'], ['tray'], seed=0) as w:
         body = w.body_id('banana')
         pb.resetBaseVelocity(body, (0, 0, 0), (3.0, 0.0, 0.0), physicsClientId=w.client)
-        w._run(1.0, 'settle')
+        w.motion.run(1.0, 'settle')
         orn = pb.getBasePositionAndOrientation(body, physicsClientId=w.client)[1]
         up = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)[2, 2]
         assert up > 0.97
