@@ -1,7 +1,9 @@
 """Calibration command, the shipped calibration file, and the evaluation's results shape."""
 
+import pytest
 import yaml
 
+from planner_pkg.core.data import DataError, load_pairs
 from planner_pkg.core.types import SentencePair
 from planner_pkg.evaluation.gate_eval import run_gate_eval
 from planner_pkg.gate import GateConfig
@@ -71,6 +73,24 @@ def test_run_gate_eval_shape():
     row = results['per_pair'][3]
     assert row['same'] is False and row['gate_same'] is False
     assert '| **all** |' in markdown and 'baseline' in markdown
+    assert aggregated['n_by_style'] == {'unstyled': len(PAIRS)} and '| style |' not in markdown
+
+
+def test_style_is_optional_and_reported(tmp_path):
+    path = tmp_path / 'pairs.yml'
+    path.write_text(yaml.safe_dump([
+        {'a': 'Put the cups in the sink.', 'b': 'Cups in sink.', 'same': True,
+         'kind': 'paraphrase', 'style': 'terse'},
+        {'a': 'Put the cups in the sink.', 'b': 'Put the cups in the drawer.', 'same': False}]))
+    styled, plain = load_pairs(str(path))
+    assert (styled.style, plain.style) == ('terse', '')
+    results, markdown = run_gate_eval([styled, plain])
+    assert results['aggregated']['n_by_style'] == {'terse': 1, 'unstyled': 1}
+    assert set(results['aggregated']['baseline']['by_style']) == {'terse', 'unstyled'}
+    assert '| style |' in markdown
+    path.write_text(yaml.safe_dump([{'a': 'x', 'b': 'y', 'same': True, 'style': 3}]))
+    with pytest.raises(DataError, match="'style'"):
+        load_pairs(str(path))
 
 
 def test_calibration_keeps_other_settings_of_the_file(tmp_path):

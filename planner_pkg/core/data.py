@@ -134,7 +134,13 @@ def load_scenarios(path: str) -> List[Scenario]:
 
 
 def load_pairs(path: str) -> List[SentencePair]:
-    """Load a sentence-pair file (`a`, `b`, `same`, optional `kind` and `receptacles`)."""
+    """Load a sentence-pair file: a YAML list of mappings, one per pair.
+
+    Fields: `a`, `b` (the two texts), `same` (True when `b` only rephrases `a`), and optional
+    `kind` (what differs: synonym, negation, ...), `receptacles` (a scene in which to decide)
+    and `style` (how the pair is worded: written, terse, chatty, ...). A missing optional
+    field loads as empty, so files written before `style` existed load unchanged.
+    """
     pairs = []
     for i, entry in enumerate(_read_yaml_list(path)):
         where = f'{path}: entry {i}'
@@ -144,5 +150,6 @@ def load_pairs(path: str) -> List[SentencePair]:
         pairs.append(SentencePair(
             a=_field(entry, 'a', where, str), b=_field(entry, 'b', where, str), same=same,
             kind=_field(entry, 'kind', where, str, required=False) or '',
-            receptacles=tuple(_names(entry, 'receptacles', where, required=False))))
+            receptacles=tuple(_names(entry, 'receptacles', where, required=False)),
+            style=_field(entry, 'style', where, str, required=False) or ''))
     return pairs

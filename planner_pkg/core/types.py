@@ -69,13 +69,18 @@ class Scenario:
 
 @dataclass(frozen=True)
 class SentencePair:
-    """A gate test case: `same` is True when `b` only rephrases `a`."""
+    """A gate test case: `same` is True when `b` only rephrases `a`.
+
+    `kind` names what changed between the two texts (synonym, negation, ...); `style` names how
+    they are worded (written, terse, chatty, ...), so accuracy can be read along both axes.
+    """
 
     a: str
     b: str
     same: bool
     kind: str = ''
     receptacles: Tuple[str, ...] = ()
+    style: str = ''
 
 
 @dataclass

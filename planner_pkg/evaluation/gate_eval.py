@@ -21,21 +21,31 @@ from planner_pkg.gate.gate import REPHRASE, SemanticGate
 LOG = logging.getLogger(__name__)
 
 
+def _accuracy_by(rows: Sequence[dict], key: str, group: str) -> Tuple[dict, dict]:
+    hits: Dict[str, List[bool]] = defaultdict(list)
+    for row in rows:
+        hits[row[group]].append(row[key] == row['same'])
+    return ({g: sum(v) / len(v) for g, v in sorted(hits.items())},
+            {g: len(v) for g, v in sorted(hits.items())})
+
+
 def _summary(rows: Sequence[dict], key: str) -> dict:
-    by_kind: Dict[str, List[bool]] = defaultdict(list)
     confusion: Counter = Counter()
     for row in rows:
-        by_kind[row['kind']].append(row[key] == row['same'])
         truth = 'same' if row['same'] else 'new'
         predicted = 'same' if row[key] else 'new'
         confusion[f'{truth}->{predicted}'] += 1
     correct = sum(row[key] == row['same'] for row in rows)
+    by_kind, n_by_kind = _accuracy_by(rows, key, 'kind')
+    by_style, n_by_style = _accuracy_by(rows, key, 'style')
     return {
         'accuracy': correct / len(rows) if rows else 0.0,
         'correct': correct,
         'n': len(rows),
-        'by_kind': {k: sum(v) / len(v) for k, v in sorted(by_kind.items())},
-        'n_by_kind': {k: len(v) for k, v in sorted(by_kind.items())},
+        'by_kind': by_kind,
+        'n_by_kind': n_by_kind,
+        'by_style': by_style,
+        'n_by_style': n_by_style,
         'confusion': {k: confusion.get(k, 0)
                       for k in ('same->same', 'same->new', 'new->same', 'new->new')},
     }
@@ -49,7 +59,8 @@ def evaluate_pairs(pairs: Sequence[SentencePair], gate: SemanticGate) -> List[di
         result = gate.decide(pair.b, preference, pair.receptacles)
         base = gate.baseline(pair.b, preference)
         rows.append({
-            'index': index, 'kind': pair.kind or 'unlabelled', 'a': pair.a, 'b': pair.b,
+            'index': index, 'kind': pair.kind or 'unlabelled',
+            'style': pair.style or 'unstyled', 'a': pair.a, 'b': pair.b,
             'same': bool(pair.same), 'gate_same': result.decision == REPHRASE,
             'baseline_same': base.decision == REPHRASE, 'decision': result.decision,
             'reason': result.reason, 'detail': result.detail,
@@ -58,16 +69,23 @@ def evaluate_pairs(pairs: Sequence[SentencePair], gate: SemanticGate) -> List[di
     return rows
 
 
+def _group_table(group: str, gate: dict, base: dict) -> List[str]:
+    """Return markdown rows of accuracy per `group` ('kind' or 'style'), baseline and gate."""
+    rows = [f'| {group} | n | baseline | gate |', '|---|---:|---:|---:|']
+    rows += [f"| {name} | {n} | {base[f'by_{group}'][name]:.2f} | "
+             f"{gate[f'by_{group}'][name]:.2f} |" for name, n in gate[f'n_by_{group}'].items()]
+    return rows
+
+
 def markdown_report(results: dict) -> str:
-    """Render the side-by-side table and the confusion tables as markdown."""
+    """Render the side-by-side tables (by kind, by style if styled) and the confusion table."""
     gate, base = results['aggregated'], results['aggregated']['baseline']
     lines = [f"Gate accuracy on {gate['n']} pairs (baseline: raw cosine >= "
-             f"{base['threshold']:.2f})", '',
-             '| kind | n | baseline | gate |', '|---|---:|---:|---:|']
-    for kind, n in gate['n_by_kind'].items():
-        lines.append(f"| {kind} | {n} | {base['by_kind'][kind]:.2f} | "
-                     f"{gate['by_kind'][kind]:.2f} |")
+             f"{base['threshold']:.2f})", '']
+    lines += _group_table('kind', gate, base)
     lines.append(f"| **all** | {gate['n']} | {base['accuracy']:.3f} | {gate['accuracy']:.3f} |")
+    if set(gate['n_by_style']) - {'unstyled'}:
+        lines += [''] + _group_table('style', gate, base)
     lines += ['', '| truth -> predicted | baseline | gate |', '|---|---:|---:|']
     for key in ('same->same', 'same->new', 'new->same', 'new->new'):
         lines.append(f"| {key} | {base['confusion'][key]} | {gate['confusion'][key]} |")
