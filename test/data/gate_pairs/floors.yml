@@ -1,0 +1,182 @@
+# Floors of the gate pair sets in this folder, all in one table (test/test_gate_pair_sets.py).
+# overall, by_kind, by_style: the gate's accuracy on the set, overall, per kind and per style,
+# must reach the floor. Each floor is what the gate scored when it was set, rounded down to a
+# step of 0.05 (a comment gives the figure where the two differ), and never under the goals the
+# earlier tests asserted: 0.95 overall and 0.75 for every kind.
+# beats_baseline_by: the gate's accuracy must exceed raw MiniLM cosine at 0.95 by more than
+# this (the margins the earlier tests asserted).
+# Raise a floor when the gate improves on a set; lowering one needs a reason in the commit.
+set_a.yml:
+  overall: 1.0
+  beats_baseline_by: 0.2  # 0.491 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 1.0
+    negation: 1.0
+    paraphrase: 1.0
+    swapped_roles: 1.0
+    synonym: 1.0
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    written: 1.0
+set_b.yml:
+  overall: 1.0
+  beats_baseline_by: 0.2  # 0.489 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 1.0
+    negation: 1.0
+    paraphrase: 1.0
+    swapped_roles: 1.0
+    synonym: 1.0
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    written: 1.0
+set_c.yml:
+  overall: 1.0
+  beats_baseline_by: 0.2  # 0.526 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 1.0
+    negation: 1.0
+    paraphrase: 1.0
+    swapped_roles: 1.0
+    synonym: 1.0
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    written: 1.0
+set_d.yml:
+  overall: 0.95  # 0.970 when set
+  beats_baseline_by: 0.2  # 0.485 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 1.0
+    negation: 1.0
+    paraphrase: 0.75
+    swapped_roles: 1.0
+    synonym: 1.0
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    written: 0.95  # 0.970 when set
+set_e.yml:
+  overall: 1.0
+  beats_baseline_by: 0.2  # 0.722 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 1.0
+    negation: 1.0
+    paraphrase: 1.0
+    swapped_roles: 1.0
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    polite: 1.0
+    terse: 1.0
+    written: 1.0
+set_f.yml:
+  overall: 1.0
+  beats_baseline_by: 0.2  # 0.488 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 1.0
+    negation: 1.0
+    paraphrase: 1.0
+    swapped_roles: 1.0
+    synonym: 1.0
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    chatty: 1.0
+    regional: 1.0
+    written: 1.0
+set_g.yml:
+  overall: 1.0
+  beats_baseline_by: 0.2  # 0.500 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 1.0
+    negation: 1.0
+    paraphrase: 1.0
+    swapped_roles: 1.0
+    synonym: 1.0
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    chatty: 1.0
+    regional: 1.0
+    written: 1.0
+set_h.yml:
+  overall: 1.0
+  beats_baseline_by: 0.2  # 0.625 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 1.0
+    negation: 1.0
+    paraphrase: 1.0
+    swapped_roles: 1.0
+    synonym: 1.0
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    chatty: 1.0
+    regional: 1.0
+    written: 1.0
+set_i.yml:
+  overall: 0.95  # 0.965 when set
+  beats_baseline_by: 0.3  # 0.596 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 1.0
+    negation: 1.0
+    paraphrase: 0.75  # 0.778 when set
+    swapped_roles: 1.0
+    synonym: 1.0
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    chatty: 1.0
+    regional: 1.0
+    terse: 1.0
+    written: 0.9  # 0.920 when set
+set_j.yml:
+  overall: 1.0
+  beats_baseline_by: 0.3  # 0.682 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 1.0
+    negation: 1.0
+    paraphrase: 1.0
+    swapped_roles: 1.0
+    synonym: 1.0
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    chat: 1.0
+    chatty: 1.0
+    regional: 1.0
+    terse: 1.0
+    written: 1.0
