@@ -42,7 +42,7 @@ NEW = {
 
 
 @pytest.mark.parametrize('kind', sorted(REPHRASES))
-def test_rephrasings_are_recognised(gate, kind):
+def test_a_rephrasing_of_each_kind_matches_the_same_assignments(gate, kind):
     old, new = REPHRASES[kind]
     result = decide(gate, old, new)
     assert result.decision == 'rephrase', (kind, result)
@@ -51,7 +51,7 @@ def test_rephrasings_are_recognised(gate, kind):
 
 
 @pytest.mark.parametrize('kind', sorted(NEW))
-def test_new_requests_are_never_rephrasings(gate, kind):
+def test_a_change_of_each_kind_is_a_new_assignment(gate, kind):
     old, new = NEW[kind]
     result = decide(gate, old, new)
     assert result.decision == 'new', (kind, result)
