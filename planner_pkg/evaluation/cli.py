@@ -89,14 +89,8 @@ def _add_planner(parser: argparse.ArgumentParser) -> None:
                              'scores, e.g. local)')
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """Return the argument parser of `planner-eval`."""
-    parser = argparse.ArgumentParser(
-        prog='planner-eval', description=__doc__.split('\n\n')[0],
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-        epilog='Run `planner-eval <subcommand> --help` for the options of each.')
-    sub = parser.add_subparsers(dest='command', required=True, metavar='subcommand')
-
+def _add_protocols(sub) -> None:
+    """Add `single` and `dynamic`: the two planning protocols."""
     single = sub.add_parser('single', help='single-preference accuracy (TidyBot benchmark)',
                             description='Plan the unseen objects of each scenario and score '
                                         'them against unseen_placements (mean over scenarios).')
@@ -118,6 +112,9 @@ def build_parser() -> argparse.ArgumentParser:
     _add_planner(dynamic)
     _add_common(dynamic, 'dynamic')
 
+
+def _add_checks(sub) -> None:
+    """Add `gate` and `replay`: the gate's pairs and TidyBot's recorded pipeline."""
     gate = sub.add_parser('gate', help='semantic-gate accuracy on sentence pairs',
                           description='Decide for each pair whether the second sentence only '
                                       'rephrases the first; compare with the cosine baseline.')
@@ -135,6 +132,9 @@ def build_parser() -> argparse.ArgumentParser:
                         help='TidyBot scenarios (default: the shipped benchmark)')
     _add_common(replay, 'replay')
 
+
+def _add_compare(sub) -> None:
+    """Add `compare`: every strategy on both protocols, one paper-shaped table."""
     compare = sub.add_parser(
         'compare', help="every strategy on both protocols: the paper's table",
         description='Run `single` and `dynamic` for each prompting strategy of one backend and '
@@ -152,6 +152,19 @@ def build_parser() -> argparse.ArgumentParser:
                          help='seed of the interruption points (default 0)')
     _add_planner(compare)
     _add_common(compare, 'compare')
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Return the argument parser of `planner-eval`."""
+    parser = argparse.ArgumentParser(
+        prog='planner-eval', description=__doc__.split('\n\n')[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog='Run `planner-eval <subcommand> --help` for the options of each.')
+    sub = parser.add_subparsers(dest='command', required=True, metavar='subcommand')
+
+    _add_protocols(sub)
+    _add_checks(sub)
+    _add_compare(sub)
     return parser
 
 

@@ -84,6 +84,51 @@ def _matches(decision: GateDecision, text: str) -> bool:
     return _normal(decision.text) == _normal(text)
 
 
+def _await_decision(node: SayNode, text: str, seen: int,
+                    timeout: float) -> Optional[GateDecision]:
+    """Return the gate's decision on `text` (the first new one if the gate rewrote it)."""
+    def answer() -> Optional[GateDecision]:
+        return next((d for d in node.decisions[seen:] if _matches(d, text)), None)
+
+    if node.spin_until(lambda: answer() is not None, timeout):
+        return answer()
+    # the gate rewrote the text (e.g. cut an oversized one): take its first answer
+    return node.decisions[seen] if len(node.decisions) > seen else None
+
+
+def _print_decision(decision: GateDecision, out) -> None:
+    similarity = f', similarity {decision.similarity:.2f}' if decision.similarity else ''
+    matched = f', matched "{decision.matched}"' if decision.matched else ''
+    flags = f' [flags: {", ".join(decision.flags)}]' if decision.flags else ''
+    print(f'gate: {decision.decision} ({decision.reason}{similarity}{matched}){flags}',
+          file=out)
+
+
+def _await_plan(node: SayNode, wanted: int, previous: Optional[PlanMsg],
+                timeout: float) -> Optional[PlanMsg]:
+    """Return the first plan newer than `previous` for preference revision `wanted`."""
+    def new_plan() -> Optional[PlanMsg]:
+        for plan in reversed(node.plans):
+            if plan.preference_revision >= wanted and (
+                    previous is None or plan.revision > previous.revision):
+                return plan
+        return None
+
+    return new_plan() if node.spin_until(lambda: new_plan() is not None, timeout) else None
+
+
+def _print_plan(plan: PlanMsg, previous: Optional[PlanMsg], latency: float, out) -> None:
+    print(f'plan revision {plan.revision} for preference revision '
+          f'{plan.preference_revision} ({plan.backend}/{plan.strategy}, {latency:.2f} s):',
+          file=out)
+    for line in format_steps(steps_of(plan)):
+        print(line, file=out)
+    if previous is not None:
+        print(f'changes against plan revision {previous.revision}:', file=out)
+        for line in format_diff(diff_plans(steps_of(previous), steps_of(plan))):
+            print(line, file=out)
+
+
 def run(node: SayNode, options: argparse.Namespace, out=sys.stdout) -> int:
     """Publish the request, wait for the answers, print them; return the exit code."""
     if not node.spin_until(lambda: node.publisher.get_subscription_count() > 0,
@@ -98,30 +143,12 @@ def run(node: SayNode, options: argparse.Namespace, out=sys.stdout) -> int:
     seen = len(node.decisions)
     node.publisher.publish(String(data=options.text))
     started = time.monotonic()
-
-    def answer() -> Optional[GateDecision]:
-        fresh = node.decisions[seen:]
-        for decision in fresh:
-            if _matches(decision, options.text):
-                return decision
-        return None
-
-    if not node.spin_until(lambda: answer() is not None, options.timeout):
-        if len(node.decisions) > seen:  # the gate rewrote the text (e.g. cut an oversized one)
-            decision = node.decisions[seen]
-        else:
-            decision = None
-    else:
-        decision = answer()
+    decision = _await_decision(node, options.text, seen, options.timeout)
     if decision is None:
         print(f'say: no gate decision within {options.timeout:g} s (the semantic_gate node '
               'did not answer)', file=sys.stderr)
         return EXIT_NO_GATE
-    similarity = f', similarity {decision.similarity:.2f}' if decision.similarity else ''
-    matched = f', matched "{decision.matched}"' if decision.matched else ''
-    flags = f' [flags: {", ".join(decision.flags)}]' if decision.flags else ''
-    print(f'gate: {decision.decision} ({decision.reason}{similarity}{matched}){flags}',
-          file=out)
+    _print_decision(decision, out)
     if decision.decision == 'rejected':
         print(f'rejected: {decision.reason}; the robot keeps its current plan', file=out)
         return EXIT_REJECTED
@@ -130,29 +157,12 @@ def run(node: SayNode, options: argparse.Namespace, out=sys.stdout) -> int:
             print('no replan: the request says what the robot already follows', file=out)
         return EXIT_OK
     wanted = decision.preference_revision
-
-    def new_plan() -> Optional[PlanMsg]:
-        for plan in reversed(node.plans):
-            if plan.preference_revision >= wanted and (
-                    previous is None or plan.revision > previous.revision):
-                return plan
-        return None
-
-    if not node.spin_until(lambda: new_plan() is not None, options.plan_timeout):
+    plan = _await_plan(node, wanted, previous, options.plan_timeout)
+    if plan is None:
         print(f'say: the gate accepted the request (preference revision {wanted}) but no '
               f'plan arrived within {options.plan_timeout:g} s', file=sys.stderr)
         return EXIT_NO_PLAN
-    plan = new_plan()
-    latency = time.monotonic() - started
-    print(f'plan revision {plan.revision} for preference revision '
-          f'{plan.preference_revision} ({plan.backend}/{plan.strategy}, {latency:.2f} s):',
-          file=out)
-    for line in format_steps(steps_of(plan)):
-        print(line, file=out)
-    if previous is not None:
-        print(f'changes against plan revision {previous.revision}:', file=out)
-        for line in format_diff(diff_plans(steps_of(previous), steps_of(plan))):
-            print(line, file=out)
+    _print_plan(plan, previous, time.monotonic() - started, out)
     return EXIT_OK
 
 

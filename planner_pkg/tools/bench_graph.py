@@ -25,7 +25,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from typing import Dict, List
+from typing import Dict, List, Optional
 
 import yaml
 
@@ -65,28 +65,11 @@ def _scripted(folder: str) -> str:
     return path
 
 
-def bench_latency(n: int, folder: str) -> Dict[str, float]:
-    """Run the graph as processes and measure feedback -> plan and boundary overhead."""
-    import domain_coordinator
-    from planner_msgs.msg import ActionDone, GateDecision, Plan
-    import rclpy
-    from rclpy.executors import SingleThreadedExecutor
-    from std_msgs.msg import String
-
-    from planner_pkg.nodes.common import (
-        ACTION_DONE_QOS,
-        FEEDBACK_QOS,
-        GATE_QOS,
-        STATE_QOS,
-        TOPIC_ACTION_DONE,
-        TOPIC_FEEDBACK,
-        TOPIC_GATE,
-        TOPIC_PLAN,
-    )
-
+def _graph_specs(folder: str) -> Dict[str, List[str]]:
+    """Return each node's parameters for the benchmark graph (fake world, scripted LLM)."""
     scripted = _scripted(folder)
     names = '[' + ', '.join(OBJECTS) + ']'
-    specs = {
+    return {
         'executor': ['sim:=fake', f'objects:={names}',
                      f'receptacles:=[{", ".join(RECEPTACLES)}]', 'fake_step_time:=0.05'],
         'replanner': ['backend:=scripted', f'scripted_file:={scripted}'],
@@ -94,75 +77,118 @@ def bench_latency(n: int, folder: str) -> Dict[str, float]:
         'summarizer': ['backend:=scripted', f'scripted_file:={scripted}',
                        'examples:=[toy -> storage box, novel -> shelf]'],
     }
+
+
+def _start_graph(folder: str, domain: int) -> List[subprocess.Popen]:
+    """Start every node as its own process on `domain`, logging into `folder`."""
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    env.pop('ROS_LOCALHOST_ONLY', None)
+    procs = []
+    for name, params in _graph_specs(folder).items():
+        cmd = [sys.executable, '-m', f'planner_pkg.nodes.{name}', '--ros-args']
+        for p in params:
+            cmd += ['-p', p]
+        log = open(os.path.join(folder, f'{name}.log'), 'w', encoding='utf-8')
+        procs.append(subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT))
+    return procs
+
+
+class _Probe:
+    """A node of the benchmark's own: sends requests, records plans, decisions and steps."""
+
+    def __init__(self, domain: int) -> None:
+        from planner_msgs.msg import ActionDone, GateDecision, Plan
+        import rclpy
+        from rclpy.executors import SingleThreadedExecutor
+        from std_msgs.msg import String
+
+        from planner_pkg.nodes import common
+
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context, domain_id=domain)
+        self.node = rclpy.create_node('bench_probe', context=self.context)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.plans: List = []
+        self.decisions: List = []
+        self.done: List = []
+        self.node.create_subscription(Plan, common.TOPIC_PLAN,
+                                      lambda m: self.plans.append((time.monotonic(), m)),
+                                      common.STATE_QOS)
+        self.node.create_subscription(GateDecision, common.TOPIC_GATE, self.decisions.append,
+                                      common.GATE_QOS)
+        self.node.create_subscription(ActionDone, common.TOPIC_ACTION_DONE, self.done.append,
+                                      common.ACTION_DONE_QOS)
+        self.pub = self.node.create_publisher(String, common.TOPIC_FEEDBACK,
+                                              common.FEEDBACK_QOS)
+        self.message = String
+
+    def spin_until(self, pred, timeout: float) -> bool:
+        """Spin until `pred()` holds or `timeout` seconds pass; return `pred()`."""
+        deadline = time.monotonic() + timeout
+        while not pred() and time.monotonic() < deadline:
+            self.executor.spin_once(timeout_sec=0.01)
+        return pred()
+
+    def plan_latency(self, text: str) -> Optional[float]:
+        """Send `text`; return ms until the plan for it arrived (None when not `new`)."""
+        seen = len(self.decisions)
+        sent = time.monotonic()
+        self.pub.publish(self.message(data=text))
+        if not self.spin_until(lambda: len(self.decisions) > seen, 10):
+            raise RuntimeError('no gate decision within 10 s')
+        decision = self.decisions[seen]
+        if decision.decision != 'new':
+            return None
+        wanted = decision.preference_revision
+        if not self.spin_until(lambda: self.plans[-1][1].preference_revision >= wanted, 10):
+            raise RuntimeError('no plan within 10 s')
+        arrived = next(t for t, m in self.plans if m.preference_revision >= wanted)
+        return (arrived - sent) * 1000.0
+
+    def close(self) -> None:
+        """Destroy the probe and its context."""
+        import rclpy
+
+        self.executor.shutdown()
+        self.node.destroy_node()
+        rclpy.try_shutdown(context=self.context)
+
+
+def _boundary_gaps(steady: List) -> List[float]:
+    """Return ms between one step's end and the next step's start, within one plan."""
+    def stamp(msg) -> float:
+        return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+    return [(stamp(nxt) - nxt.wall_time - stamp(prev)) * 1000.0
+            for prev, nxt in zip(steady, steady[1:])
+            if nxt.plan_revision == prev.plan_revision
+            and nxt.step_index == prev.step_index + 1]
+
+
+def bench_latency(n: int, folder: str) -> Dict[str, float]:
+    """Run the graph as processes and measure feedback -> plan and boundary overhead."""
+    import domain_coordinator
+
     with domain_coordinator.domain_id() as domain:
-        env = dict(os.environ, ROS_DOMAIN_ID=str(domain),
-                   ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
-        env.pop('ROS_LOCALHOST_ONLY', None)
-        procs = []
-        for name, params in specs.items():
-            cmd = [sys.executable, '-m', f'planner_pkg.nodes.{name}', '--ros-args']
-            for p in params:
-                cmd += ['-p', p]
-            log = open(os.path.join(folder, f'{name}.log'), 'w', encoding='utf-8')
-            procs.append(subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT))
-        context = rclpy.Context()
-        rclpy.init(context=context, domain_id=domain)
-        node = rclpy.create_node('bench_probe', context=context)
-        executor = SingleThreadedExecutor(context=context)
-        executor.add_node(node)
-        plans: List = []
-        decisions: List = []
-        done: List = []
-        node.create_subscription(Plan, TOPIC_PLAN, lambda m: plans.append((time.monotonic(), m)),
-                                 STATE_QOS)
-        node.create_subscription(GateDecision, TOPIC_GATE, decisions.append, GATE_QOS)
-        node.create_subscription(ActionDone, TOPIC_ACTION_DONE, done.append, ACTION_DONE_QOS)
-        pub = node.create_publisher(String, TOPIC_FEEDBACK, FEEDBACK_QOS)
-
-        def spin_until(pred, timeout):
-            deadline = time.monotonic() + timeout
-            while not pred() and time.monotonic() < deadline:
-                executor.spin_once(timeout_sec=0.01)
-            return pred()
-
+        procs = _start_graph(folder, domain)
+        probe = _Probe(domain)
         try:
-            if not spin_until(lambda: plans and pub.get_subscription_count() > 0, 90):
+            if not probe.spin_until(lambda: probe.plans
+                                    and probe.pub.get_subscription_count() > 0, 90):
                 raise RuntimeError('the graph did not come up within 90 s')
             last = len(OBJECTS) - 1  # the probe may join after the first steps: wait for the last
-            if not spin_until(lambda: any(d.step_index == last for d in done), 120):
+            if not probe.spin_until(lambda: any(d.step_index == last for d in probe.done), 120):
                 raise RuntimeError('the first plan did not finish within 120 s')
-            steady = list(done)
-            latencies = []
-            for text in requests(n):
-                seen = len(decisions)
-                sent = time.monotonic()
-                pub.publish(String(data=text))
-                if not spin_until(lambda seen=seen: len(decisions) > seen, 10):
-                    raise RuntimeError('no gate decision within 10 s')
-                decision = decisions[seen]
-                if decision.decision != 'new':
-                    continue
-                wanted = decision.preference_revision
-                if not spin_until(lambda w=wanted: plans[-1][1].preference_revision >= w, 10):
-                    raise RuntimeError('no plan within 10 s')
-                arrived = next(t for t, m in plans if m.preference_revision >= wanted)
-                latencies.append((arrived - sent) * 1000.0)
-            spin_until(lambda: False, 1.0)
+            steady = list(probe.done)
+            latencies = [ms for ms in map(probe.plan_latency, requests(n)) if ms is not None]
+            probe.spin_until(lambda: False, 1.0)
         finally:
             for proc in procs:
                 proc.send_signal(signal.SIGINT)
             codes = [proc.wait(timeout=20) for proc in procs]
-            executor.shutdown()
-            node.destroy_node()
-            rclpy.try_shutdown(context=context)
-
-    def stamp(msg) -> float:
-        return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
-
-    gaps = [(stamp(nxt) - nxt.wall_time - stamp(prev)) * 1000.0
-            for prev, nxt in zip(steady, steady[1:])
-            if nxt.plan_revision == prev.plan_revision
-            and nxt.step_index == prev.step_index + 1]
+            probe.close()
+    gaps = _boundary_gaps(steady)
     return {'requests': n, 'new_decisions': len(latencies),
             'plan_latency_ms_p50': round(percentile(latencies, 50), 2),
             'plan_latency_ms_p95': round(percentile(latencies, 95), 2),

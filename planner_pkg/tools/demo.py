@@ -307,6 +307,35 @@ def write_run(folder: str, timeline: Timeline, checks: Dict[str, Any],
     return ok
 
 
+def finish_run(user: 'DemoUser', nodes: Dict[str, Node], script: Dict[str, Any],
+               checks: Dict[str, Any], folder: str, started: float,
+               timeline: Timeline) -> bool:
+    """Stop the arm, take the final pictures, write the run folder, print the verdict."""
+    world = nodes['executor'].world
+    nodes['executor'].stop()
+    final = world.placements()
+    for view in ('front', 'top'):
+        try:
+            world.snapshot(os.path.join(folder, f'final_{view}.png'), view=view)
+        except Exception as exc:  # noqa: BLE001 - a missing picture is not fatal
+            print(f'planner-demo: final {view} snapshot failed: {exc}', file=sys.stderr)
+    expected = dict(script.get('expected_final') or {})
+    ok = write_run(folder, timeline, checks, final, expected,
+                   user.plans[-1] if user.plans else None, time.monotonic() - started)
+    wrong = unsatisfied(final, expected)
+    print(f'\nfinal state ({len(final)} objects), run folder {folder}:')
+    for obj, where in sorted(final.items()):
+        want = expected.get(obj)
+        mark = ('' if want is None or where in acceptable(want)
+                else f'   <- wanted {" or ".join(acceptable(want))}')
+        print(f'  {obj}: {where or "(table)"}{mark}')
+    print(f'checks: {checks}')
+    print(f'{"PASS" if ok else "FAIL"}: {len(expected) - len(wrong)}/{len(expected)} '
+          f'objects where the final preference wants them '
+          f'({time.monotonic() - started:.1f} s)')
+    return ok
+
+
 def main(args=None) -> None:
     """Run the demo (or the interactive graph); exit 0 only on a satisfied final state."""
     argv = remove_ros_args(list(sys.argv if args is None else args))
@@ -347,30 +376,7 @@ def main(args=None) -> None:
             except TimeoutError as exc:
                 print(f'planner-demo: {exc}', file=sys.stderr)
                 checks = {'finished': False}
-            world = nodes['executor'].world
-            nodes['executor'].stop()
-            final = world.placements()
-            for view in ('front', 'top'):
-                try:
-                    world.snapshot(os.path.join(folder, f'final_{view}.png'), view=view)
-                except Exception as exc:  # noqa: BLE001 - a missing picture is not fatal
-                    print(f'planner-demo: final {view} snapshot failed: {exc}',
-                          file=sys.stderr)
-            expected = dict(script.get('expected_final') or {})
-            ok = write_run(folder, timeline, checks, final, expected,
-                           user.plans[-1] if user.plans else None,
-                           time.monotonic() - started)
-            wrong = unsatisfied(final, expected)
-            print(f'\nfinal state ({len(final)} objects), run folder {folder}:')
-            for obj, where in sorted(final.items()):
-                want = expected.get(obj)
-                mark = ('' if want is None or where in acceptable(want)
-                        else f'   <- wanted {" or ".join(acceptable(want))}')
-                print(f'  {obj}: {where or "(table)"}{mark}')
-            print(f'checks: {checks}')
-            print(f'{"PASS" if ok else "FAIL"}: {len(expected) - len(wrong)}/{len(expected)} '
-                  f'objects where the final preference wants them '
-                  f'({time.monotonic() - started:.1f} s)')
+            ok = finish_run(user, nodes, script, checks, folder, started, timeline)
             code = 0 if ok else 1
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 0 if options.interactive else 130
