@@ -27,8 +27,10 @@ PIP=("$VENV/bin/python" -m pip --disable-pip-version-check -q)
 
 deps=$(digest requirements.txt requirements/python.txt constraints.txt)
 if ! fresh deps "$deps"; then
-  say 'installing torch==2.13.0 (CPU build from local disk)'
-  "${PIP[@]}" install 'torch==2.13.0'
+  # PyPI's Linux torch wheel brings the CUDA libraries; PLANNER_TORCH_INDEX (e.g. PyTorch's
+  # CPU wheel index, see the README) installs the CPU-only build instead.
+  say "installing torch==2.13.0${PLANNER_TORCH_INDEX:+ from $PLANNER_TORCH_INDEX}"
+  "${PIP[@]}" install 'torch==2.13.0' ${PLANNER_TORCH_INDEX:+--index-url "$PLANNER_TORCH_INDEX"}
   say 'installing dependencies (pinned by constraints.txt)'
   "${PIP[@]}" install -r requirements.txt -c constraints.txt
   rm -f "$STAMPS/msgs"

@@ -62,6 +62,9 @@ class FakeResult:
 class FakeGate:
     """New unless the cleaned text was accepted before; empty text is rejected."""
 
+    def warm_up(self) -> None:
+        """Load nothing: the fake has no model."""
+
     def decide(self, text: str, preference: Preference, receptacles=()) -> FakeResult:
         clean = text.strip()
         if not clean:

@@ -82,8 +82,16 @@ BACKENDS: Dict[str, Backend] = {b.name: b for b in (
     Backend('replay', 'exact-prompt replay of recorded replies', 'scripted_file (default: '
             "TidyBot's recorded davinci replies)", 'planner_pkg.core.llm.scripted:ReplayOptions'),
 )}
-BACKEND_NAMES: Tuple[str, ...] = (AUTO,) + tuple(BACKENDS)
-LLM_BACKENDS: Tuple[str, ...] = tuple(n for n, b in BACKENDS.items() if b.generative)
+
+
+def backend_names() -> Tuple[str, ...]:
+    """Return what a `backend` parameter accepts: `auto` and every registered backend."""
+    return (AUTO,) + tuple(BACKENDS)
+
+
+def llm_backends() -> Tuple[str, ...]:
+    """Return the registered LLM backends (those that read a prompting strategy)."""
+    return tuple(n for n, b in BACKENDS.items() if b.generative)
 
 
 def get_backend(name: str) -> Backend:
@@ -92,7 +100,7 @@ def get_backend(name: str) -> Backend:
         return BACKENDS[name]
     except KeyError:
         raise LLMConfigError(f'unknown planner backend {name!r}; choose one of '
-                             f'{", ".join(BACKEND_NAMES)}.') from None
+                             f'{", ".join(backend_names())}.') from None
 
 
 def resolve_backend(name: str) -> Tuple[str, str]:
@@ -131,7 +139,7 @@ def settings() -> List[Setting]:
     for name, row in merged.items():
         helps: Dict[str, str] = row['helps']
         if len(set(helps.values())) == 1:
-            text = f'{next(iter(helps.values()))} ({", ".join(helps)})'
+            text = next(iter(helps.values()))
         else:
             text = ' '.join(f'{b}: {h}' for b, h in helps.items())
         out.append(Setting(name, row['kind'], text, row['choices'], tuple(helps)))
@@ -146,7 +154,7 @@ def make_llm(name: str, cache: Optional[str] = None, **kwargs: Any) -> LLM:
     entry = get_backend(name)
     if not entry.generative:
         raise LLMConfigError(f'{name} is not an LLM backend; choose one of '
-                             f'{", ".join(LLM_BACKENDS)}.')
+                             f'{", ".join(llm_backends())}.')
     try:
         llm = entry.options_class().create(**kwargs)
     except TypeError as exc:

@@ -18,9 +18,9 @@ import sys
 from typing import Any, Dict, Optional, Sequence
 
 from planner_pkg.core.backends import (
-    BACKEND_NAMES,
     BACKENDS,
     OFFLINE,
+    backend_names,
     get_backend,
     llm_from_settings,
     make_planner,
@@ -59,7 +59,7 @@ def _add_common(parser: argparse.ArgumentParser, command: str) -> None:
 
 def _add_planner(parser: argparse.ArgumentParser) -> None:
     backends = ', '.join(f'{name} ({b.summary})' for name, b in BACKENDS.items())
-    parser.add_argument('--backend', default=OFFLINE, choices=BACKEND_NAMES,
+    parser.add_argument('--backend', default=OFFLINE, choices=backend_names(),
                         help=f'planner backend (default {OFFLINE}): auto (gemini when '
                              f'GEMINI_API_KEY/GOOGLE_API_KEY is set, else {OFFLINE}), '
                              f'{backends}')

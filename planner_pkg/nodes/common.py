@@ -1,6 +1,6 @@
 """Helpers every node shares: topic names, QoS by meaning, the params file, running a node.
 
-QoS follows DESIGN.md: events are reliable with a queue; latest-state topics (scene,
+QoS follows docs/DESIGN.md: events are reliable with a queue; latest-state topics (scene,
 preference, plan, status) are reliable + transient local depth 1 so that a node started late
 still receives the current state.
 """

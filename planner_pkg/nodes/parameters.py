@@ -23,7 +23,7 @@ from rcl_interfaces.msg import (
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
-from planner_pkg.core.backends import BACKEND_NAMES, BACKENDS, settings
+from planner_pkg.core.backends import BACKENDS, backend_names, settings
 
 __all__ = ['backend_params', 'declare_parameters', 'param_value', 'ParamSpec']
 
@@ -130,10 +130,11 @@ def backend_params(what: str) -> List[ParamSpec]:
     described = ', '.join(f'{name} ({b.summary})' for name, b in BACKENDS.items())
     specs = [ParamSpec('backend', 'auto', f'{what} backend: auto (gemini when GEMINI_API_KEY '
                        f'or GOOGLE_API_KEY is set, else embedding), {described}.',
-                       choices=BACKEND_NAMES)]
+                       choices=backend_names())]
     for setting in settings():
         default = setting.kind()
-        specs.append(ParamSpec(setting.name, default, setting.help + ' "" or 0 = the '
-                               "backend's default.", choices=setting.choices + ('',)
+        specs.append(ParamSpec(setting.name, default, f'{setting.help} Read by: '
+                               f'{", ".join(setting.backends)}; "" or 0 = the backend\'s '
+                               'default.', choices=setting.choices + ('',)
                                if setting.choices else ()))
     return specs

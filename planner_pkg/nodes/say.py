@@ -13,7 +13,7 @@ import sys
 import time
 from typing import Any, List, Optional, Sequence
 
-from planner_msgs.msg import GateDecision
+from planner_msgs.msg import GateDecision, PlannerStatus
 from planner_msgs.msg import Plan as PlanMsg
 import rclpy
 from rclpy.executors import ExternalShutdownException
@@ -28,6 +28,7 @@ from planner_pkg.nodes.common import (
     TOPIC_FEEDBACK,
     TOPIC_GATE,
     TOPIC_PLAN,
+    TOPIC_STATUS,
 )
 from planner_pkg.nodes.conversions import steps_of
 from planner_pkg.runtime.plan_diff import diff_plans, format_diff, format_steps
@@ -44,9 +45,27 @@ class SayNode(Node):
         super().__init__(NODE_NAME, **node_kwargs)
         self.decisions: List[GateDecision] = []
         self.plans: List[PlanMsg] = []
+        self.status: Optional[PlannerStatus] = None
         self.publisher = self.create_publisher(String, TOPIC_FEEDBACK, FEEDBACK_QOS)
         self.create_subscription(GateDecision, TOPIC_GATE, self.decisions.append, GATE_QOS)
         self.create_subscription(PlanMsg, TOPIC_PLAN, self.plans.append, STATE_QOS)
+        self.create_subscription(PlannerStatus, TOPIC_STATUS, self._on_status, STATE_QOS)
+
+    def _on_status(self, msg: PlannerStatus) -> None:
+        self.status = msg
+
+    def current_plan(self, timeout: float) -> Optional[PlanMsg]:
+        """Return the plan the robot follows now (None when the replanner has published none).
+
+        The replanner's latched /planner_status names its last plan revision, so this waits
+        for that plan's latched copy instead of guessing from discovery how long it takes.
+        """
+        self.spin_until(lambda: self.status is not None, timeout)
+        wanted = self.status.revision if self.status is not None else 0
+        if wanted > 0:
+            self.spin_until(lambda: bool(self.plans) and self.plans[-1].revision >= wanted,
+                            timeout)
+        return self.plans[-1] if self.plans else None
 
     def spin_until(self, predicate, timeout: float) -> bool:
         """Spin this node until `predicate()` holds or `timeout` seconds pass."""
@@ -137,9 +156,7 @@ def run(node: SayNode, options: argparse.Namespace, out=sys.stdout) -> int:
               f'{options.timeout:g} s; is the graph running (bringup, or planner-demo '
               '--interactive) on this ROS_DOMAIN_ID?', file=sys.stderr)
         return EXIT_NO_GATE
-    # A plan publisher is there: give transient-local delivery a moment to bring the current one.
-    node.spin_until(lambda: bool(node.plans) or node.count_publishers(TOPIC_PLAN) == 0, 2.0)
-    previous = node.plans[-1] if node.plans else None
+    previous = node.current_plan(options.timeout)
     seen = len(node.decisions)
     node.publisher.publish(String(data=options.text))
     started = time.monotonic()
