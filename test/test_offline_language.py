@@ -1,11 +1,8 @@
 """Tests of the offline planner's preference reader (no model needed)."""
 
-from planner_pkg.core.offline.language import (
-    find_mentions,
-    mentions_object,
-    read_preference,
-    tokenize,
-)
+from planner_pkg.core.offline.clauses import read_preference
+from planner_pkg.core.offline.mentions import find_mentions
+from planner_pkg.core.offline.words import mentions_object, tokenize
 
 
 def rules_of(text, receptacles):

@@ -6,8 +6,9 @@ from offline_helpers import dynamic_by_kind, final_places, rules_of
 import pytest
 
 from planner_pkg.core.offline import OfflinePlanner
-from planner_pkg.core.offline.language import read_preference, singular
+from planner_pkg.core.offline.clauses import read_preference
 from planner_pkg.core.offline.planner import _names_head, _rule_poles
+from planner_pkg.core.offline.words import singular
 
 UNSEEN = os.path.join(os.path.dirname(__file__), 'data', 'dynamic_unseen3.yml')
 

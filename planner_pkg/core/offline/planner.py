@@ -26,16 +26,9 @@ from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 import numpy as np
 
 from planner_pkg.core.errors import check_cancel
-from planner_pkg.core.offline.language import (
-    Reading,
-    Rule,
-    mentions_object,
-    name_tokens,
-    read_preference,
-    singular,
-    tokenize,
-)
+from planner_pkg.core.offline.clauses import Reading, Rule, read_preference
 from planner_pkg.core.offline.vocabulary import AttributePole, load_vocabulary
+from planner_pkg.core.offline.words import mentions_object, name_tokens, singular, tokenize
 from planner_pkg.core.types import Placement, Plan, PlanDiagnostics, Preference, Scene
 
 LOG = logging.getLogger(__name__)

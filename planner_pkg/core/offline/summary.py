@@ -15,8 +15,8 @@ from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
-from planner_pkg.core.offline.language import singular, tokenize
 from planner_pkg.core.offline.vocabulary import load_vocabulary
+from planner_pkg.core.offline.words import singular, tokenize
 from planner_pkg.core.types import Placement
 
 

@@ -1,0 +1,347 @@
+"""Read a tidying preference into rules: which category of objects goes to which receptacle.
+
+No model is needed here: this is a small, general reader of English tidying requests.
+
+1. Receptacle mentions are found by `mentions.find_mentions`, so "the drawer inside the closet"
+   names a scene's "closet drawer", "the couch" its "sofa", and "the fruit bowl on the coffee
+   table" the "fruit bowl" (the coffee table is only where the bowl is).
+2. The words between two target mentions are a clause; its category phrase is what is left
+   once verbs, fillers and determiners are stripped ("the fruit should go in" -> "fruit").
+   Pronouns ("them", "the light-colored ones") refer back; "like the box cutter" lists named
+   examples; "other X", "everything else", "non-X", "except X" and "don't" are flags.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Sequence, Tuple
+
+from planner_pkg.core.offline.mentions import find_mentions, skip_back
+from planner_pkg.core.offline.vocabulary import load_vocabulary
+from planner_pkg.core.offline.words import (
+    DETERMINERS,
+    DISCOURSE_BREAK,
+    ELLIPSIS_ENDS,
+    ELSE_WORDS,
+    EXAMPLE_MARKERS,
+    EXCEPT_WORDS,
+    MODALS,
+    NEGATIONS,
+    PART_BREAK,
+    PRONOUNS,
+    SENTENCE_END,
+    SWAP_CUES,
+    content_words,
+    tokenize,
+)
+
+
+@dataclass
+class Rule:
+    """One clause: objects of `category` go to (or, if `negative`, not to) `receptacle`."""
+
+    category: str
+    receptacle: str
+    parts: List[str] = field(default_factory=list)
+    kind: str = 'plain'  # 'plain', 'other' (other X), 'else' (everything else), 'non' (non-X)
+    negative: bool = False
+    examples: List[str] = field(default_factory=list)
+    source: int = 0  # index of the text in the preference history
+    like: str = ''  # set instead of a receptacle: "with the same place as <like>"
+
+    @property
+    def phrases(self) -> List[str]:
+        """Return the phrases an object is compared with (the parts, or the category)."""
+        return [p for p in self.parts if p] or ([self.category] if self.category else [])
+
+
+@dataclass
+class Reading:
+    """What one preference text says: its rules and whether it asks to swap."""
+
+    rules: List[Rule]
+    swap: bool = False
+    swap_receptacles: List[str] = field(default_factory=list)
+
+
+def read_preference(text: str, receptacles: Sequence[str], source: int = 0) -> Reading:
+    """Return the rules of one preference text, grounded to `receptacles`."""
+    tokens = tokenize(text)
+    mentions = find_mentions(tokens, receptacles)
+    targets = [m for m in mentions if m.target]
+    rules: List[Rule] = []
+    previous_end = 0
+    previous_category: Optional[Rule] = None
+    for mention in targets:
+        prep = skip_back(tokens, mention.start)
+        segment = list(tokens[previous_end:max(prep, previous_end)])
+        # A clause never runs across a sentence end.
+        for k in range(len(segment) - 1, -1, -1):
+            if segment[k] in SENTENCE_END:
+                segment = segment[k + 1:]
+                break
+        rule = _read_clause(segment, mention.receptacle, previous_category, source)
+        previous_end = mention.end
+        if rule is None:
+            continue
+        if mention.like:
+            noun = _head_noun(rule)
+            rule.like = ' '.join(noun if w in ELLIPSIS_ENDS else w
+                                 for w in mention.like.split() if noun or w not in ELLIPSIS_ENDS)
+            if not rule.like:
+                continue
+        rules.append(rule)
+        previous_category = rule
+    swap = any(cue in ' '.join(tokens) for cue in SWAP_CUES)
+    swap_receptacles = [m.receptacle for m in mentions if m.receptacle]
+    return Reading(rules, swap, swap_receptacles)
+
+
+def _split_parts(segment: Sequence[str]) -> List[List[str]]:
+    parts: List[List[str]] = [[]]
+    for token in segment:
+        if token in PART_BREAK or token in DISCOURSE_BREAK:
+            if parts[-1]:
+                parts.append([])
+            continue
+        parts[-1].append(token)
+    return [p for p in parts if p]
+
+
+def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rule],
+                 source: int) -> Optional[Rule]:
+    """Return the rule of one clause, or None when it names no objects."""
+    examples: List[str] = []
+    picked = _pick_part(_split_parts(segment), examples)
+    if picked is None:
+        return None  # "so nothing spills on the desk"
+    chosen, flags_text = picked
+    if chosen is None:
+        if previous is None or not any(t in PRONOUNS for t in segment):
+            return None
+        rule = Rule(previous.category, receptacle, list(previous.parts), previous.kind,
+                    False, list(previous.examples), source)
+        rule.negative = _negated(segment)
+        return rule
+    words = _subject(chosen)
+    negative = _negated(flags_text)
+    outside, at = _not_kind(words)
+    if outside:
+        # "anything that isn't formal": everything but that kind, not a negated rule
+        return Rule(' '.join(outside), receptacle, [' '.join(outside)], 'non',
+                    _negated(words[:at]), examples, source)
+    kind, out, exclude = _scan_exclusion(words)
+    content = content_words(out)
+    if kind == 'non':
+        category, parts, kind = _non_category(content, exclude, chosen)
+        return Rule(category, receptacle, parts, kind, negative, examples, source)
+    kind, content = _other_or_else(content)
+    if 'ones' in content or 'one' in content:
+        noun = _head_noun(previous)
+        content = [noun if w in ('ones', 'one') else w for w in content if noun or w not in
+                   ('ones', 'one')]
+    content = [w for w in content if w not in PRONOUNS]
+    if not content and kind == 'plain':
+        return None
+    category = ' '.join(content)
+    return Rule(category, receptacle, _category_parts(content), kind, negative, examples,
+                source)
+
+
+def _pick_part(parts: Sequence[List[str]], examples: List[str]
+               ) -> Optional[Tuple[Optional[List[str]], List[str]]]:
+    """Return (the part naming the objects or None, the part whose flags count).
+
+    Parts are read from the last; named examples are added to `examples` on the way. Return
+    None for a clause about nothing ("so nothing spills on the desk").
+    """
+    chosen: Optional[List[str]] = None
+    verb_part: Optional[List[str]] = None
+    for part in reversed(parts):
+        if _is_example_list(part):
+            examples.extend(_example_names(part))
+            continue
+        part, named = _split_examples(part)
+        examples.extend(named)
+        content = content_words(part)
+        if not content:
+            continue
+        if content[0] in ('nothing', 'none'):
+            return None
+        if verb_part is None:
+            verb_part = part
+        if all(t in PRONOUNS for t in content):
+            continue
+        if chosen is None and _qualifier_only(content) and len(parts) > 1:
+            continue  # "dresses, light or dark, hang in": the noun is in another part
+        chosen = part
+        break
+    return chosen, verb_part or []
+
+
+def _scan_exclusion(words: Sequence[str]) -> Tuple[str, List[str], List[str]]:
+    """Return (kind, kept words, excluded words) of 'non-food items', 'everything except food'."""
+    kind = 'plain'
+    exclude: List[str] = []
+    out: List[str] = []
+    k = 0
+    while k < len(words):
+        word = words[k]
+        if word.startswith('non-') or word == 'non':
+            kind = 'non'
+            rest = word[4:] if word.startswith('non-') else ''
+            if rest:
+                exclude.append(rest)
+            k += 1
+            continue
+        if word in EXCEPT_WORDS and any(w in ELSE_WORDS or w in {'all', 'items', 'things'}
+                                        for w in words[:k]) and k + 1 < len(words):
+            kind = 'non'
+            exclude.extend(content_words(words[k + 1:]))
+            break
+        out.append(word)
+        k += 1
+    return kind, out, exclude
+
+
+def _non_category(content: Sequence[str], exclude: Sequence[str],
+                  chosen: Sequence[str]) -> Tuple[str, List[str], str]:
+    """Return (category, parts, kind) of a "non-X" clause: an exclusion, or a kind."""
+    rest = [w for w in content if w not in load_vocabulary().generic_nouns]
+    if exclude and rest:
+        # "non-perishable food": a kind of food, not an exclusion.
+        words_kept = [w for w in chosen if w not in load_vocabulary().generic_nouns]
+        category = ' '.join(content_words(words_kept))
+        return category, [category], 'plain'
+    category = ' '.join(exclude) if exclude else ' '.join(rest)
+    return category, [category] if category else [], 'non'
+
+
+def _other_or_else(content: List[str]) -> Tuple[str, List[str]]:
+    """Return (kind, content) of "other X" ('other') and "everything else" ('else') clauses."""
+    kind = 'plain'
+    generic = load_vocabulary().generic_nouns
+    if 'other' in content or 'others' in content:
+        kind = 'other'
+        content = [w for w in content if w not in ('other', 'others')]
+        if all(w in generic or w in ELSE_WORDS for w in content):
+            kind, content = 'else', []
+    if any(w in ELSE_WORDS - {'everything', 'anything'} for w in content) or \
+            content in (['everything'], ['anything']):
+        rest = content_words([w for w in content if w not in ELSE_WORDS and w not in generic])
+        kind = 'other' if rest else 'else'
+        content = rest
+    return kind, content
+
+
+_COPULA = {'that', 'which', 'what', 'is', 'are', "that's", 'thats', "what's", 'whats'}
+_NOT_KIND = {'not', "isn't", 'isnt', "aren't", 'arent', "ain't"}
+
+
+def _not_kind(words: Sequence[str]) -> Tuple[List[str], int]:
+    """Return (X, where) of "anything that isn't X" / "everything not X", else ([], 0)."""
+    wide = {'anything', 'everything', 'whatever', "whatever's", 'all', 'stuff', 'things',
+            'items', 'rest'} | set(load_vocabulary().generic_nouns)
+    for k, word in enumerate(words):
+        if word not in wide:
+            continue
+        j = k + 1
+        while j < len(words) and words[j] in _COPULA:
+            j += 1
+        if j < len(words) and words[j] in _NOT_KIND:
+            rest = [w for w in content_words(words[j + 1:]) if w not in ('a', 'an')]
+            if rest:
+                return rest, k
+    return [], 0
+
+
+def _qualifier_only(content: Sequence[str]) -> bool:
+    """Return True for a part of attribute words only ("light or dark")."""
+    adjectives = load_vocabulary().attribute_words
+    return all(w in adjectives or w in ('and', 'or') for w in content)
+
+
+def _subject(words: Sequence[str]) -> List[str]:
+    """Return the words before a modal verb once they hold content, else all words."""
+    for k, word in enumerate(words):
+        if word in MODALS and content_words(words[:k]):
+            return list(words[:k])
+    return list(words)
+
+
+def _negated(words: Sequence[str]) -> bool:
+    return any(w in NEGATIONS for w in words)
+
+
+def _head_noun(rule: Optional[Rule]) -> str:
+    if rule is None or not rule.category:
+        return ''
+    return rule.category.split()[-1]
+
+
+def _category_parts(content: Sequence[str]) -> List[str]:
+    """Split "books and magazines" into its categories; share a noun: "large and heavy items"."""
+    groups: List[List[str]] = [[]]
+    for word in content:
+        if word in ('and', 'or', 'plus', 'nor'):
+            if groups[-1]:
+                groups.append([])
+            continue
+        groups[-1].append(word)
+    groups = [g for g in groups if g]
+    if len(groups) <= 1:
+        return [' '.join(content)] if content else []
+    adjectives = load_vocabulary().attribute_words
+    noun = groups[-1][-1]
+    parts = []
+    for group in groups:
+        if all(w in adjectives for w in group):
+            group = group + [noun]
+        parts.append(' '.join(group))
+    return parts
+
+
+def _is_example_list(part: Sequence[str]) -> bool:
+    return part[0] in EXAMPLE_MARKERS or list(part[:2]) in (['such', 'as'], ['for', 'example'])
+
+
+def _split_examples(part: List[str]) -> Tuple[List[str], List[str]]:
+    """Split "small snow gear like gloves" into the category and its named examples."""
+    for k in range(1, len(part)):
+        if part[k] in EXAMPLE_MARKERS or part[k:k + 2] == ['such', 'as']:
+            if part[k] == 'like' and part[k - 1] in {'i', "i'd", 'would', 'we', "we'd", 'you',
+                                                     'really', 'also', 'just', 'not'}:
+                continue
+            return part[:k], _example_names(part[k:])
+    return part, []
+
+
+def _example_names(part: Sequence[str]) -> List[str]:
+    words = list(part)
+    if words[:2] in (['such', 'as'], ['for', 'example']):
+        words = words[2:]
+    else:
+        words = words[1:]
+    names, current = [], []
+    fillers = load_vocabulary().fillers
+    for word in words:
+        if word in fillers:
+            continue
+        if word in ('and', 'or') or word in DETERMINERS:
+            if current:
+                names.append(' '.join(current))
+                current = []
+            continue
+        current.append(word)
+    if current:
+        names.append(' '.join(current))
+    return names
+
+
+def receptacle_groups(rules: Sequence[Rule]) -> Dict[str, List[Rule]]:
+    """Return the positive rules of each receptacle."""
+    out: Dict[str, List[Rule]] = {}
+    for rule in rules:
+        if not rule.negative:
+            out.setdefault(rule.receptacle, []).append(rule)
+    return out
