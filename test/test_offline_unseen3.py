@@ -6,8 +6,9 @@ from offline_helpers import dynamic_by_kind, final_places, rules_of
 import pytest
 
 from planner_pkg.core.offline import OfflinePlanner
+from planner_pkg.core.offline.attributes import rule_poles
 from planner_pkg.core.offline.clauses import read_preference
-from planner_pkg.core.offline.planner import _names_head, _rule_poles
+from planner_pkg.core.offline.updates import _names_head
 from planner_pkg.core.offline.words import singular
 
 UNSEEN = os.path.join(os.path.dirname(__file__), 'data', 'dynamic_unseen3.yml')
@@ -99,7 +100,7 @@ def test_a_narrower_update_keeps_to_its_attribute(planner):
                      'pink sundress': 'shelf', 'black jeans': 'shelf'}
     # taste is an attribute too: "sweet snacks" narrows snacks by a pole, not by a noun
     rule = read_preference('Put the sweet snacks in the jar.', ['jar']).rules[0]
-    assert {axis: pole.name for axis, pole in _rule_poles(rule).items()} == {'taste': 'sweet'}
+    assert {axis: pole.name for axis, pole in rule_poles(rule).items()} == {'taste': 'sweet'}
 
 
 def test_a_restatement_that_keeps_its_place_yields_to_a_narrower_clause(planner):

@@ -17,7 +17,8 @@ import time
 from typing import Any, Dict, List, Optional
 
 from planner_pkg.core.data import dataset_path, load_scenarios
-from planner_pkg.core.offline.planner import OfflinePlanner, Options
+from planner_pkg.core.offline.context import Options
+from planner_pkg.core.offline.planner import OfflinePlanner
 from planner_pkg.core.offline.summary import offline_summary
 from planner_pkg.evaluation.runner import run_dynamic, run_single
 

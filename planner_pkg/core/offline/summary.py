@@ -15,6 +15,8 @@ from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
+from planner_pkg.core.offline.concepts import concepts
+from planner_pkg.core.offline.context import Options
 from planner_pkg.core.offline.vocabulary import load_vocabulary
 from planner_pkg.core.offline.words import singular, tokenize
 from planner_pkg.core.types import Placement
@@ -44,8 +46,6 @@ def offline_summary(examples: Sequence[Placement], receptacles: Sequence[str],
 
 def _group_names(groups: Dict[str, List[str]], order: Sequence[str], embedder) -> List[str]:
     """Return a category name for each group: fits all its members, not the other groups."""
-    from planner_pkg.core.offline.planner import Options, concepts
-
     opt = Options()
     table = concepts(embedder, opt)
     fits = []
