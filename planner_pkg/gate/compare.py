@@ -19,8 +19,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable, Dict, FrozenSet, List, Optional, Sequence, Tuple
 
-from planner_pkg.gate.parsing import SIDE_WORDS, Item, Request
+from planner_pkg.gate.items import Item
+from planner_pkg.gate.parsing import Request
 from planner_pkg.gate.text import Lexicon, fold, stem
+from planner_pkg.gate.words import SIDE_WORDS
 
 Similarity = Callable[[str, str], float]
 Key = Tuple[str, ...]
