@@ -1,9 +1,10 @@
 """Compare two parsed requests: same assignments (a rephrasing) or not.
 
-Receptacle phrases are grounded to anchors (the scene's receptacles, else the earlier text's own
-phrases): exact stems, then the shipped synonym list, then (with a scene) a shared head noun,
-then MiniLM similarity. Items are compared on canonical stems first; embeddings decide only where
-wording differs, and opposite modifiers or an added modifier are never the same category.
+Receptacle phrases are matched to anchors (the scene's receptacles, else the earlier text's own
+phrases) by `ReceptacleMatcher`: exact stems, then the shipped synonym list, then (with a scene)
+a shared head noun, then MiniLM similarity. Items are compared on canonical stems first;
+embeddings decide only where wording differs, and opposite modifiers or an added modifier are
+never the same category.
 
 With a scene, when a single receptacle is all that differs and one of the two phrases names none
 of the scene's receptacles, it is the other when that is its nearest scene receptacle by MiniLM
@@ -79,8 +80,14 @@ def receptacle_stems(words: Sequence[str]) -> Key:
     return tuple(stem(w) for w in words if w.isalnum())
 
 
-class Grounder:
-    """Map receptacle phrases to anchors: a scene's receptacle names or an earlier text's."""
+class ReceptacleMatcher:
+    """Match receptacle phrases to anchors: a scene's receptacle names or an earlier text's.
+
+    Not `core.grounding.Grounder`: that one maps an LLM's names onto scene names by spelling
+    and MiniLM alone, so it takes "the right drawer" for a scene's "left drawer"; this one
+    compares stems folded through the lexicon's synonyms, never matches across opposite or
+    side words, and keeps an unmatched phrase as its own stems for the comparison.
+    """
 
     def __init__(self, anchors: Sequence[Tuple[Key, str]], lexicon: Lexicon, sim: Similarity,
                  threshold: float, scene: bool) -> None:
@@ -105,7 +112,7 @@ class Grounder:
         """Return the anchors as key -> name."""
         return dict(self._anchors)
 
-    def ground(self, words: Sequence[str]) -> Key:
+    def match(self, words: Sequence[str]) -> Key:
         """Return the anchor key of `words`, or its own stems when nothing fits."""
         key = receptacle_stems(words)
         if not key or not self._anchors:
@@ -151,11 +158,11 @@ def item_match(a: Item, b: Item, sim: Similarity, th: Thresholds,
     return score >= th.head, score, 'different_object'
 
 
-def _groups(request: Request, grounder: Grounder, texts: Optional[Dict[Key, str]] = None
+def _groups(request: Request, matcher: ReceptacleMatcher, texts: Optional[Dict[Key, str]] = None
             ) -> Dict[Tuple[Key, bool], List[Item]]:
     groups: Dict[Tuple[Key, bool], List[Item]] = {}
     for assignment in request.assignments:
-        place = grounder.ground(assignment.receptacle)
+        place = matcher.match(assignment.receptacle)
         if texts is not None:
             texts.setdefault(place, assignment.receptacle_text)
         if assignment.relation != 'at':
@@ -201,7 +208,7 @@ def _match_items(a: List[Item], b: List[Item], sim: Similarity, th: Thresholds,
 
 
 def _scene_synonym(old_key: Tuple[Key, bool], new_key: Tuple[Key, bool],
-                   texts: Dict[Key, str], grounder: 'Grounder', sim: Similarity,
+                   texts: Dict[Key, str], matcher: ReceptacleMatcher, sim: Similarity,
                    th: Thresholds) -> bool:
     """Return True when one phrase is a scene name and the other, unlisted, is nearest it."""
     (old_place, old_neg), (new_place, new_neg) = old_key, new_key
@@ -211,12 +218,12 @@ def _scene_synonym(old_key: Tuple[Key, bool], new_key: Tuple[Key, bool],
         return False
     old_base = tuple(p for p in old_place if not p.startswith('@'))
     new_base = tuple(p for p in new_place if not p.startswith('@'))
-    names = grounder.names()
+    names = matcher.names()
     if (old_base in names) == (new_base in names) or old_base not in texts \
             or new_base not in texts:
         return False
     listed, unlisted = (old_base, new_base) if old_base in names else (new_base, old_base)
-    if set(listed) <= set(unlisted) or set(unlisted) & grounder.sided:
+    if set(listed) <= set(unlisted) or set(unlisted) & matcher.sided:
         return False   # "the big storage box" is one of its kind, not a synonym
     phrase = RECEPTACLE_TEMPLATE.format(texts[unlisted])
     scored = sorted(((sim(phrase, RECEPTACLE_TEMPLATE.format(name)), key)
@@ -235,14 +242,14 @@ def compare(old: Request, new: Request, sim: Similarity, th: Thresholds, lexicon
         anchors = [(receptacle_stems(r.split()), r) for r in scene]
     else:
         anchors = [(receptacle_stems(a.receptacle), a.receptacle_text) for a in old.assignments]
-    grounder = Grounder(anchors, lexicon, sim, th.receptacle, bool(scene))
+    matcher = ReceptacleMatcher(anchors, lexicon, sim, th.receptacle, bool(scene))
     texts: Dict[Key, str] = {}
-    old_groups, new_groups = _groups(old, grounder, texts), _groups(new, grounder, texts)
+    old_groups, new_groups = _groups(old, matcher, texts), _groups(new, matcher, texts)
     old_only = set(old_groups) - set(new_groups)
     new_only = set(new_groups) - set(old_groups)
     if scene and len(old_only) == 1 and len(new_only) == 1:
         old_key, new_key = next(iter(old_only)), next(iter(new_only))
-        if _scene_synonym(old_key, new_key, texts, grounder, sim, th):
+        if _scene_synonym(old_key, new_key, texts, matcher, sim, th):
             new_groups[old_key] = new_groups.pop(new_key)
     if set(old_groups) != set(new_groups):
         old_places = {k for k, _ in old_groups}
