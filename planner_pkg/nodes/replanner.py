@@ -75,9 +75,7 @@ class DelayedPlanner:
 
 def build_planner(values: Dict[str, Any], logger=None) -> Planner:
     """Build the planner the parameters name; warn about a strategy the backend ignores."""
-    backend, why = resolve_backend(values['backend'])
-    if logger is not None:
-        logger.info(why)
+    backend, _ = resolve_backend(values['backend'])  # make_planner logs which and why
     if not get_backend(backend).generative:
         if logger is not None and values['strategy'] != 'few_shot':
             logger.warning(f'strategy {values["strategy"]} is ignored: the {backend} backend '
