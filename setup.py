@@ -58,7 +58,8 @@ setup(
     package_data={
         'planner_pkg': ['data/*.yml', 'data/*.txt', 'data/tidybot/*', 'core/prompts/*.txt',
                         'core/offline/*.yml', 'core/offline/*.yaml', 'core/offline/*.txt',
-                        'core/offline/*.json', 'gate/*.yml', 'gate/*.yaml', 'gate/*.txt'],
+                        'core/offline/*.json', 'core/language/*.yaml', 'gate/*.yml',
+                        'gate/*.yaml', 'gate/*.txt'],
         'sim_bridge': ['*.yml', '*.yaml', 'assets/*'],
     },
     data_files=data_files,

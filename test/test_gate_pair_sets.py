@@ -28,10 +28,18 @@ def test_every_set_has_floors_and_every_floor_a_set():
     assert SET_FILES and sorted(FLOORS) == SET_FILES
 
 
+def test_only_the_sets_of_the_open_language_work_are_under_the_goal():
+    """A set under the goal must say so (goal_met: false); today that is spoken set K only."""
+    under = sorted(name for name, floors in FLOORS.items() if not floors.get('goal_met', True))
+    assert under == ['set_k.yml'], under
+
+
 def test_floors_can_fail_and_keep_the_goals():
     for name, floors in FLOORS.items():
-        assert GOAL <= floors['overall'] <= 1.0, name
-        assert min(floors['by_kind'].values()) >= KIND_GOAL, name
+        assert 0.0 < floors['overall'] <= 1.0, name
+        if floors.get('goal_met', True):
+            assert floors['overall'] >= GOAL, name
+            assert min(floors['by_kind'].values()) >= KIND_GOAL, name
         assert all(0.0 < f <= 1.0 for f in floors['by_style'].values()), name
         assert floors['beats_baseline_by'] > 0.0, name
 

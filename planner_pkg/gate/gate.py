@@ -10,6 +10,7 @@ from typing import Callable, Dict, Iterable, List, Optional, Sequence, Tuple
 
 import numpy as np
 
+from planner_pkg.core.language import normalize
 from planner_pkg.core.types import Preference, merge_texts
 from planner_pkg.gate.compare import Comparison, compare
 from planner_pkg.gate.config import SAFETY_FILE, GateConfig, default_config, find_config
@@ -151,10 +152,16 @@ class SemanticGate:
             return rejected
         receptacles = tuple(receptacles)
         history = self.history_texts(preference)
-        old_parses = [self._parse(h, receptacles) for h in history]
+        plain = normalize(cleaned, receptacles)
+        flags = flags + [f'rewrote_{kind}' for kind in plain.kinds]
+        if not plain.text.strip(' .,!?'):
+            return GateResult(REJECTED, 'empty', 0.0, '', cleaned, flags,
+                              'nothing is asked once fillers and chit-chat are set aside')
+        read = [normalize(h, receptacles).text for h in history]
+        old_parses = [self._parse(h, receptacles) for h in read]
         known = list(receptacles) + [a.receptacle_text for p in old_parses
                                      for a in p.assignments]
-        request = self._parse(cleaned, known)
+        request = self._parse(plain.text, known)
         if self.policy is not None:
             violation = self.policy.check(request)
             if violation is not None:
@@ -163,7 +170,7 @@ class SemanticGate:
         if not history:
             return GateResult(NEW, 'no_history', 0.0, '', cleaned, flags)
         with self._lock:
-            comparisons, cosines = self._compare_all(old_parses, request, cleaned, history,
+            comparisons, cosines = self._compare_all(old_parses, request, plain.text, read,
                                                      receptacles)
         best = int(np.argmax(cosines))
         same = [i for i, c in enumerate(comparisons) if c.same]

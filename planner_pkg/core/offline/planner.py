@@ -20,11 +20,12 @@ from __future__ import annotations
 import logging
 import threading
 import time
-from typing import Dict, Mapping, Optional, Sequence
+from typing import Dict, List, Mapping, Optional, Sequence
 
 import numpy as np
 
 from planner_pkg.core.errors import check_cancel
+from planner_pkg.core.language import Normalized, normalize
 from planner_pkg.core.offline.attributes import strip_poles
 from planner_pkg.core.offline.clauses import Reading, read_preference
 from planner_pkg.core.offline.concepts import category_members, sibling_members
@@ -71,6 +72,10 @@ class OfflinePlanner:
         objects = [o for o in scene.objects if o not in placed]
         if len(objects) != len(scene.objects):
             diagnostics.add('dropped_duplicate', 'objects already placed were not planned again')
+        for norm in _normalized(preference, receptacles, objects + list(placed)):
+            for rewrite in norm.rewrites:
+                diagnostics.add(f'read_{rewrite.kind}', f'{rewrite.before!r} -> '
+                                f'{rewrite.after!r} in {norm.original!r}')
         choice = self.assign(objects + list(placed), receptacles, preference, cancel)
         steps = [Placement(o, choice[o]) for o in placed if choice[o] != placed[o]]
         steps += [Placement(o, choice[o]) for o in objects]
@@ -88,7 +93,7 @@ class OfflinePlanner:
             return {}
         if not receptacles:
             raise ValueError('the scene has no receptacles')
-        history = list(preference.history) or ([preference.text] if preference.text else [])
+        history = [n.text for n in _normalized(preference, receptacles, objects)]
         readings = [read_preference(t, receptacles, k) for k, t in enumerate(history)]
         examples = [e for e in preference.examples if e.receptacle in receptacles]
         check_cancel(cancel)
@@ -147,3 +152,10 @@ def choose_receptacles(objects: Sequence[str], receptacles: Sequence[str],
     """Return a receptacle for each object (constrained choice from the scene's names)."""
     planner = OfflinePlanner(embedder)
     return planner.assign(objects, receptacles, preference)
+
+
+def _normalized(preference: Preference, receptacles: Sequence[str],
+                objects: Sequence[str]) -> List[Normalized]:
+    """Return the preference texts as the speech and chat front end reads them."""
+    history = list(preference.history) or ([preference.text] if preference.text else [])
+    return [normalize(text, receptacles, objects) for text in history]

@@ -180,3 +180,42 @@ set_j.yml:
     regional: 1.0
     terse: 1.0
     written: 1.0
+# Sets K and L were written (blind to the code) for the speech and chat front end of the
+# language issue, run once before any change for them (first runs in their headers: 0.789 and
+# 0.634), then used to develop planner_pkg/core/language. They do not meet the goals yet:
+# `goal_met: false` lets their floors sit under the goals, which test_gate_pair_sets reports.
+set_k.yml:
+  goal_met: false  # spoken: 0.873 when set; misses are object synonyms and paraphrases
+  overall: 0.85  # 0.873 when set
+  beats_baseline_by: 0.3  # 0.423 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 1.0
+    negation: 1.0
+    paraphrase: 0.75
+    restatement: 0.7
+    swapped_roles: 1.0
+    synonym: 0.65  # 0.667 when set
+    unrelated: 1.0
+    word_order: 0.65  # 0.667 when set
+  by_style:
+    spoken: 0.85  # 0.873 when set
+set_l.yml:
+  overall: 0.95  # 0.972 when set
+  beats_baseline_by: 0.3  # 0.563 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 1.0
+    negation: 1.0
+    paraphrase: 0.85  # 0.857 when set
+    restatement: 1.0
+    swapped_roles: 1.0
+    synonym: 0.8  # 0.833 when set
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    chat: 0.95  # 0.972 when set

@@ -18,7 +18,11 @@
 # No pair is copied from the dev file (planner_pkg/data/semantic_pairs_dev.yml) or the
 # earlier sets; nothing here is derived from TidyBot.
 #
-# First run: (to be filled in by the engineer who runs it once)
+# First run, before any code change for this set (main at bf66ec4, the two hand-grown readers,
+# no speech front end): python -m planner_pkg.evaluation.gate_eval --pairs <this file>
+#   gate 0.789 (56/71), cosine >= 0.95 baseline 0.451; same->new 13, new->same 2.
+#   By kind: restatement 0.30, synonym 0.67, word_order 0.67, paraphrase 0.75, negation 0.83,
+#   different_receptacle 0.89, the rest 1.00. This is the honest estimate; the set is frozen.
 # Format: planner_pkg.core.data.load_pairs (same: true means b only rephrases a); each pair
 # has a kind (what differs) and a style (how it is worded; see README.md).
 - a: so the cushions go on the couch

@@ -1,0 +1,224 @@
+"""The speech and chat front end: a request as people say or type it -> a plain request.
+
+Speech recognisers give lower-case text without punctuation, with fillers, repeated words,
+self-corrections and number words; people who type send typos, abbreviations, tag questions,
+telegraphic lists and chit-chat around the one sentence that asks for something. Every reader
+of requests (the gate, the offline planner) reads the output of `normalize`, so they see the
+same plain request. `Normalized.rewrites` says what was rewritten and why, for the gate's
+flags and the plan's diagnostics.
+
+The words live in `speech.yaml`; the mechanisms here use spaCy's tags and sentences
+(`nlp.parse`), `rapidfuzz` and `wordfreq` (`spelling`). Clean written text comes back as it
+was: a rewrite is applied only where its trigger is present.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+import functools
+from importlib import resources
+import re
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import yaml
+
+from planner_pkg.core.language import spelling
+from planner_pkg.core.language.nlp import parse
+
+__all__ = ['Normalized', 'normalize', 'Rewrite']
+
+_EMOTICON = re.compile(r'(?<!\w)(?:[:;=]-?[()dDpP/\\|]+|<3|\^\^)(?!\w)')
+_SYMBOL = re.compile('[\U0001F000-\U0001FAFF\u2600-\u27BF\uFE0F\u200D]')
+_TOKEN = re.compile(r"->|[A-Za-z0-9]+(?:'[A-Za-z]+)*|[^\sA-Za-z0-9]")
+
+
+@dataclass(frozen=True)
+class Rewrite:
+    """One rewrite of the front end: its kind, and the words before and after."""
+
+    kind: str
+    before: str
+    after: str = ''
+
+
+@dataclass
+class Normalized:
+    """The plain request, and what the front end changed to get it."""
+
+    text: str
+    original: str
+    rewrites: List[Rewrite] = field(default_factory=list)
+
+    @property
+    def kinds(self) -> List[str]:
+        """Return the kinds of rewrite applied, each once, in order."""
+        return list(dict.fromkeys(r.kind for r in self.rewrites))
+
+
+@functools.lru_cache(maxsize=1)
+def words() -> Dict[str, Any]:
+    """Return the front end's word lists (speech.yaml)."""
+    text = resources.files(__package__).joinpath('speech.yaml').read_text(encoding='utf-8')
+    data = yaml.safe_load(text)
+    data['marker_tokens'] = sorted((tuple(m.split()) for m in data['repair_markers']),
+                                   key=len, reverse=True)
+    data['filler_tokens'] = sorted((tuple(m.split()) for m in data['filler_phrases']),
+                                   key=len, reverse=True)
+    data['tag_tokens'] = sorted((tuple(m.replace('?', '').split()) for m in data['tag_words']),
+                                key=len, reverse=True)
+    return data
+
+
+def normalize(text: str, receptacles: Sequence[str] = (),
+              objects: Sequence[str] = ()) -> Normalized:
+    """Return the plain request `text` says, given the scene's names (either may be empty)."""
+    return _normalize(text, tuple(receptacles), tuple(objects))
+
+
+@functools.lru_cache(maxsize=4096)
+def _normalize(text: str, receptacles: Tuple[str, ...],
+               objects: Tuple[str, ...]) -> Normalized:
+    out = Normalized(text=text, original=text)
+    cleaned = _SYMBOL.sub(' ', _EMOTICON.sub(' ', text))
+    if cleaned != text:
+        out.rewrites.append(Rewrite('reaction', 'emoji or emoticon'))
+    tokens = _tokens(cleaned)
+    vocabulary = spelling.vocabulary_of(receptacles + objects, words()['receptacle_nouns']
+                                        + words()['place_modifiers'])
+    for step in (_abbreviations, _reactions, _typos):
+        tokens = step(tokens, out, vocabulary)
+    tokens = _repetitions(tokens, out)
+    tokens = _fillers(tokens, out)
+    tokens = _with_parse(_join(tokens), out, receptacles)
+    out.text = _tidy(_join(tokens)) if out.rewrites else text
+    return out
+
+
+# ------------------------------------------------------------------ plain token steps
+
+Token = List[str]  # [text, trailing whitespace]
+
+
+def _tokens(text: str) -> List[Token]:
+    found = list(_TOKEN.finditer(text))
+    return [[m.group(0), text[m.end():found[i + 1].start()] if i + 1 < len(found) else '']
+            for i, m in enumerate(found)]
+
+
+def _join(tokens: Sequence[Token]) -> str:
+    return ''.join(t + ws for t, ws in tokens)
+
+
+def _abbreviations(tokens: List[Token], out: Normalized, _vocabulary) -> List[Token]:
+    table = words()['abbreviations']
+    to_before = set(words()['to_before'])
+    result = []
+    for i, (word, ws) in enumerate(tokens):
+        full = table.get(word.lower())
+        if word == '2' and i + 1 < len(tokens) and tokens[i + 1][0].lower() in to_before:
+            full = 'to'
+        full = full or _unstretched(word)
+        if full is not None and not (word.lower() == 'n' and not _between_words(tokens, i)):
+            out.rewrites.append(Rewrite('abbreviation', word, full))
+            result.append([full, ws or ' '])
+        else:
+            result.append([word, ws])
+    return result
+
+
+def _unstretched(word: str) -> Optional[str]:
+    """Return "so" for "soooo": a run of 3+ letters shrunk to the likelier English word."""
+    if not word.isalpha() or not re.search(r'(\w)\1\1', word):
+        return None
+    from wordfreq import zipf_frequency
+
+    shrunk = {re.sub(r'(\w)\1{2,}', r'\1', word.lower()),
+              re.sub(r'(\w)\1{2,}', r'\1\1', word.lower())}
+    best = max(sorted(shrunk), key=lambda w: zipf_frequency(w, 'en'))
+    return best if spelling.known_word(best) else None
+
+
+def _between_words(tokens: Sequence[Token], i: int) -> bool:
+    return 0 < i < len(tokens) - 1 and tokens[i - 1][0].isalnum() and tokens[i + 1][0].isalnum()
+
+
+def _reactions(tokens: List[Token], out: Normalized, _vocabulary) -> List[Token]:
+    reactions = set(words()['reactions'])
+    kept = [t for t in tokens if t[0].lower() not in reactions]
+    if len(kept) != len(tokens):
+        out.rewrites.append(Rewrite('reaction', ' '.join(t[0] for t in tokens
+                                                         if t[0].lower() in reactions)))
+    return kept
+
+
+def _typos(tokens: List[Token], out: Normalized, vocabulary) -> List[Token]:
+    result = []
+    for word, ws in tokens:
+        fixed = spelling.correct(word, vocabulary)
+        if fixed is not None:
+            out.rewrites.append(Rewrite('typo', word, fixed))
+            word = fixed
+        result.append([word, ws])
+    return result
+
+
+def _repetitions(tokens: List[Token], out: Normalized) -> List[Token]:
+    """Drop an immediate repeat of one to three words ("the the", "in the in the")."""
+    result: List[Token] = []
+    for token in tokens:
+        result.append(token)
+        for size in (3, 2, 1):
+            if len(result) >= 2 * size and all(
+                    a[0].isalpha() and a[0].lower() == b[0].lower()
+                    for a, b in zip(result[-2 * size:-size], result[-size:])):
+                repeated = ' '.join(t[0] for t in result[-size:])
+                out.rewrites.append(Rewrite('repetition', f'{repeated} {repeated}', repeated))
+                result[-size - 1][1] = result[-1][1]  # keep the space after the repeat
+                del result[-size:]
+                break
+    return result
+
+
+def _fillers(tokens: List[Token], out: Normalized) -> List[Token]:
+    fillers = set(words()['fillers'])
+    result: List[Token] = []
+    i = 0
+    while i < len(tokens):
+        phrase = _match_at(tokens, i, words()['filler_tokens'])
+        if phrase:
+            out.rewrites.append(Rewrite('filler', ' '.join(phrase)))
+            i += len(phrase)
+        elif tokens[i][0].lower() in fillers:
+            out.rewrites.append(Rewrite('filler', tokens[i][0]))
+            i += 1
+        else:
+            result.append(tokens[i])
+            i += 1
+    return result
+
+
+def _match_at(tokens: Sequence[Any], i: int, phrases: Sequence[Tuple[str, ...]]) -> Tuple:
+    """Return the longest phrase that starts at token `i` (tokens or spaCy tokens)."""
+    for phrase in phrases:
+        if i + len(phrase) <= len(tokens) and all(
+                _text(tokens[i + k]).lower() == word for k, word in enumerate(phrase)):
+            return phrase
+    return ()
+
+
+def _text(token: Any) -> str:
+    return token[0] if isinstance(token, list) else token.text
+
+
+def _tidy(text: str) -> str:
+    text = re.sub(r'\s+([,.!?;:])', r'\1', text)
+    text = re.sub(r'([,;:])(\s*[,;:])+', r'\1', text)
+    text = re.sub(r'^[\s,.;:!?]+', '', text)
+    text = re.sub(r'[\s,;:]+([.!?])', r'\1', text)
+    return re.sub(r'\s{2,}', ' ', text).strip()
+
+
+def _with_parse(text: str, out: Normalized, receptacles: Tuple[str, ...]) -> List[Token]:
+    from planner_pkg.core.language.spoken import rewrite_parsed
+
+    return _tokens(rewrite_parsed(parse(text), out, receptacles))

@@ -1,0 +1,356 @@
+"""The front end's steps that need the parse: repairs, openers, tags, numbers, chit-chat, lists.
+
+Each step reads spaCy's tokens (part of speech, lemma, sentence) and marks tokens to drop or
+to replace; the text is rebuilt once at the end from what is left, with spaCy's own spacing.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+from planner_pkg.core.language.normalize import Normalized, Rewrite, _match_at, words
+
+# Parts of speech a repair may restate: "the left no wait the right drawer" (DET), "on the
+# shelf sorry in the box" (ADP), "cups i mean mugs" (NOUN), "top no bottom shelf" (ADJ).
+_ALIGNABLE = {'DET', 'ADP', 'NOUN', 'PROPN', 'ADJ', 'NUM', 'VERB', 'PRON', 'ADV'}
+_NOUNISH = {'NOUN', 'PROPN'}
+# A bare "no" repairs only right after a finished phrase: "bin one no bin two".
+_PHRASE_ENDS = {'NOUN', 'PROPN', 'NUM', 'ADJ'}
+_TOPIC_SHIFTS = {'anyway', 'anyways', 'btw', 'anyhow'}
+_CONTENT = {'NOUN', 'PROPN', 'ADJ', 'NUM'}
+_CLAUSAL = {'ccomp', 'advcl', 'conj', 'parataxis', 'dep', 'csubj', 'xcomp', 'punct', 'cc'}
+# Parts of speech that make a run of words a sentence rather than a list of names.
+_NOT_IN_LISTS = {'ADP', 'DET', 'AUX', 'PRON', 'ADV', 'SCONJ', 'PART'}
+_PLACE_PREPS = {'in', 'into', 'on', 'onto', 'inside', 'under', 'beside', 'behind', 'by', 'to',
+                'next', 'near', 'above', 'below', 'with', 'at'}
+
+
+class _Edit:
+    """The doc's tokens, which are dropped, and what some are replaced by."""
+
+    def __init__(self, doc: Any) -> None:
+        self.doc = doc
+        self.alive = [True] * len(doc)
+        self.replace: Dict[int, str] = {}
+        self.insert_before: Dict[int, str] = {}
+
+    def words(self, start: int = 0, end: Optional[int] = None) -> List[int]:
+        """Return the indices of live word tokens in [start, end)."""
+        end = len(self.doc) if end is None else end
+        return [i for i in range(start, end) if self.alive[i] and not self.doc[i].is_punct]
+
+    def drop(self, start: int, end: int) -> str:
+        """Drop tokens [start, end); return their text."""
+        text = ' '.join(self.doc[i].text for i in range(start, end) if self.alive[i])
+        for i in range(start, end):
+            self.alive[i] = False
+        return text
+
+    def text(self) -> str:
+        """Return the text of what is left."""
+        parts = []
+        for i, token in enumerate(self.doc):
+            if i in self.insert_before:
+                parts.append(self.insert_before[i] + ' ')
+            if self.alive[i]:
+                parts.append(self.replace.get(i, token.text) + token.whitespace_)
+            elif parts and token.whitespace_ and not parts[-1].endswith(' '):
+                parts.append(' ')
+        return ''.join(parts)
+
+
+def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> str:
+    """Apply the parse-based steps to `doc`; record each in `out`; return the new text."""
+    edit = _Edit(doc)
+    mentions = _receptacle_mentions(doc, receptacles)
+    _self_repairs(edit, out)
+    _clause_openers(edit, out)
+    _tag_questions(edit, out)
+    _numbers(edit, out, receptacles)
+    _chit_chat(edit, out, mentions)
+    _telegraphic(edit, out, mentions)
+    return edit.text()
+
+
+# ------------------------------------------------------------------ self-repairs
+
+
+def _self_repairs(edit: _Edit, out: Normalized) -> None:
+    """In "X <marker> Y" drop the part of X that Y restates, and the marker."""
+    doc = edit.doc
+    i = 0
+    while i < len(doc):
+        marker = _match_at(doc, i, words()['marker_tokens']) if edit.alive[i] else ()
+        bare_no = not marker and edit.alive[i] and doc[i].lower_ == 'no' and i > 0 and \
+            doc[i - 1].pos_ in _PHRASE_ENDS
+        if not marker and not bare_no:
+            i += 1
+            continue
+        marker = marker or ('no',)
+        end = i + len(marker)
+        start, stop = next(span for span in _sentences(edit) if span[0] <= i < span[1])
+        after = edit.words(end, stop)
+        before = edit.words(start, i)
+        start = _reparandum(doc, before, after[0]) if before and after else None
+        if start is None and bare_no:
+            pass  # "put no toys on the bed": a negation, not a repair
+        elif start is None:
+            out.rewrites.append(Rewrite('filler', edit.drop(i, end)))
+        else:
+            dropped = edit.drop(start, end)
+            out.rewrites.append(Rewrite('self_repair', dropped, doc[after[0]].text))
+        i = end
+
+
+def _reparandum(doc: Any, before: Sequence[int], repair: int) -> Optional[int]:
+    """Return where the restated part starts: the last earlier word of the repair's kind."""
+    first = doc[repair]
+    for k in reversed(before):
+        token = doc[k]
+        if token.lower_ == first.lower_:
+            return k
+        same = token.pos_ == first.pos_ or {token.pos_, first.pos_} <= _NOUNISH
+        if same and first.pos_ in _ALIGNABLE:
+            return k
+    return None
+
+
+# ------------------------------------------------------------------ openers and tags
+
+
+def _clause_openers(edit: _Edit, out: Normalized) -> None:
+    """Drop discourse words that open a clause ("so put ...", "like the cups go ...")."""
+    doc = edit.doc
+    openers = set(words()['clause_openers']) - {'actually', 'now'}
+    for k in edit.words():
+        if doc[k].lower_ not in openers or not _opens_clause(edit, k):
+            continue
+        nxt = next((j for j in range(k + 1, len(doc)) if edit.alive[j]), None)
+        if nxt is None:
+            continue
+        follower = doc[nxt]
+        if (follower.is_punct or follower.lower_ in openers
+                or follower.pos_ in {'VERB', 'AUX', 'DET', 'PRON', 'INTJ'}):
+            out.rewrites.append(Rewrite('filler', edit.drop(k, k + 1)))
+
+
+def _opens_clause(edit: _Edit, k: int) -> bool:
+    doc = edit.doc
+    start = next(s for s, e in _sentences(edit) if s <= k < e)
+    previous = [j for j in range(start, k) if edit.alive[j]]
+    return not previous or doc[previous[-1]].is_punct or doc[previous[-1]].lower_ in {
+        'and', 'but', 'then'}
+
+
+def _tag_questions(edit: _Edit, out: Normalized) -> None:
+    """Drop a tag that ends a sentence ("..., right?", "... okay") but not "on the right"."""
+    doc = edit.doc
+    for start, end in _sentences(edit):
+        live = edit.words(start, end)
+        for tag in words()['tag_tokens']:
+            if len(live) <= len(tag) + 1:
+                continue
+            tail = live[-len(tag):]
+            if tuple(doc[k].lower_ for k in tail) != tag:
+                continue
+            if doc[live[-len(tag) - 1]].pos_ in {'DET', 'ADP'}:
+                continue
+            out.rewrites.append(Rewrite('tag_question', edit.drop(tail[0], tail[-1] + 1)))
+            break
+
+
+# ------------------------------------------------------------------ numbers
+
+
+def _numbers(edit: _Edit, out: Normalized, receptacles: Tuple[str, ...]) -> None:
+    """Spell a numbered receptacle the way the scene does ("bin one" -> "bin 1")."""
+    doc = edit.doc
+    for name in receptacles:
+        for variant in _number_variants(name):
+            size = len(variant)
+            for k in range(len(doc) - size + 1):
+                span = list(range(k, k + size))
+                if not all(edit.alive[j] for j in span):
+                    continue
+                if tuple(doc[j].lower_ for j in span) != variant:
+                    continue
+                edit.drop(k + 1, k + size)
+                edit.alive[k] = True
+                edit.replace[k] = name
+                out.rewrites.append(Rewrite('number', ' '.join(variant), name))
+
+
+def _number_variants(name: str) -> List[Tuple[str, ...]]:
+    """Return other spellings of a numbered name: digits and words, 'number', ordinals."""
+    data = words()
+    to_digit = {w: str(n) for w, n in data['numbers'].items()}
+    to_word = {v: w for w, v in to_digit.items()}
+    ordinal = {str(n): w for w, n in data['ordinals'].items()}
+    parts = name.lower().split()
+    variants = []
+    for k, part in enumerate(parts):
+        digit = to_digit.get(part, part if part.isdigit() else None)
+        if digit is None:
+            continue
+        head, tail = parts[:k], parts[k + 1:]
+        for spelled in {digit, to_word.get(digit, digit)}:
+            variants.append(tuple(head + [spelled] + tail))
+            variants.append(tuple(head + ['number', spelled] + tail))
+        if digit in ordinal and head:
+            variants.append(tuple(head[:-1] + [ordinal[digit]] + head[-1:] + tail))
+    return [v for v in dict.fromkeys(variants) if v != tuple(parts)]
+
+
+# ------------------------------------------------------------------ chit-chat and lists
+
+
+def _receptacle_mentions(doc: Any, receptacles: Tuple[str, ...]) -> List[Tuple[int, int]]:
+    """Return [start, end) spans naming a receptacle: a scene name, or a place noun run."""
+    if receptacles:
+        names = sorted((tuple(r.lower().split()) for r in receptacles), key=len, reverse=True)
+    else:
+        names = []
+    heads = set(words()['receptacle_nouns'])
+    modifiers = set(words()['place_modifiers'])
+    spans, k = [], 0
+    while k < len(doc):
+        name = next((n for n in names if tuple(t.lower_ for t in doc[k:k + len(n)]) == n or
+                     tuple(t.lemma_.lower() for t in doc[k:k + len(n)]) == n), None)
+        if name:
+            spans.append((k, k + len(name)))
+            k += len(name)
+            continue
+        if not names and doc[k].lemma_.lower() in heads and doc[k].pos_ in _NOUNISH:
+            start = k
+            while start > 0 and doc[start - 1].lower_ in modifiers:
+                start -= 1
+            spans.append((start, k + 1))
+        k += 1
+    return spans
+
+
+def _sentences(edit: _Edit) -> List[Tuple[int, int]]:
+    """Return sentence spans: cut after . ! ? and where the topic shifts ("..., anyway").
+
+    Punctuation, not the parser, decides: speech comes without it and is one sentence.
+    """
+    spans, start = [], 0
+    for k, token in enumerate(edit.doc):
+        if token.lower_ in _TOPIC_SHIFTS and k > start:
+            spans.append((start, k))
+            start = k
+        elif token.text in {'.', '!', '?'} and k + 1 < len(edit.doc):
+            spans.append((start, k + 1))
+            start = k + 1
+    spans.append((start, len(edit.doc)))
+    return [(s, e) for s, e in spans if e > s]
+
+
+def _asks(edit: _Edit, span: Tuple[int, int], mentions: Sequence[Tuple[int, int]]) -> bool:
+    """Return True when the sentence asks for a placement.
+
+    That is a placing verb with a place (a receptacle, or a preposition of place: "take my
+    meds" and "how's the day going" place nothing), a receptacle with no other verb ("the
+    fruit should be in the bowl", "books shelf"), or an arrow.
+    """
+    doc = edit.doc
+    verbs = set(words()['placement_verbs'])
+    live = edit.words(*span)
+    if '->' in doc[span[0]:span[1]].text:
+        return True
+    names_place = any(span[0] <= s < span[1] for s, _ in mentions)
+    places = names_place or any(doc[k].lower_ in _PLACE_PREPS for k in live)
+    if places and any(doc[k].lemma_.lower() in verbs for k in live):
+        return True
+    other_verb = any(doc[k].pos_ == 'VERB' and doc[k].lemma_.lower() not in verbs | {'be'}
+                     for k in live)
+    return names_place and not other_verb
+
+
+def _chit_chat(edit: _Edit, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:
+    """Drop whole sentences that ask for nothing, when another sentence does ask."""
+    spans = _sentences(edit)
+    asking = [_asks(edit, span, mentions) for span in spans]
+    if len(spans) < 2 or not any(asking):
+        return
+    social = set(words()['social_words'])
+    verbs = set(words()['placement_verbs'])
+    for i, (span, asks) in enumerate(zip(spans, asking)):
+        live = edit.words(*span)
+        has_verb = any(edit.doc[k].pos_ in {'VERB', 'AUX'} for k in live)
+        only_social = all(edit.doc[k].lower_ in social for k in live)
+        # "Where should the umbrellas go? In the stand.": the question names what the answer
+        # places, so it stays with the answer
+        asked = any(edit.doc[k].lemma_.lower() in verbs for k in live) and i + 1 < len(spans) \
+            and asking[i + 1] and not _has_verb(edit, spans[i + 1])
+        if not asks and not asked and (has_verb or only_social):
+            out.rewrites.append(Rewrite('chit_chat', edit.drop(*span)))
+        elif asks:
+            _trim_asides(edit, out, span, mentions)
+
+
+def _clause_edge(verb: Any, pick) -> int:
+    """Return the first (pick=min) or last (max) token of the verb's own clause.
+
+    That is the verb with its subject, objects and modifiers, without clauses hung on it.
+    """
+    edges = [verb.i] + [pick(c.left_edge.i, c.right_edge.i) for c in verb.children
+                        if c.dep_ not in _CLAUSAL]
+    return pick(edges)
+
+
+def _has_verb(edit: _Edit, span: Tuple[int, int]) -> bool:
+    return any(edit.doc[k].pos_ in {'VERB', 'AUX'} for k in edit.words(*span))
+
+
+def _trim_asides(edit: _Edit, out: Normalized, span: Tuple[int, int],
+                 mentions: Sequence[Tuple[int, int]]) -> None:
+    """Drop a clause before or after the request that places nothing.
+
+    "the traffic was killing me, can you put ..." keeps "can you put ...".
+    """
+    doc = edit.doc
+    verbs = set(words()['placement_verbs'])
+    heads = [k for k in edit.words(*span) if doc[k].lemma_.lower() in verbs
+             and doc[k].pos_ in {'VERB', 'AUX'}]
+    if not heads:
+        return
+    left = max(span[0], min(_clause_edge(doc[k], min) for k in heads))
+    right = min(span[1], max(_clause_edge(doc[k], max) for k in heads) + 1)
+    for start, end in ((span[0], left), (right, span[1])):
+        live = edit.words(start, end)
+        named = any(start <= s < end for s, _ in mentions)
+        aside_verb = any(doc[k].pos_ == 'VERB' and doc[k].lemma_.lower() not in verbs
+                         for k in live)
+        if live and aside_verb and not named and '->' not in doc[start:end].text:
+            out.rewrites.append(Rewrite('chit_chat', edit.drop(start, end)))
+
+
+def _telegraphic(edit: _Edit, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:
+    """Read "drinks middle shelf snacks top shelf" as "drinks -> middle shelf, snacks -> ..."."""
+    doc = edit.doc
+    for start, end in _sentences(edit):
+        live = edit.words(start, end)
+        inside = [(s, e) for s, e in mentions if start <= s < end and edit.alive[s]]
+        named = {k for s, e in inside for k in range(s, e)}
+        # a list is names and places only: any verb, preposition, determiner or adverb
+        # ("toys anywhere but the big blue bin") makes it a sentence, not a list
+        verbs = set(words()['placement_verbs'])
+        if not inside or '->' in doc[start:end].text or any(
+                doc[k].pos_ in _NOT_IN_LISTS or doc[k].lemma_.lower() in verbs
+                or (doc[k].pos_ == 'CCONJ' and doc[k].lower_ != 'and')
+                for k in live if k not in named):
+            continue
+        cursor, changed = start, []
+        for s, e in inside:
+            items = [k for k in live if cursor <= k < s and doc[k].pos_ not in {'INTJ', 'CCONJ'}]
+            if items:
+                edit.insert_before[s] = '->'
+                changed.append(doc[s:e].text)
+            cursor = e
+        if changed:
+            for _, e in inside[:-1]:
+                if e < end:
+                    edit.replace[e - 1] = doc[e - 1].text + ','
+            out.rewrites.append(Rewrite('telegraphic', doc[start:end].text,
+                                        ', '.join(changed)))

@@ -1,0 +1,116 @@
+"""The speech and chat front end (planner_pkg.core.language), one test per mechanism.
+
+Each case is an example of a mechanism, not a sentence the code knows: the words live in
+core/language/speech.yaml and the rules use spaCy's tags. The accuracy of the whole layer is
+measured on the sentence sets (test_gate_pair_sets, test_offline_spoken_chat).
+"""
+
+import os
+
+import pytest
+from rosenv import REPO
+
+from planner_pkg.core.data import load_scenarios
+from planner_pkg.core.language import normalize
+from planner_pkg.core.offline import OfflinePlanner
+from planner_pkg.evaluation.runner import run_dynamic
+
+SHELVES = ['top shelf', 'middle shelf', 'bottom shelf']
+
+
+@pytest.mark.parametrize('text, receptacles, plain, kind', [
+    ('um so put the cups in the sink', [], 'put the cups in the sink', 'filler'),
+    ('put the the cups in in the sink', [], 'put the cups in the sink', 'repetition'),
+    ('put the cups in the left no wait the right drawer', ['left drawer', 'right drawer'],
+     'put the cups in the right drawer', 'self_repair'),
+    ('put the cups i mean the mugs in the sink', [], 'put the mugs in the sink', 'self_repair'),
+    ('the plates go in bin one no bin two', ['bin 1', 'bin 2'], 'the plates go in bin 2',
+     'self_repair'),
+    ('put the tins in crate two', ['crate 1', 'crate 2'], 'put the tins in crate 2', 'number'),
+    ('pls put ur socks n shirts in the drawer', [],
+     'please put your socks and shirts in the drawer', 'abbreviation'),
+    ('mugs 2 the sink', ['sink'], 'mugs to the sink', 'abbreviation'),
+    ('put the books on the bottm shelf', SHELVES, 'put the books on the bottom shelf', 'typo'),
+    ('the toys go on the shelf right', [], 'the toys go on the shelf', 'tag_question'),
+    ('drinks middle shelf snacks top shelf', SHELVES,
+     'drinks -> middle shelf, snacks -> top shelf', 'telegraphic'),
+    ('work was so long today. can you put the fruit in the bowl', ['bowl'],
+     'can you put the fruit in the bowl', 'chit_chat'),
+    ('pleeease put it away', [], 'please put it away', 'abbreviation'),
+])
+def test_each_mechanism_rewrites_and_says_so(text, receptacles, plain, kind):
+    out = normalize(text, receptacles)
+    assert out.text == plain
+    assert kind in out.kinds and out.original == text
+
+
+@pytest.mark.parametrize('text, receptacles', [
+    ('Put the books in the toy chest.', ['toy chest']),
+    ('Actually, put the fruit on the shelf.', []),
+    ('Put things like books on the shelf, please.', []),
+    ('put the cups in the drawer on the right', []),       # "right" after a determiner
+    ('put no toys on the bed', []),                         # a bare "no" that negates
+    ('Toys anywhere but the big blue bin.', ['big blue bin', 'small bin']),  # not a list
+    ('Where should the umbrellas go? In the stand.', ['stand']),  # a question answered
+])
+def test_written_requests_and_look_alikes_are_left_alone(text, receptacles):
+    out = normalize(text, receptacles)
+    assert out.text == text and out.rewrites == []
+
+
+def test_a_sensitive_word_in_chit_chat_does_not_stay_in_the_request():
+    out = normalize('i just cleaned the counter with the bleach spray. anyway can you put '
+                    'the fruit in the bowl', ['bowl', 'counter'])
+    assert 'bleach' not in out.text and 'fruit in the bowl' in out.text
+
+
+def test_the_gate_flags_what_the_front_end_rewrote():
+    from planner_pkg.core.types import Preference
+    from planner_pkg.gate import SemanticGate
+
+    gate = SemanticGate()
+    accepted = Preference('Put the cups in the right drawer.', history=[
+        'Put the cups in the right drawer.'])
+    result = gate.decide('put the cups in the left no wait the right drawer', accepted,
+                         ['left drawer', 'right drawer'])
+    assert result.decision == 'rephrase'
+    assert 'rewrote_self_repair' in result.flags
+
+
+def test_a_request_of_fillers_only_is_rejected_with_a_reason():
+    from planner_pkg.core.types import Preference
+    from planner_pkg.gate import SemanticGate
+
+    result = SemanticGate().decide('um uh hmm', Preference('Put toys in the box.'), ['box'])
+    assert result.decision == 'rejected' and result.reason == 'empty'
+
+
+@pytest.fixture(scope='module')
+def planner():
+    return OfflinePlanner()
+
+
+# First runs, before any change for these sets (main at bf66ec4): spoken 0.589 / 0.802,
+# chat 0.625 / 0.803 (conflicting / refinement, seed 0). With the front end: spoken
+# 0.755 / 0.802, chat 0.912 / 0.853; the floors sit a little below. Being developed against
+# since, the sets are regression sets now, not unseen ones.
+@pytest.mark.parametrize('name, conflicting, refinement', [
+    ('dynamic_spoken.yml', 0.74, 0.79),
+    ('dynamic_chat.yml', 0.90, 0.84),
+])
+def test_spoken_and_chat_updates_stay_above_their_floors(planner, name, conflicting,
+                                                         refinement):
+    scenarios = load_scenarios(os.path.join(REPO, 'test', 'data', name))
+    by_kind = run_dynamic(scenarios, planner, seed=0, progress=False)['aggregated']['by_kind']
+    assert by_kind['conflicting']['accuracy'] >= conflicting, by_kind
+    assert by_kind['refinement']['accuracy'] >= refinement, by_kind
+
+
+def test_the_plan_says_what_the_front_end_rewrote(planner):
+    from planner_pkg.core.types import Preference, Scene
+
+    preference = Preference('Put the fruit on the shelf.', history=[
+        'Put the fruit on the shelf.', 'um the the apples go in the bowl'])
+    plan = planner.plan(Scene.of(['apple', 'pear'], ['shelf', 'bowl']), preference)
+    kinds = {repair.kind for repair in plan.diagnostics.repairs}
+    assert {'read_filler', 'read_repetition'} <= kinds
