@@ -1,6 +1,7 @@
 """Benchmark the gate: model load time and per-decision latency after warm-up.
 
     python -m planner_pkg.tools.bench_gate [--requests 300] [--warmup 30] [--threads N]
+        [--model minilm|mpnet|PATH]
 
 Every timed request is a distinct text (no embedding cache hits for the new text), decided
 against a preference with a summary and two accepted updates, in a five-receptacle scene.
@@ -58,11 +59,14 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser.add_argument('--warmup', type=int, default=30)
     parser.add_argument('--threads', type=int, default=0,
                         help='torch intra-op threads (0: leave the torch default)')
+    parser.add_argument('--model', default='',
+                        help='sentence encoder: minilm, mpnet or a folder ("" = '
+                        '$PLANNER_EMBEDDING_MODEL, else minilm)')
     args = parser.parse_args(argv)
 
     start = time.perf_counter()
-    from planner_pkg.core.embeddings import Embedder
-    embedder = Embedder()
+    from planner_pkg.core.embeddings import Embedder, resolve_model
+    embedder = Embedder(resolve_model(args.model))
     load = time.perf_counter() - start
     import torch
     if args.threads > 0:
@@ -83,7 +87,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         latencies.append((time.perf_counter() - t0) * 1000.0)
         cpu.append((time.process_time() - c0) * 1000.0)
     lat, cpu_ms = np.array(latencies), np.array(cpu)
-    print(f'model load: {load:.2f} s (tokenizer + MiniLM encoder, incl. torch import)')
+    print(f'model load: {load:.2f} s (tokenizer + encoder, incl. torch import): '
+          f'{embedder.model_path}, {embedder.dim} dimensions')
     print(f'decisions: {len(lat)} after {args.warmup} warm-up, history of '
           f'{len(gate.history_texts(preference))} texts, torch threads '
           f'{torch.get_num_threads()}')
