@@ -20,6 +20,9 @@ semantic_gate:
     config_file: ''
     # Requests per rate window (-1 = the gate config's value, 0 = no limit).
     rate_limit: -1
+    # Sentence encoder: minilm, mpnet (after `make mpnet`) or a folder
+    # ('' = $PLANNER_EMBEDDING_MODEL, else minilm). The thresholds are calibrated for minilm.
+    embedding_model: ''
     warm_up: true
 
 replanner:
@@ -33,6 +36,9 @@ replanner:
     api_key_env: OPENAI_API_KEY
     # Seconds before a planner call is abandoned and /planner_status says failed.
     plan_timeout: 60.0
+    # Encoder of the embedding backend: minilm, mpnet (after `make mpnet`) or a folder
+    # ('' = $PLANNER_EMBEDDING_MODEL, else minilm).
+    embedding_model: ''
     llm_delay: 0.0
 
 executor:

@@ -18,6 +18,7 @@ from planner_msgs.msg import Scene as SceneMsg
 from rclpy.node import Node
 
 from planner_pkg.core.backends import get_backend, llm_from_settings, make_planner, resolve_backend
+from planner_pkg.core.embeddings import shared_embedder
 from planner_pkg.core.errors import PlanCancelled
 from planner_pkg.core.prompts import strategies
 from planner_pkg.core.protocols import Planner
@@ -51,6 +52,9 @@ PARAMS = backend_params('Planner') + [
     ParamSpec('plan_timeout', 60.0, 'Seconds before a planner call is abandoned (status '
               'failed); 0 disables the timeout. Applied from the next call on.', low=0.0,
               high=3600.0, live=True),
+    ParamSpec('embedding_model', '', 'Sentence encoder of the embedding backend: minilm, '
+              'mpnet (after `make mpnet`) or a sentence-transformers folder; "" = '
+              '$PLANNER_EMBEDDING_MODEL, else minilm. Loaded at start-up when set.'),
     ParamSpec('llm_delay', 0.0, 'Extra seconds every planner call takes (a test aid to '
               'exercise supersession; keep 0).', low=0.0, high=600.0, live=True),
 ]
@@ -80,7 +84,8 @@ def build_planner(values: Dict[str, Any], logger=None) -> Planner:
         if logger is not None and values['strategy'] != 'few_shot':
             logger.warning(f'strategy {values["strategy"]} is ignored: the {backend} backend '
                            'has no prompting strategies')
-        planner = make_planner(backend)
+        model = values['embedding_model']
+        planner = make_planner(backend, embedder=shared_embedder(model) if model else None)
     else:
         planner = make_planner(backend, strategy=values['strategy'],
                                self_repair=values['self_repair'],

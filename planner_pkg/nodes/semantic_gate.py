@@ -7,6 +7,7 @@ The decision itself is `planner_pkg.gate.SemanticGate` (pure Python).
 
 from __future__ import annotations
 
+import os
 import threading
 from typing import Any, List, Optional
 
@@ -16,6 +17,7 @@ from planner_msgs.msg import Scene as SceneMsg
 from rclpy.node import Node
 from std_msgs.msg import String
 
+from planner_pkg.core.embeddings import minilm_path, shared_embedder
 from planner_pkg.core.protocols import Gate
 from planner_pkg.core.types import Preference
 from planner_pkg.nodes.common import (
@@ -38,13 +40,19 @@ PARAMS = [
               'limit); "" = the calibrated defaults shipped with planner_pkg.gate.'),
     ParamSpec('rate_limit', -1, 'Requests accepted per rate window; -1 keeps the gate '
               'config value, 0 turns the limiter off.', low=-1, high=100000),
+    ParamSpec('embedding_model', '', 'Sentence encoder of the gate: minilm, mpnet (after '
+              '`make mpnet`) or a sentence-transformers folder; "" = $PLANNER_EMBEDDING_MODEL, '
+              'else minilm. The shipped thresholds are calibrated for minilm.'),
     ParamSpec('warm_up', True, 'Load the sentence-embedding model at start-up instead of on '
               'the first request.'),
 ]
 
 
-def build_gate(values: dict) -> Gate:
-    """Build the `SemanticGate` the parameters describe (imported lazily)."""
+def build_gate(values: dict, logger=None) -> Gate:
+    """Build the `SemanticGate` the parameters describe (imported lazily).
+
+    Warn through `logger` when its encoder is not the MiniLM its thresholds were fitted to.
+    """
     import dataclasses
 
     from planner_pkg.gate.config import GateConfig, default_config
@@ -56,7 +64,13 @@ def build_gate(values: dict) -> Gate:
         config = default_config()
     if values['rate_limit'] >= 0:
         config = dataclasses.replace(config, rate_limit=int(values['rate_limit']))
-    return SemanticGate(config=config)
+    model = values['embedding_model']
+    gate = SemanticGate(config=config, embedder=shared_embedder(model) if model else None)
+    path = os.path.realpath(gate.embedder.model_path)
+    if logger is not None and path != os.path.realpath(minilm_path()):
+        logger.warning(f'the gate encodes with {path}, but its thresholds are calibrated for '
+                       'minilm: expect other decisions')
+    return gate
 
 
 class SemanticGateNode(Node):
@@ -65,7 +79,7 @@ class SemanticGateNode(Node):
     def __init__(self, gate: Optional[Gate] = None, **node_kwargs: Any) -> None:
         super().__init__(NODE_NAME, **node_kwargs)
         self.params = declare_parameters(self, PARAMS)
-        self.gate = gate if gate is not None else build_gate(self.params)
+        self.gate = gate if gate is not None else build_gate(self.params, self.get_logger())
         self._lock = threading.Lock()
         self.preference: Optional[Preference] = None
         self.receptacles: List[str] = []
