@@ -104,7 +104,7 @@ class SemanticGate:
         text = 'Put the books on the shelf and the toys in the box.'
         with self._lock:
             self._vectors.fetch([text])
-        self._parse(text, ())
+        self._parse(normalize(text).text, ())  # loads the English pipeline too
 
     # -- input checks -------------------------------------------------------------------
     def _check_input(self, text: object) -> Tuple[Optional[GateResult], str, List[str]]:

@@ -181,10 +181,11 @@ def _repetitions(tokens: List[Token], out: Normalized) -> List[Token]:
 
 def _fillers(tokens: List[Token], out: Normalized) -> List[Token]:
     fillers = set(words()['fillers'])
+    lowers = [t[0].lower() for t in tokens]
     result: List[Token] = []
     i = 0
     while i < len(tokens):
-        phrase = _match_at(tokens, i, words()['filler_tokens'])
+        phrase = _match_at(lowers, i, words()['filler_tokens'])
         if phrase:
             out.rewrites.append(Rewrite('filler', ' '.join(phrase)))
             i += len(phrase)
@@ -197,17 +198,12 @@ def _fillers(tokens: List[Token], out: Normalized) -> List[Token]:
     return result
 
 
-def _match_at(tokens: Sequence[Any], i: int, phrases: Sequence[Tuple[str, ...]]) -> Tuple:
-    """Return the longest phrase that starts at token `i` (tokens or spaCy tokens)."""
+def _match_at(lowers: Sequence[str], i: int, phrases: Sequence[Tuple[str, ...]]) -> Tuple:
+    """Return the longest phrase that starts at word `i` of the lower-cased `lowers`."""
     for phrase in phrases:
-        if i + len(phrase) <= len(tokens) and all(
-                _text(tokens[i + k]).lower() == word for k, word in enumerate(phrase)):
+        if tuple(lowers[i:i + len(phrase)]) == phrase:
             return phrase
     return ()
-
-
-def _text(token: Any) -> str:
-    return token[0] if isinstance(token, list) else token.text
 
 
 def _tidy(text: str) -> str:

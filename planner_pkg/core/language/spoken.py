@@ -30,6 +30,8 @@ class _Edit:
 
     def __init__(self, doc: Any) -> None:
         self.doc = doc
+        self.lower = [t.lower_ for t in doc]
+        self.lemma = [t.lemma_.lower() for t in doc]
         self.alive = [True] * len(doc)
         self.replace: Dict[int, str] = {}
         self.insert_before: Dict[int, str] = {}
@@ -62,7 +64,7 @@ class _Edit:
 def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> str:
     """Apply the parse-based steps to `doc`; record each in `out`; return the new text."""
     edit = _Edit(doc)
-    mentions = _receptacle_mentions(doc, receptacles)
+    mentions = _receptacle_mentions(edit, receptacles)
     _self_repairs(edit, out)
     _clause_openers(edit, out)
     _tag_questions(edit, out)
@@ -80,7 +82,7 @@ def _self_repairs(edit: _Edit, out: Normalized) -> None:
     doc = edit.doc
     i = 0
     while i < len(doc):
-        marker = _match_at(doc, i, words()['marker_tokens']) if edit.alive[i] else ()
+        marker = _match_at(edit.lower, i, words()['marker_tokens']) if edit.alive[i] else ()
         bare_no = not marker and edit.alive[i] and doc[i].lower_ == 'no' and i > 0 and \
             doc[i - 1].pos_ in _PHRASE_ENDS
         if not marker and not bare_no:
@@ -204,25 +206,23 @@ def _number_variants(name: str) -> List[Tuple[str, ...]]:
 # ------------------------------------------------------------------ chit-chat and lists
 
 
-def _receptacle_mentions(doc: Any, receptacles: Tuple[str, ...]) -> List[Tuple[int, int]]:
+def _receptacle_mentions(edit: _Edit, receptacles: Tuple[str, ...]) -> List[Tuple[int, int]]:
     """Return [start, end) spans naming a receptacle: a scene name, or a place noun run."""
-    if receptacles:
-        names = sorted((tuple(r.lower().split()) for r in receptacles), key=len, reverse=True)
-    else:
-        names = []
+    doc, lower, lemma = edit.doc, edit.lower, edit.lemma
+    names = sorted((tuple(r.lower().split()) for r in receptacles), key=len, reverse=True)
     heads = set(words()['receptacle_nouns'])
     modifiers = set(words()['place_modifiers'])
     spans, k = [], 0
     while k < len(doc):
-        name = next((n for n in names if tuple(t.lower_ for t in doc[k:k + len(n)]) == n or
-                     tuple(t.lemma_.lower() for t in doc[k:k + len(n)]) == n), None)
+        name = next((n for n in names if tuple(lower[k:k + len(n)]) == n
+                     or tuple(lemma[k:k + len(n)]) == n), None)
         if name:
             spans.append((k, k + len(name)))
             k += len(name)
             continue
-        if not names and doc[k].lemma_.lower() in heads and doc[k].pos_ in _NOUNISH:
+        if not names and lemma[k] in heads and doc[k].pos_ in _NOUNISH:
             start = k
-            while start > 0 and doc[start - 1].lower_ in modifiers:
+            while start > 0 and lower[start - 1] in modifiers:
                 start -= 1
             spans.append((start, k + 1))
         k += 1
