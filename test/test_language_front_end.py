@@ -114,3 +114,17 @@ def test_the_plan_says_what_the_front_end_rewrote(planner):
     plan = planner.plan(Scene.of(['apple', 'pear'], ['shelf', 'bowl']), preference)
     kinds = {repair.kind for repair in plan.diagnostics.repairs}
     assert {'read_filler', 'read_repetition'} <= kinds
+
+
+def test_restating_the_latest_accepted_request_is_a_rephrasing():
+    """A framing phrase ("change of plan:") says nothing about where things go."""
+    from planner_pkg.core.types import Preference
+    from planner_pkg.gate import SemanticGate
+
+    summary = ('Put toys in the storage box, balls and books on the shelf, fruits in the fruit '
+               'bowl, and recyclables in the recycling bin.')
+    latest = 'Actually, change of plan: put everything in the recycling bin instead.'
+    accepted = Preference(summary, history=[summary]).with_update(latest)
+    result = SemanticGate().decide('Please put everything in the recycling bin.', accepted,
+                                   ['storage box', 'shelf', 'fruit bowl', 'recycling bin'])
+    assert result.decision == 'rephrase' and result.matched == latest

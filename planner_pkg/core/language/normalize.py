@@ -62,8 +62,8 @@ def words() -> Dict[str, Any]:
     data = yaml.safe_load(text)
     data['marker_tokens'] = sorted((tuple(m.split()) for m in data['repair_markers']),
                                    key=len, reverse=True)
-    data['filler_tokens'] = sorted((tuple(m.split()) for m in data['filler_phrases']),
-                                   key=len, reverse=True)
+    data['filler_tokens'] = sorted((tuple(m.split()) for m in data['filler_phrases']
+                                    + data['discourse_phrases']), key=len, reverse=True)
     data['tag_tokens'] = sorted((tuple(m.replace('?', '').split()) for m in data['tag_words']),
                                 key=len, reverse=True)
     return data

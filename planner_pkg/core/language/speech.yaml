@@ -62,6 +62,13 @@ fillers: [um, umm, uh, uhh, uhm, erm, er, hmm, hm, mm, mmm, ah, eh]
 # Multi-word fillers: dropped wherever they stand.
 filler_phrases: ["you know", "you know what", "i guess", "kind of like", "or something",
                  "or whatever", "and stuff", "and all that"]
+# Discourse phrases that frame a request without saying where anything goes: dropped. (A
+# change of mind needs no marker: a later request wins where it disagrees anyway.)
+discourse_phrases: ["change of plan", "change of plans", "on second thought",
+                    "on second thoughts", "never mind that", "come to think of it",
+                    "thinking about it", "now that i think about it", "to be honest",
+                    "if you don't mind", "if possible", "when you get a chance",
+                    "when you have a moment", "when you get a sec", "at some point"]
 # Discourse words dropped at the start of a clause only ("so put ...", "like the cups go ...",
 # "okay so ..."); elsewhere they can carry meaning ("things like books", "so that").
 clause_openers: [so, like, well, okay, ok, alright, right, now, anyway, anyways, basically,

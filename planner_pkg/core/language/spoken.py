@@ -74,6 +74,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     return edit.text()
 
 
+
 # ------------------------------------------------------------------ self-repairs
 
 
@@ -132,7 +133,7 @@ def _clause_openers(edit: _Edit, out: Normalized) -> None:
             continue
         follower = doc[nxt]
         if (follower.is_punct or follower.lower_ in openers
-                or follower.pos_ in {'VERB', 'AUX', 'DET', 'PRON', 'INTJ'}):
+                or follower.pos_ in {'VERB', 'AUX', 'DET', 'PRON', 'INTJ', 'CCONJ'}):
             out.rewrites.append(Rewrite('filler', edit.drop(k, k + 1)))
 
 
