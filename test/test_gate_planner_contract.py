@@ -1,0 +1,66 @@
+"""The gate and the offline planner agree on what a request changes.
+
+For every update of the dynamic sets (a real change, so the gate should say `new`) and for a
+rewording of every original preference (only a rephrasing, so `rephrase`), the contract is:
+when the gate decides `new`, the offline planner moves at least one object's target; when it
+decides `rephrase`, the planner moves none. A disagreement means the two readers understood
+the request differently (one replans for nothing, or the other ignores the user).
+
+The agreement is measured over all the sets and held to a floor; the disagreements are
+listed in the failure message. The two readers are still two (the language issue merges
+them), so the floor is what they reach today, not 1.0.
+"""
+
+from dataclasses import replace
+import os
+
+import pytest
+from rosenv import REPO
+
+from planner_pkg.core.data import dataset_path, load_scenarios
+from planner_pkg.core.offline import OfflinePlanner
+from planner_pkg.evaluation.runner import make_preference
+from planner_pkg.gate import SemanticGate, default_config
+from planner_pkg.runtime.plan_diff import reworded
+
+SETS = [dataset_path('dynamic_dev')] + [
+    os.path.join(REPO, 'test', 'data', f'dynamic_{name}.yml')
+    for name in ('unseen2', 'unseen3', 'spoken', 'chat')]
+
+
+@pytest.fixture(scope='module')
+def outcomes():
+    gate = SemanticGate(replace(default_config(), rate_limit=0))
+    planner = OfflinePlanner()
+    rows = []
+    for path in SETS:
+        for scenario in load_scenarios(path):
+            scene = scenario.unseen_scene()
+            original = make_preference(scenario, 'human')
+            before = planner.plan(scene, original).as_dict()
+            for text in (scenario.updated_annotator_notes, reworded(scenario.annotator_notes)):
+                verdict = gate.decide(text, original, scenario.receptacles).decision
+                after = planner.plan(scene, original.with_update(text)).as_dict()
+                moved = sorted(o for o in before if after.get(o) != before[o])
+                rows.append((os.path.basename(path), scenario.index, text, verdict, moved))
+    return rows
+
+
+def test_the_gate_and_the_planner_agree_on_what_changes(outcomes):
+    disagree = [row for row in outcomes
+                if (row[3] == 'new') != bool(row[4]) and row[3] != 'rejected']
+    agreement = 1.0 - len(disagree) / len(outcomes)
+    shown = '\n'.join(f'{name} #{index} gate {verdict}, planner moved {moved or "nothing"}: '
+                      f'{text!r}' for name, index, text, verdict, moved in disagree)
+    assert agreement >= FLOOR, f'agreement {agreement:.3f} < {FLOOR}\n{shown}'
+
+
+def test_no_request_is_rejected(outcomes):
+    assert not [row for row in outcomes if row[3] == 'rejected']
+
+
+# Measured when the test was written: 0.983 (173 of 176). The three disagreements: the gate
+# took a rewording of one long preference (unseen3 #9) for a change, and the offline planner
+# moved nothing for two spoken updates the gate rightly calls new (spoken #6 "not the top
+# cabinet the bottom one", #8 "in the cabinet not on the shelf").
+FLOOR = 0.98
