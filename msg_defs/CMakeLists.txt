@@ -9,6 +9,7 @@ find_package(builtin_interfaces REQUIRED)
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Scene.msg"
   "msg/Preference.msg"
+  "msg/PreferenceRule.msg"
   "msg/GateDecision.msg"
   "msg/PlacementStep.msg"
   "msg/Plan.msg"

@@ -83,15 +83,38 @@ class SentencePair:
     style: str = ''
 
 
+@dataclass(frozen=True)
+class PreferenceRule:
+    """One effective rule of a preference: where a group of objects goes, or must not go.
+
+    `revision` is the preference revision whose text stated it (0: the summary), `text` that
+    accepted text as the user gave it, `span` the words the rule was read from (after the
+    speech and chat front end).
+    """
+
+    revision: int
+    text: str
+    span: str
+    items: Tuple[str, ...]
+    receptacle: str
+    relation: str = 'at'  # 'at' (in/on/at), 'under', 'near', 'behind', 'front', 'above'
+    negated: bool = False
+
+
 @dataclass
 class Preference:
-    """The user's current preference: merged text plus the accepted texts, oldest first."""
+    """The user's current preference: merged text plus the accepted texts, oldest first.
+
+    `rules` are the effective rules read from the history (later requests override earlier
+    ones), filled by the semantic gate; empty where nobody has read them (the summary alone).
+    """
 
     text: str
     revision: int = 0
     source: str = 'summary'  # 'summary' or 'feedback'
     history: List[str] = field(default_factory=list)
     examples: List[Placement] = field(default_factory=list)
+    rules: List[PreferenceRule] = field(default_factory=list)
 
     @property
     def original(self) -> str:

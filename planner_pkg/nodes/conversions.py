@@ -10,9 +10,10 @@ from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 from planner_msgs.msg import ActionDone, GateDecision, PlacementStep, PlannerStatus
 from planner_msgs.msg import Plan as PlanMsg
 from planner_msgs.msg import Preference as PreferenceMsg
+from planner_msgs.msg import PreferenceRule as PreferenceRuleMsg
 from planner_msgs.msg import Scene as SceneMsg
 
-from planner_pkg.core.types import Placement, Plan, Preference, Scene
+from planner_pkg.core.types import Placement, Plan, Preference, PreferenceRule, Scene
 
 __all__ = [
     'action_done_msg', 'gate_decision_msg', 'locations_from_msg', 'plan_from_msg',
@@ -53,14 +54,26 @@ def preference_to_msg(preference: Preference) -> PreferenceMsg:
     msg.history = list(preference.history) if preference.history else [preference.text]
     msg.example_objects = [p.object_name for p in preference.examples]
     msg.example_receptacles = [p.receptacle for p in preference.examples]
+    msg.rules = [_rule_to_msg(rule) for rule in preference.rules]
+    return msg
+
+
+def _rule_to_msg(rule: PreferenceRule) -> PreferenceRuleMsg:
+    msg = PreferenceRuleMsg()
+    msg.revision = int(rule.revision)
+    msg.text, msg.span = rule.text, rule.span
+    msg.items = list(rule.items)
+    msg.receptacle, msg.relation, msg.negated = rule.receptacle, rule.relation, rule.negated
     return msg
 
 
 def preference_from_msg(msg: PreferenceMsg) -> Preference:
     """Return the core `Preference` of a /preference message."""
     examples = [Placement(o, r) for o, r in zip(msg.example_objects, msg.example_receptacles)]
+    rules = [PreferenceRule(int(r.revision), r.text, r.span, tuple(r.items), r.receptacle,
+                            r.relation or 'at', bool(r.negated)) for r in msg.rules]
     return Preference(text=msg.text, revision=int(msg.revision), source=msg.source or 'summary',
-                      history=list(msg.history) or [msg.text], examples=examples)
+                      history=list(msg.history) or [msg.text], examples=examples, rules=rules)
 
 
 def plan_to_msg(plan: Plan, diagnostics: Sequence[str] = ()) -> PlanMsg:

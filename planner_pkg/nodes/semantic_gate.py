@@ -1,7 +1,8 @@
 """The semantic_gate node: decides whether each /user_feedback is new, a rephrasing, or rejected.
 
 It publishes a /gate_decision for every message and, only for a `new` request, the next
-/preference revision (the merged history: old rules hold where the new request is silent).
+/preference revision (the merged history: old rules hold where the new request is silent),
+with the effective rules read from it (`planner_pkg.gate.rules`).
 The decision itself is `planner_pkg.gate.SemanticGate` (pure Python).
 """
 
@@ -20,6 +21,7 @@ from std_msgs.msg import String
 from planner_pkg.core.embeddings import minilm_path, shared_embedder
 from planner_pkg.core.protocols import Gate
 from planner_pkg.core.types import Preference
+from planner_pkg.gate.rules import effective_rules
 from planner_pkg.nodes.common import (
     FEEDBACK_QOS,
     GATE_QOS,
@@ -121,6 +123,7 @@ class SemanticGateNode(Node):
                                  history=[result.text])
             else:
                 nxt = current.with_update(result.text)
+            nxt.rules = effective_rules(nxt.history, receptacles)
             with self._lock:
                 self.preference = nxt
             revision = nxt.revision
