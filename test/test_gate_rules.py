@@ -4,7 +4,6 @@ import time
 
 from planner_msgs.msg import Preference as PreferenceMsg
 from planner_msgs.msg import Scene as SceneMsg
-import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from std_msgs.msg import String
@@ -65,14 +64,6 @@ def test_rules_survive_the_message_round_trip():
     preference = Preference('Books on the shelf.', revision=2, history=['a', 'b', 'c'],
                             rules=[rule])
     assert preference_from_msg(preference_to_msg(preference)).rules == [rule]
-
-
-@pytest.fixture
-def context():
-    ctx = rclpy.Context()
-    rclpy.init(context=ctx)
-    yield ctx
-    rclpy.try_shutdown(context=ctx)
 
 
 def test_the_gate_node_publishes_the_effective_rules_with_a_new_preference(context):

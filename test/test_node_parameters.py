@@ -26,14 +26,6 @@ from sim_bridge.fake_world import FakeWorld
 
 
 @pytest.fixture
-def context():
-    ctx = rclpy.Context()
-    rclpy.init(context=ctx)
-    yield ctx
-    rclpy.try_shutdown(context=ctx)
-
-
-@pytest.fixture
 def scripted(tmp_path):
     path = tmp_path / 'replies.yaml'
     path.write_text("default: 'pick_and_place(\"ball\", \"shelf\")'\n")
