@@ -212,6 +212,8 @@ def test_closed_loop_graph(graph):
     assert [p.revision for p in probe.log['plan']] == [1, 2], 'rephrase/reject replanned'
     new_plan = probe.log['plan'][-1]
     assert new_plan.preference_revision == 1
+    # /gate_decision and /plan are separate topics: under load the plan can arrive first
+    graph.spin_until(lambda: len(probe.log['gate']) >= 3, 30, 'the third gate decision')
     assert probe.log['gate'][-1].decision == 'new'
     graph.spin_until(lambda: probe.log['status'] and probe.log['status'][-1].state == 'ready'
                      and probe.log['scene']
