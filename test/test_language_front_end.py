@@ -128,3 +128,9 @@ def test_restating_the_latest_accepted_request_is_a_rephrasing():
     result = SemanticGate().decide('Please put everything in the recycling bin.', accepted,
                                    ['storage box', 'shelf', 'fruit bowl', 'recycling bin'])
     assert result.decision == 'rephrase' and result.matched == latest
+
+
+@pytest.mark.parametrize('text', ['put the u-shaped pillow on the bed',
+                                  'put vitamin b and c in the cabinet'])
+def test_one_letter_abbreviations_only_stand_between_words(text):
+    assert normalize(text).text == text

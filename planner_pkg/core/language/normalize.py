@@ -118,7 +118,7 @@ def _abbreviations(tokens: List[Token], out: Normalized, _vocabulary) -> List[To
         if word == '2' and i + 1 < len(tokens) and tokens[i + 1][0].lower() in to_before:
             full = 'to'
         full = full or _unstretched(word)
-        if full is not None and not (word.lower() == 'n' and not _between_words(tokens, i)):
+        if full is not None and not (len(word) == 1 and not _between_words(tokens, i)):
             out.rewrites.append(Rewrite('abbreviation', word, full))
             result.append([full, ws or ' '])
         else:
@@ -139,7 +139,14 @@ def _unstretched(word: str) -> Optional[str]:
 
 
 def _between_words(tokens: Sequence[Token], i: int) -> bool:
-    return 0 < i < len(tokens) - 1 and tokens[i - 1][0].isalnum() and tokens[i + 1][0].isalnum()
+    """Return True when a one-letter word stands between words ("cups n mugs", "can u put").
+
+    Not inside a compound ("u-shaped") nor among other letters ("vitamin b and c").
+    """
+    return (0 < i < len(tokens) - 1 and tokens[i - 1][0].isalpha()
+            and tokens[i + 1][0].isalpha() and len(tokens[i - 1][0]) > 1
+            and len(tokens[i + 1][0]) > 1 and not tokens[i - 1][1] == ''
+            and not tokens[i][1] == '')
 
 
 def _reactions(tokens: List[Token], out: Normalized, _vocabulary) -> List[Token]:
