@@ -84,10 +84,14 @@ def test_the_executor_applies_its_live_parameters_at_the_next_boundary(context):
     (['-p', 'strategy:=telepathy'], 'strategy'),
     (['-p', 'backend:=scripted'], 'scripted_file'),
     (['-p', 'plan_timeout:=-3.0'], 'plan_timeout'),
+    (['-p', 'backend:=gemini'], 'GEMINI_API_KEY'),
 ])
 def test_a_bad_start_up_value_is_one_line_and_exit_2(args, named, tmp_path):
+    env = child_env(0)
+    for key in ('GEMINI_API_KEY', 'GOOGLE_API_KEY'):
+        env.pop(key, None)
     out = subprocess.run([sys.executable, '-m', 'planner_pkg.nodes.replanner', '--ros-args',
-                          *args], env=child_env(0), cwd=tmp_path, capture_output=True,
+                          *args], env=env, cwd=tmp_path, capture_output=True,
                          text=True, timeout=120)
     assert out.returncode == 2, out.stdout + out.stderr
     assert 'Traceback' not in out.stderr
