@@ -30,6 +30,8 @@ __all__ = ['Normalized', 'normalize', 'Rewrite']
 _EMOTICON = re.compile(r'(?<!\w)(?:[:;=]-?[()dDpP/\\|]+|<3|\^\^)(?!\w)')
 _SYMBOL = re.compile('[\U0001F000-\U0001FAFF\u2600-\u27BF\uFE0F\u200D]')
 _TOKEN = re.compile(r"->|[A-Za-z0-9]+(?:'[A-Za-z]+)*|[^\sA-Za-z0-9]")
+_WORD_SETS = ('to_before', 'reactions', 'fillers', 'clause_openers', 'placement_verbs',
+              'social_words', 'receptacle_nouns', 'place_modifiers')
 
 
 @dataclass(frozen=True)
@@ -66,6 +68,8 @@ def words() -> Dict[str, Any]:
                                     + data['discourse_phrases']), key=len, reverse=True)
     data['tag_tokens'] = sorted((tuple(m.replace('?', '').split()) for m in data['tag_words']),
                                 key=len, reverse=True)
+    for key in _WORD_SETS:  # looked up word by word: sets, built once
+        data[key] = frozenset(data[key])
     return data
 
 
@@ -84,7 +88,7 @@ def _normalize(text: str, receptacles: Tuple[str, ...],
         out.rewrites.append(Rewrite('reaction', 'emoji or emoticon'))
     tokens = _tokens(cleaned)
     vocabulary = spelling.vocabulary_of(receptacles + objects, words()['receptacle_nouns']
-                                        + words()['place_modifiers'])
+                                        | words()['place_modifiers'])
     for step in (_abbreviations, _reactions, _typos):
         tokens = step(tokens, out, vocabulary)
     tokens = _repetitions(tokens, out)
@@ -111,7 +115,7 @@ def _join(tokens: Sequence[Token]) -> str:
 
 def _abbreviations(tokens: List[Token], out: Normalized, _vocabulary) -> List[Token]:
     table = words()['abbreviations']
-    to_before = set(words()['to_before'])
+    to_before = words()['to_before']
     result = []
     for i, (word, ws) in enumerate(tokens):
         full = table.get(word.lower())
@@ -130,11 +134,9 @@ def _unstretched(word: str) -> Optional[str]:
     """Return "so" for "soooo": a run of 3+ letters shrunk to the likelier English word."""
     if not word.isalpha() or not re.search(r'(\w)\1\1', word):
         return None
-    from wordfreq import zipf_frequency
-
     shrunk = {re.sub(r'(\w)\1{2,}', r'\1', word.lower()),
               re.sub(r'(\w)\1{2,}', r'\1\1', word.lower())}
-    best = max(sorted(shrunk), key=lambda w: zipf_frequency(w, 'en'))
+    best = max(sorted(shrunk), key=spelling.frequency)
     return best if spelling.known_word(best) else None
 
 
@@ -145,12 +147,11 @@ def _between_words(tokens: Sequence[Token], i: int) -> bool:
     """
     return (0 < i < len(tokens) - 1 and tokens[i - 1][0].isalpha()
             and tokens[i + 1][0].isalpha() and len(tokens[i - 1][0]) > 1
-            and len(tokens[i + 1][0]) > 1 and not tokens[i - 1][1] == ''
-            and not tokens[i][1] == '')
+            and len(tokens[i + 1][0]) > 1 and tokens[i - 1][1] != '' and tokens[i][1] != '')
 
 
 def _reactions(tokens: List[Token], out: Normalized, _vocabulary) -> List[Token]:
-    reactions = set(words()['reactions'])
+    reactions = words()['reactions']
     kept = [t for t in tokens if t[0].lower() not in reactions]
     if len(kept) != len(tokens):
         out.rewrites.append(Rewrite('reaction', ' '.join(t[0] for t in tokens
@@ -187,7 +188,7 @@ def _repetitions(tokens: List[Token], out: Normalized) -> List[Token]:
 
 
 def _fillers(tokens: List[Token], out: Normalized) -> List[Token]:
-    fillers = set(words()['fillers'])
+    fillers = words()['fillers']
     lowers = [t[0].lower() for t in tokens]
     result: List[Token] = []
     i = 0

@@ -71,8 +71,10 @@ discourse_phrases: ["change of plan", "change of plans", "on second thought",
                     "when you have a moment", "when you get a sec", "at some point"]
 # Discourse words dropped at the start of a clause only ("so put ...", "like the cups go ...",
 # "okay so ..."); elsewhere they can carry meaning ("things like books", "so that").
-clause_openers: [so, like, well, okay, ok, alright, right, now, anyway, anyways, basically,
-                 yeah, "yes", oh, hey, actually]
+# ("actually" and "now" are not among them: written requests announce a change with them, and
+# clean written text must come back unchanged.)
+clause_openers: [so, like, well, okay, ok, alright, right, anyway, anyways, basically, yeah,
+                 "yes", oh, hey]
 
 # Self-repair markers: in "X <marker> Y" the repair Y replaces the part of X it restates.
 # Longest first is not needed: the front end tries longer markers first.

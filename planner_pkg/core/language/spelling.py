@@ -17,11 +17,16 @@ MIN_LENGTH = 4
 
 
 @functools.lru_cache(maxsize=65536)
-def known_word(word: str) -> bool:
-    """Return True when English uses `word` (any frequency above the typo threshold)."""
+def frequency(word: str) -> float:
+    """Return how common `word` is in English: wordfreq's Zipf frequency (0 = unknown)."""
     from wordfreq import zipf_frequency
 
-    return zipf_frequency(word, 'en') >= UNKNOWN_ZIPF
+    return zipf_frequency(word, 'en')
+
+
+def known_word(word: str) -> bool:
+    """Return True when English uses `word` (any frequency above the typo threshold)."""
+    return frequency(word) >= UNKNOWN_ZIPF
 
 
 def correct(word: str, vocabulary: Tuple[str, ...]) -> Optional[str]:

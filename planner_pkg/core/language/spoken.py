@@ -33,6 +33,7 @@ class _Edit:
         self.lower = [t.lower_ for t in doc]
         self.lemma = [t.lemma_.lower() for t in doc]
         self.alive = [True] * len(doc)
+        self.sentences = _sentences(doc)
         self.replace: Dict[int, str] = {}
         self.insert_before: Dict[int, str] = {}
 
@@ -74,7 +75,6 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     return edit.text()
 
 
-
 # ------------------------------------------------------------------ self-repairs
 
 
@@ -91,7 +91,7 @@ def _self_repairs(edit: _Edit, out: Normalized) -> None:
             continue
         marker = marker or ('no',)
         end = i + len(marker)
-        start, stop = next(span for span in _sentences(edit) if span[0] <= i < span[1])
+        start, stop = next(span for span in edit.sentences if span[0] <= i < span[1])
         after = edit.words(end, stop)
         before = edit.words(start, i)
         start = _reparandum(doc, before, after[0]) if before and after else None
@@ -124,7 +124,7 @@ def _reparandum(doc: Any, before: Sequence[int], repair: int) -> Optional[int]:
 def _clause_openers(edit: _Edit, out: Normalized) -> None:
     """Drop discourse words that open a clause ("so put ...", "like the cups go ...")."""
     doc = edit.doc
-    openers = set(words()['clause_openers']) - {'actually', 'now'}
+    openers = words()['clause_openers']
     for k in edit.words():
         if doc[k].lower_ not in openers or not _opens_clause(edit, k):
             continue
@@ -139,7 +139,7 @@ def _clause_openers(edit: _Edit, out: Normalized) -> None:
 
 def _opens_clause(edit: _Edit, k: int) -> bool:
     doc = edit.doc
-    start = next(s for s, e in _sentences(edit) if s <= k < e)
+    start = next(s for s, e in edit.sentences if s <= k < e)
     previous = [j for j in range(start, k) if edit.alive[j]]
     return not previous or doc[previous[-1]].is_punct or doc[previous[-1]].lower_ in {
         'and', 'but', 'then'}
@@ -148,7 +148,7 @@ def _opens_clause(edit: _Edit, k: int) -> bool:
 def _tag_questions(edit: _Edit, out: Normalized) -> None:
     """Drop a tag that ends a sentence ("..., right?", "... okay") but not "on the right"."""
     doc = edit.doc
-    for start, end in _sentences(edit):
+    for start, end in edit.sentences:
         live = edit.words(start, end)
         for tag in words()['tag_tokens']:
             if len(live) <= len(tag) + 1:
@@ -211,8 +211,8 @@ def _receptacle_mentions(edit: _Edit, receptacles: Tuple[str, ...]) -> List[Tupl
     """Return [start, end) spans naming a receptacle: a scene name, or a place noun run."""
     doc, lower, lemma = edit.doc, edit.lower, edit.lemma
     names = sorted((tuple(r.lower().split()) for r in receptacles), key=len, reverse=True)
-    heads = set(words()['receptacle_nouns'])
-    modifiers = set(words()['place_modifiers'])
+    heads = words()['receptacle_nouns']
+    modifiers = words()['place_modifiers']
     spans, k = [], 0
     while k < len(doc):
         name = next((n for n in names if tuple(lower[k:k + len(n)]) == n
@@ -230,20 +230,20 @@ def _receptacle_mentions(edit: _Edit, receptacles: Tuple[str, ...]) -> List[Tupl
     return spans
 
 
-def _sentences(edit: _Edit) -> List[Tuple[int, int]]:
+def _sentences(doc: Any) -> List[Tuple[int, int]]:
     """Return sentence spans: cut after . ! ? and where the topic shifts ("..., anyway").
 
     Punctuation, not the parser, decides: speech comes without it and is one sentence.
     """
     spans, start = [], 0
-    for k, token in enumerate(edit.doc):
+    for k, token in enumerate(doc):
         if token.lower_ in _TOPIC_SHIFTS and k > start:
             spans.append((start, k))
             start = k
-        elif token.text in {'.', '!', '?'} and k + 1 < len(edit.doc):
+        elif token.text in {'.', '!', '?'} and k + 1 < len(doc):
             spans.append((start, k + 1))
             start = k + 1
-    spans.append((start, len(edit.doc)))
+    spans.append((start, len(doc)))
     return [(s, e) for s, e in spans if e > s]
 
 
@@ -255,34 +255,34 @@ def _asks(edit: _Edit, span: Tuple[int, int], mentions: Sequence[Tuple[int, int]
     fruit should be in the bowl", "books shelf"), or an arrow.
     """
     doc = edit.doc
-    verbs = set(words()['placement_verbs'])
+    verbs = words()['placement_verbs']
     live = edit.words(*span)
     if '->' in doc[span[0]:span[1]].text:
         return True
     names_place = any(span[0] <= s < span[1] for s, _ in mentions)
     places = names_place or any(doc[k].lower_ in _PLACE_PREPS for k in live)
-    if places and any(doc[k].lemma_.lower() in verbs for k in live):
+    if places and any(edit.lemma[k] in verbs for k in live):
         return True
-    other_verb = any(doc[k].pos_ == 'VERB' and doc[k].lemma_.lower() not in verbs | {'be'}
-                     for k in live)
+    other_verb = any(doc[k].pos_ == 'VERB' and edit.lemma[k] not in verbs
+                     and edit.lemma[k] != 'be' for k in live)
     return names_place and not other_verb
 
 
 def _chit_chat(edit: _Edit, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:
     """Drop whole sentences that ask for nothing, when another sentence does ask."""
-    spans = _sentences(edit)
+    spans = edit.sentences
     asking = [_asks(edit, span, mentions) for span in spans]
     if len(spans) < 2 or not any(asking):
         return
-    social = set(words()['social_words'])
-    verbs = set(words()['placement_verbs'])
+    social = words()['social_words']
+    verbs = words()['placement_verbs']
     for i, (span, asks) in enumerate(zip(spans, asking)):
         live = edit.words(*span)
         has_verb = any(edit.doc[k].pos_ in {'VERB', 'AUX'} for k in live)
         only_social = all(edit.doc[k].lower_ in social for k in live)
         # "Where should the umbrellas go? In the stand.": the question names what the answer
         # places, so it stays with the answer
-        asked = any(edit.doc[k].lemma_.lower() in verbs for k in live) and i + 1 < len(spans) \
+        asked = any(edit.lemma[k] in verbs for k in live) and i + 1 < len(spans) \
             and asking[i + 1] and not _has_verb(edit, spans[i + 1])
         if not asks and not asked and (has_verb or only_social):
             out.rewrites.append(Rewrite('chit_chat', edit.drop(*span)))
@@ -311,8 +311,8 @@ def _trim_asides(edit: _Edit, out: Normalized, span: Tuple[int, int],
     "the traffic was killing me, can you put ..." keeps "can you put ...".
     """
     doc = edit.doc
-    verbs = set(words()['placement_verbs'])
-    heads = [k for k in edit.words(*span) if doc[k].lemma_.lower() in verbs
+    verbs = words()['placement_verbs']
+    heads = [k for k in edit.words(*span) if edit.lemma[k] in verbs
              and doc[k].pos_ in {'VERB', 'AUX'}]
     if not heads:
         return
@@ -321,7 +321,7 @@ def _trim_asides(edit: _Edit, out: Normalized, span: Tuple[int, int],
     for start, end in ((span[0], left), (right, span[1])):
         live = edit.words(start, end)
         named = any(start <= s < end for s, _ in mentions)
-        aside_verb = any(doc[k].pos_ == 'VERB' and doc[k].lemma_.lower() not in verbs
+        aside_verb = any(doc[k].pos_ == 'VERB' and edit.lemma[k] not in verbs
                          for k in live)
         if live and aside_verb and not named and '->' not in doc[start:end].text:
             out.rewrites.append(Rewrite('chit_chat', edit.drop(start, end)))
@@ -330,15 +330,15 @@ def _trim_asides(edit: _Edit, out: Normalized, span: Tuple[int, int],
 def _telegraphic(edit: _Edit, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:
     """Read "drinks middle shelf snacks top shelf" as "drinks -> middle shelf, snacks -> ..."."""
     doc = edit.doc
-    for start, end in _sentences(edit):
+    verbs = words()['placement_verbs']
+    for start, end in edit.sentences:
         live = edit.words(start, end)
         inside = [(s, e) for s, e in mentions if start <= s < end and edit.alive[s]]
         named = {k for s, e in inside for k in range(s, e)}
         # a list is names and places only: any verb, preposition, determiner or adverb
         # ("toys anywhere but the big blue bin") makes it a sentence, not a list
-        verbs = set(words()['placement_verbs'])
         if not inside or '->' in doc[start:end].text or any(
-                doc[k].pos_ in _NOT_IN_LISTS or doc[k].lemma_.lower() in verbs
+                doc[k].pos_ in _NOT_IN_LISTS or edit.lemma[k] in verbs
                 or (doc[k].pos_ == 'CCONJ' and doc[k].lower_ != 'and')
                 for k in live if k not in named):
             continue
