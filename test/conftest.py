@@ -19,6 +19,17 @@ _DOMAIN = rosenv.isolated_domain()
 os.environ['ROS_DOMAIN_ID'] = str(_DOMAIN.__enter__())
 
 
+@pytest.fixture(autouse=True)
+def state_dir(tmp_path, monkeypatch):
+    """Give every test its own durable-state directory (never the user's data dir).
+
+    Child processes inherit it through the environment (`rosenv.child_env`).
+    """
+    path = tmp_path / 'state'
+    monkeypatch.setenv('PLANNER_STATE_DIR', str(path))
+    return path
+
+
 @pytest.fixture
 def context():
     """Give an in-process node test its own rclpy context (this process's ROS domain)."""
