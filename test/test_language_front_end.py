@@ -1,7 +1,7 @@
 """The speech and chat front end (planner_pkg.core.language), one test per mechanism.
 
 Each case is an example of a mechanism, not a sentence the code knows: the words live in
-core/language/speech.yaml and the rules use spaCy's tags. The accuracy of the whole layer is
+core/language/lexicon.yaml and the rules use spaCy's tags. The accuracy of the whole layer is
 measured on the sentence sets (test_gate_pair_sets, test_offline_spoken_chat).
 """
 

@@ -29,7 +29,7 @@ class GateConfig:
     rate_window: float = 10.0          # seconds
     safety: bool = True
     safety_policy: str = ''            # path; '' = the shipped config/safety_policy.yaml
-    lexicon: str = ''                  # path; '' = the shipped planner_pkg/gate/lexicon.yaml
+    lexicon: str = ''                  # path; '' = the shipped core/language/lexicon.yaml
     torch_threads: int = 0             # torch intra-op threads set by the gate (process-wide);
     #                                    0 leaves torch's default. 1 is far faster on a busy
     #                                    2-core machine (see planner_pkg/tools/bench_gate.py)

@@ -4,14 +4,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 import functools
-import os
 import re
 from typing import Dict, FrozenSet, List, Optional, Sequence, Tuple
 import unicodedata
 
-import yaml
-
-LEXICON_PATH = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'lexicon.yaml')
+from planner_pkg.core.language.lexicon import lexicon_data
 
 _ANSI_RE = re.compile(r'\x1b(\[[0-?]*[ -/]*[@-~]|\][^\x07\x1b]*(\x07|\x1b\\)?|[@-Z\\-_])')
 _WHITESPACE_CONTROLS = '\t\n\r\v\f\x1c\x1d\x1e\x1f\x85\u2028\u2029'
@@ -223,9 +220,8 @@ def _groups(entries: Sequence[Sequence[str]]) -> Dict[Tuple[str, ...], Tuple[str
 
 @functools.lru_cache(maxsize=8)
 def load_lexicon(path: Optional[str] = None) -> Lexicon:
-    """Load the word lists from `path` (default: the shipped `lexicon.yaml`)."""
-    with open(path or LEXICON_PATH, encoding='utf-8') as handle:
-        data = yaml.safe_load(handle) or {}
+    """Return the gate's view of the lexicon at `path` (default: the shipped one)."""
+    data = lexicon_data(path)
     synonyms = _groups(data.get('synonyms', []))
     antonyms = frozenset(
         frozenset({synonyms.get(stem_phrase(a), stem_phrase(a)),

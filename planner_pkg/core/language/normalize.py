@@ -7,7 +7,7 @@ of requests (the gate, the offline planner) reads the output of `normalize`, so 
 same plain request. `Normalized.rewrites` says what was rewritten and why, for the gate's
 flags and the plan's diagnostics.
 
-The words live in `speech.yaml`; the mechanisms here use spaCy's tags and sentences
+The words live in the lexicon (`lexicon.yaml`); the mechanisms here use spaCy's tags and sentences
 (`nlp.parse`), `rapidfuzz` and `wordfreq` (`spelling`). Clean written text comes back as it
 was: a rewrite is applied only where its trigger is present.
 """
@@ -16,13 +16,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 import functools
-from importlib import resources
 import re
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
-import yaml
-
 from planner_pkg.core.language import spelling
+from planner_pkg.core.language.lexicon import lexicon_data
 from planner_pkg.core.language.nlp import parse
 
 __all__ = ['Normalized', 'normalize', 'Rewrite']
@@ -30,7 +28,7 @@ __all__ = ['Normalized', 'normalize', 'Rewrite']
 _EMOTICON = re.compile(r'(?<!\w)(?:[:;=]-?[()dDpP/\\|]+|<3|\^\^)(?!\w)')
 _SYMBOL = re.compile('[\U0001F000-\U0001FAFF\u2600-\u27BF\uFE0F\u200D]')
 _TOKEN = re.compile(r"->|[A-Za-z0-9]+(?:'[A-Za-z]+)*|[^\sA-Za-z0-9]")
-_WORD_SETS = ('to_before', 'reactions', 'fillers', 'clause_openers', 'placement_verbs',
+_WORD_SETS = ('to_before', 'reactions', 'hesitations', 'clause_openers', 'placement_verbs',
               'social_words', 'receptacle_nouns', 'place_modifiers')
 
 
@@ -59,9 +57,8 @@ class Normalized:
 
 @functools.lru_cache(maxsize=1)
 def words() -> Dict[str, Any]:
-    """Return the front end's word lists (speech.yaml)."""
-    text = resources.files(__package__).joinpath('speech.yaml').read_text(encoding='utf-8')
-    data = yaml.safe_load(text)
+    """Return the front end's word lists (sections of the lexicon), as sets where looked up."""
+    data = dict(lexicon_data())
     data['marker_tokens'] = sorted((tuple(m.split()) for m in data['repair_markers']),
                                    key=len, reverse=True)
     data['filler_tokens'] = sorted((tuple(m.split()) for m in data['filler_phrases']
@@ -188,7 +185,7 @@ def _repetitions(tokens: List[Token], out: Normalized) -> List[Token]:
 
 
 def _fillers(tokens: List[Token], out: Normalized) -> List[Token]:
-    fillers = words()['fillers']
+    fillers = words()['hesitations']
     lowers = [t[0].lower() for t in tokens]
     result: List[Token] = []
     i = 0

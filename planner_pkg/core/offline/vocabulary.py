@@ -1,17 +1,12 @@
-"""The offline planner's shipped vocabulary (package data), loaded once."""
+"""The offline planner's view of the lexicon (`planner_pkg.core.language.lexicon`), loaded once."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 import functools
-import os
 from typing import Dict, FrozenSet, List, Tuple
 
-import yaml
-
-HERE = os.path.dirname(os.path.abspath(__file__))
-VOCABULARY_FILE = os.path.join(HERE, 'vocabulary.yml')
-MEMBERS_FILE = os.path.join(HERE, 'members.yml')
+from planner_pkg.core.language.lexicon import lexicon_data, receptacle_word_synonyms
 
 
 @dataclass(frozen=True)
@@ -58,20 +53,18 @@ def _words(values) -> FrozenSet[str]:
 @functools.lru_cache(maxsize=1)
 def load_vocabulary() -> Vocabulary:
     """Return the shipped vocabulary (cached)."""
-    with open(VOCABULARY_FILE, encoding='utf-8') as stream:
-        raw = yaml.safe_load(stream)
+    raw = lexicon_data()
     poles = []
     for axis, sides in (raw.get('attributes') or {}).items():
         for name, spec in sides.items():
             poles.append(AttributePole(axis, name, _words(spec.get('words')), spec['text']))
-    members, display = _load_members()
+    members, display = _load_members(raw)
     return Vocabulary(
         fillers=_words(raw.get('fillers')),
         generic_nouns=_words(raw.get('generic_nouns')),
         irregular_plurals={str(k): str(v)
                            for k, v in (raw.get('irregular_plurals') or {}).items()},
-        receptacle_synonyms={str(k): tuple(str(x) for x in v)
-                             for k, v in (raw.get('receptacle_synonyms') or {}).items()},
+        receptacle_synonyms=receptacle_word_synonyms(),
         poles=tuple(poles),
         surface_receptacles=_words(raw.get('surface_receptacles')),
         members=members,
@@ -79,10 +72,8 @@ def load_vocabulary() -> Vocabulary:
     )
 
 
-def _load_members() -> Tuple[Dict[str, Tuple[str, ...]], Dict[str, str]]:
+def _load_members(raw) -> Tuple[Dict[str, Tuple[str, ...]], Dict[str, str]]:
     """Return category name -> typical members, and name -> the first name of its entry."""
-    with open(MEMBERS_FILE, encoding='utf-8') as stream:
-        raw = yaml.safe_load(stream) or {}
     out: Dict[str, Tuple[str, ...]] = {}
     display: Dict[str, str] = {}
     for entry in raw.get('categories') or ():
