@@ -4,9 +4,9 @@
 coffee table and toys in the storage box." The names are the household categories of the
 shipped lexicon (`core/language/lexicon.yaml`, `categories`); an object fits a category
 through the category word and its typical members, and a group is named by the category its
-members fit best on average and at the weakest, less how well the other groups fit it. An attribute shared by a whole group and
-absent from the others ("clean", "dark-colored", "plastic") is named instead when the groups
-share a noun.
+members fit best on average and at the weakest, less how well the other groups fit it. An
+attribute shared by a whole group and absent from the others ("clean", "dark-colored",
+"plastic") is named instead when the groups share a noun.
 """
 
 from __future__ import annotations
