@@ -19,6 +19,7 @@ from rosenv import REPO
 
 from planner_pkg.core.data import dataset_path, load_scenarios
 from planner_pkg.core.offline import OfflinePlanner
+from planner_pkg.core.types import Preference, Scene
 from planner_pkg.evaluation.runner import make_preference
 from planner_pkg.gate import SemanticGate, default_config
 from planner_pkg.runtime.plan_diff import reworded
@@ -64,3 +65,26 @@ def test_no_request_is_rejected(outcomes):
 # moved nothing for two spoken updates the gate rightly calls new (spoken #6 "not the top
 # cabinet the bottom one", #8 "in the cabinet not on the shelf").
 FLOOR = 0.98
+
+
+# The issue's own example of the two readers disagreeing: the gate knew both synonyms, the
+# planner neither. The lexicon and the front end's scene names now serve both.
+SCENE = Scene(objects=('winter coat', 'rain jacket', 'novel', 'cookbook', 'teddy bear'),
+              receptacles=('closet', 'shelf', 'toy box'))
+BASE = Preference(text='Put clothes on the shelf, books in the closet and toys in the toy box.')
+
+
+@pytest.mark.parametrize('request_text, objects, receptacle', [
+    ('Actually, put the coats and jackets in the armoire.', ('winter coat', 'rain jacket'),
+     'closet'),
+    ('Put the books in the toy chest.', ('novel', 'cookbook'), 'toy box'),
+])
+def test_a_receptacle_synonym_changes_the_gate_and_the_plan_alike(request_text, objects,
+                                                                 receptacle):
+    gate = SemanticGate(replace(default_config(), rate_limit=0))
+    planner = OfflinePlanner()
+    assert gate.decide(request_text, BASE, SCENE.receptacles).decision == 'new'
+    plan = planner.plan(SCENE, BASE.with_update(request_text))
+    placed = plan.as_dict()
+    assert {o: placed[o] for o in objects} == {o: receptacle for o in objects}
+    assert 'read_scene_name' in [r.kind for r in plan.diagnostics.repairs]

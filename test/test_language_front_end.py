@@ -134,3 +134,37 @@ def test_restating_the_latest_accepted_request_is_a_rephrasing():
                                   'put vitamin b and c in the cabinet'])
 def test_one_letter_abbreviations_only_stand_between_words(text):
     assert normalize(text).text == text
+
+
+# ------------------------------------------------------------------ scene names
+
+
+@pytest.mark.parametrize('text, scene, expected', [
+    ('put the coats in the armoire', ('closet', 'shelf'), 'put the coats in the closet'),
+    ('books in the toy chest please', ('toy box', 'shelf'), 'books in the toy box please'),
+    ('mugs go in the kitchen cupboard', ('kitchen cabinet', 'sink'),
+     'mugs go in the kitchen cabinet'),
+])
+def test_a_receptacle_synonym_becomes_the_scene_s_name(text, scene, expected):
+    out = normalize(text, scene)
+    assert out.text == expected
+    assert out.kinds == ['scene_name']
+
+
+@pytest.mark.parametrize('text, scene', [
+    ('put the trash in the bin', ('bin', 'shelf')),            # the scene's own word
+    ('put it in the cupboard', ('cupboard', 'cabinet')),        # both are distinct receptacles
+    ('the armoire is lovely', ('closet',)),                     # no receptacle position
+    ('toss the trash in bin two', ('bin 2', 'trash can')),      # a word inside a scene name
+])
+def test_scene_names_leave_other_words_alone(text, scene):
+    assert 'scene_name' not in normalize(text, scene).kinds
+
+
+def test_an_unquoted_yaml_boolean_in_a_lexicon_is_an_error(tmp_path):
+    from planner_pkg.core.language.lexicon import lexicon_data
+
+    path = tmp_path / 'lexicon.yaml'
+    path.write_text('target_prepositions: [in, on, at]\n', encoding='utf-8')
+    with pytest.raises(ValueError, match='target_prepositions/1 is the boolean True'):
+        lexicon_data(str(path))

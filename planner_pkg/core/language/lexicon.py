@@ -25,7 +25,21 @@ def lexicon_data(path: Optional[str] = None) -> Mapping[str, Any]:
         data = yaml.safe_load(handle) or {}
     if not isinstance(data, dict):
         raise ValueError(f'lexicon {path or LEXICON_FILE}: expected a mapping of sections')
+    _no_booleans(data, path or LEXICON_FILE, [])
     return data
+
+
+def _no_booleans(value: Any, path: str, where: list) -> None:
+    """Raise when YAML read a word as a boolean (unquoted on, off, yes, no in YAML 1.1)."""
+    if isinstance(value, bool):
+        place = '/'.join(str(w) for w in where)
+        raise ValueError(f'lexicon {path}: {place} is the boolean {value}; quote the word')
+    items = value.items() if isinstance(value, dict) else enumerate(value) \
+        if isinstance(value, list) else ()
+    for key, item in items:
+        if isinstance(key, bool):
+            raise ValueError(f'lexicon {path}: key {key} is a boolean; quote the word')
+        _no_booleans(item, path, where + [key])
 
 
 @functools.lru_cache(maxsize=8)

@@ -81,6 +81,11 @@ surface_receptacles: [table, shelf, counter, countertop, desk, sofa, couch, chai
   sill, board, stand, dresser-top, hook, hooks, hanger, cart, platform, ledge, station,
   console, tabletop, sideboard, island, cutting, pad, step, porch, doormat, rug, corner]
 
+# Prepositions that put something somewhere ("in", "onto", "next to" is read as "to"): a
+# receptacle word after one (and a few determiners or modifiers) names where things go.
+target_prepositions: [in, "on", into, onto, inside, to, at, under, within, atop, beside, near, by,
+  underneath, beneath, towards, toward, over, above, upon]
+
 # ============================================================ objects and their kinds
 # Object and modifier synonyms: folded everywhere in category phrases.
 synonyms:
@@ -616,7 +621,7 @@ fillers: [
   lets, us, i, "i'd", "i'm", we, "we'd", you, me, my, our, your, please, pls, just, also, still,
   instead, now, actually, oh, hmm, hm, ok, okay, sorry, wait, well, too, really, maybe, rather,
   here, there, away, back, up, down, only, always, then, change, plan, differently, prefer,
-  prefers, like-to, go-to, ahead, right-away, for-now, thanks, thank, mind, sure, yes, yeah,
+  prefers, like-to, go-to, ahead, right-away, for-now, thanks, thank, mind, sure, "yes", yeah,
   anyway, first, last, again, more, specific, specifically, better, best, idea, lets, time,
   neatly, carefully, simply, directly, somewhere, next, together, each, every, both, all,
   recycle, recycled, make, makes, sure, think, guess, said, say, mean, meant, had, backwards,
@@ -674,7 +679,7 @@ social_words: [thanks, thank, you, your, "you're", the, best, great, awesome, am
                hey, hello, morning, afternoon, evening, good, night, cheers, love, bye, see,
                later, mate, buddy, dear, much, so, very, really, a, lot, appreciate,
                appreciated, ok, okay, please, star, legend, champ, wonderful, perfect, nice,
-               sweet, lovely, "yes", yeah, sure, no, problem, worries, are, is, a, an, and]
+               sweet, lovely, "yes", yeah, sure, "no", problem, worries, are, is, a, an, and]
 
 # Laughter, emoticons and reactions that carry no request: dropped.
 reactions: [lol, lmao, rofl, haha, hahaha, hehe, heh, xd, omg, ugh, yay, woohoo, ":)", ":-)",

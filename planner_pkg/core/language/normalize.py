@@ -22,6 +22,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 from planner_pkg.core.language import spelling
 from planner_pkg.core.language.lexicon import lexicon_data
 from planner_pkg.core.language.nlp import parse
+from planner_pkg.core.language.scene_names import scene_synonyms
 
 __all__ = ['Normalized', 'normalize', 'Rewrite']
 
@@ -91,6 +92,7 @@ def _normalize(text: str, receptacles: Tuple[str, ...],
     tokens = _repetitions(tokens, out)
     tokens = _fillers(tokens, out)
     tokens = _with_parse(_join(tokens), out, receptacles)
+    tokens = _scene_names(tokens, out, receptacles)
     out.text = _tidy(_join(tokens)) if out.rewrites else text
     return out
 
@@ -217,6 +219,16 @@ def _tidy(text: str) -> str:
     text = re.sub(r'^[\s,.;:!?]+', '', text)
     text = re.sub(r'[\s,;:]+([.!?])', r'\1', text)
     return re.sub(r'\s{2,}', ' ', text).strip()
+
+
+def _scene_names(tokens: List[Token], out: Normalized,
+                 receptacles: Tuple[str, ...]) -> List[Token]:
+    spans = scene_synonyms([t[0].lower() for t in tokens], receptacles)
+    for start, end, scene in reversed(spans):
+        said = ' '.join(t[0] for t in tokens[start:end])
+        out.rewrites.append(Rewrite('scene_name', said, ' '.join(scene)))
+        tokens[start:end] = [[w, ' '] for w in scene[:-1]] + [[scene[-1], tokens[end - 1][1]]]
+    return tokens
 
 
 def _with_parse(text: str, out: Normalized, receptacles: Tuple[str, ...]) -> List[Token]:

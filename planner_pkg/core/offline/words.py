@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 from typing import List, Sequence
 
+from planner_pkg.core.language.lexicon import lexicon_data
 from planner_pkg.core.offline.vocabulary import load_vocabulary
 
 _TOKEN = re.compile(r"[a-z0-9]+(?:['’\-][a-z0-9]+)*|[,;:.!?()]")
@@ -17,9 +18,7 @@ SENTENCE_END = {'.', '!', '?'}
 PART_BREAK = {',', ';', ':', '(', ')'}
 DISCOURSE_BREAK = {'so', 'but', 'then', 'while', 'because', 'since', 'though', 'although'}
 
-TARGET_PREPS = {'in', 'on', 'into', 'onto', 'inside', 'to', 'at', 'under', 'within', 'atop',
-                'beside', 'near', 'by', 'underneath', 'beneath', 'towards', 'toward', 'over',
-                'above', 'upon'}
+TARGET_PREPS = frozenset(lexicon_data()['target_prepositions'])
 LOCATOR_PREPS = {'of', 'in', 'on', 'inside', 'over', 'at', 'under', 'above', 'below', 'beside',
                  'by', 'near', 'within', 'underneath', 'beneath', 'atop', 'upon', 'from'}
 DETERMINERS = {'the', 'a', 'an', 'my', 'your', 'our', 'their', 'his', 'her', 'its', 'this',
