@@ -1,4 +1,4 @@
-"""Name a receptacle the way the scene does: "the armoire" -> "the closet", "toy chest" -> "toy box".
+"""Name a receptacle as the scene does: "the armoire" -> "the closet", "toy chest" -> "toy box".
 
 People name a receptacle by any of its synonyms; the scene names it once. Where a request uses
 a receptacle synonym (the lexicon's `receptacle_synonyms`) that the scene does not have, and
