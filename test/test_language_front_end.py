@@ -168,3 +168,29 @@ def test_an_unquoted_yaml_boolean_in_a_lexicon_is_an_error(tmp_path):
     path.write_text('target_prepositions: [in, on, at]\n', encoding='utf-8')
     with pytest.raises(ValueError, match='target_prepositions/1 is the boolean True'):
         lexicon_data(str(path))
+
+
+# ------------------------------------------------------------------ one morphology
+
+
+@pytest.mark.parametrize('word, lemma', [
+    ('movies', 'movie'), ('gloves', 'glove'), ('tomatoes', 'tomato'), ('shelves', 'shelf'),
+    ('cookies', 'cookie'), ('children', 'child'), ('pants', 'pants'), ('glasses', 'glass'),
+    ('books', 'book'), ('news', 'news'), ('dress', 'dress'),
+])
+def test_both_readers_fold_plurals_the_same_way(word, lemma):
+    from planner_pkg.core.offline.words import singular
+    from planner_pkg.gate.text import stem
+
+    assert singular(word) == lemma
+    assert stem(word) == lemma
+
+
+@pytest.mark.parametrize('word, base', [
+    ('bigger', 'big'), ('heavier', 'heavy'), ('lighter', 'light'), ('nearest', 'near'),
+    ('dresser', 'dresser'), ('folder', 'folder'), ('counter', 'counter'),
+])
+def test_comparatives_fold_but_nouns_in_er_stay(word, base):
+    from planner_pkg.core.language.morphology import base_form
+
+    assert base_form(word) == base

@@ -9,6 +9,7 @@ from typing import Dict, FrozenSet, List, Optional, Sequence, Tuple
 import unicodedata
 
 from planner_pkg.core.language.lexicon import lexicon_data
+from planner_pkg.core.language.morphology import base_form
 
 _ANSI_RE = re.compile(r'\x1b(\[[0-?]*[ -/]*[@-~]|\][^\x07\x1b]*(\x07|\x1b\\)?|[@-Z\\-_])')
 _WHITESPACE_CONTROLS = '\t\n\r\v\f\x1c\x1d\x1e\x1f\x85\u2028\u2029'
@@ -125,54 +126,10 @@ def tokens(text: str) -> Tuple[str, ...]:
     return tuple(_TOKEN_RE.findall(s))
 
 
-_NO_STEM = frozenset({
-    'clothes', 'glasses', 'pants', 'shorts', 'scissors', 'news', 'series', 'species', 'bus',
-    'gas', 'lens', 'this', 'is', 'was', 'has', 'its', 'his', 'as', 'us', 'yes', 'always',
-    'perhaps', 'sometimes', 'downstairs', 'upstairs', 'less', 'dress', 'chess', 'class', 'glass',
-    'grass', 'mess', 'press', 'canvas', 'atlas', 'iris', 'tennis', 'bathtub', 'trousers',
-    'leggings', 'jeans', 'pyjamas', 'pajamas', 'tongs', 'tweezers', 'headphones', 'earphones',
-    'clothing',
-})
-_ADJECTIVES = frozenset({
-    'light', 'small', 'large', 'heavy', 'dark', 'clean', 'old', 'new', 'long', 'short', 'tall',
-    'high', 'low', 'soft', 'hard', 'warm', 'cool', 'cold', 'thick', 'thin', 'wide', 'narrow',
-    'fresh', 'dirty', 'dry', 'wet', 'tiny', 'big', 'fat', 'hot', 'young', 'great', 'bright',
-    'sharp', 'safe', 'close', 'near', 'far', 'deep', 'flat', 'full', 'loose', 'tight', 'late',
-    'early', 'cheap', 'fancy', 'messy', 'easy', 'pretty', 'nice', 'dressy',
-})
-_IRREGULAR = {'knives': 'knife', 'shelves': 'shelf', 'leaves': 'leaf', 'loaves': 'loaf',
-              'halves': 'half', 'scarves': 'scarf', 'wolves': 'wolf', 'children': 'child',
-              'kids': 'kid', 'men': 'man', 'women': 'woman', 'feet': 'foot', 'teeth': 'tooth',
-              'mice': 'mouse', 'people': 'person', 'dishes': 'dish', 'boxes': 'box',
-              'bigger': 'big', 'biggest': 'big', 'hotter': 'hot', 'fatter': 'fat'}
-
-
 @functools.lru_cache(maxsize=16384)
 def stem(word: str) -> str:
-    """Return a light stem: plurals folded, comparatives of common adjectives to the base."""
-    if word in _IRREGULAR:
-        return _IRREGULAR[word]
-    if word in _NO_STEM or len(word) <= 3:
-        return word
-    for suffix, base_len in (('iest', 4), ('ier', 3)):
-        if word.endswith(suffix) and word[:-base_len] + 'y' in _ADJECTIVES:
-            return word[:-base_len] + 'y'
-    for suffix in ('est', 'er'):
-        if word.endswith(suffix):
-            base = word[:-len(suffix)]
-            if base in _ADJECTIVES:
-                return base
-            if base + 'e' in _ADJECTIVES:
-                return base + 'e'
-    if word.endswith('ies') and len(word) > 4:
-        return word[:-3] + 'y'
-    if word.endswith('ie') and len(word) > 4:
-        return word[:-2] + 'y'
-    if word.endswith(('sses', 'shes', 'ches', 'xes', 'zes')):
-        return word[:-2]
-    if word.endswith('s') and not word.endswith(('ss', 'us', 'is')):
-        return word[:-1]
-    return word
+    """Return a word's base: plurals folded, comparatives of adjectives to their base."""
+    return base_form(word)
 
 
 @dataclass(frozen=True, eq=False)

@@ -261,14 +261,29 @@ antonyms:
 generic_nouns: [items, item, things, thing, stuff, objects, object, belongings, everything,
                 anything, ones, one, kinds, kind, types, type, sorts, pieces, piece]
 
+# Plurals the English pipeline's rules get wrong or do not know (irregular, Latin-looking, or
+# shortened words), and nouns that stay as they are (pluralia tantum and words that only look
+# plural). Every other plural is lemmatised by spaCy's English rules and tables.
 irregular_plurals: {shelves: shelf, knives: knife, leaves: leaf, dishes: dish, glasses: glass,
   boxes: box, benches: bench, couches: couch, loaves: loaf, halves: half, wolves: wolf,
-  children: child, feet: foot, teeth: tooth, mice: mouse, geese: goose, men: man,
-  women: woman, people: person, cookies: cookie, hooks: hook, shoes: shoe, clothes: clothes,
-  series: series, species: species, jeans: jeans, pants: pants, shorts: shorts, glasses-case: glasses-case,
-  movies: movie, hoodies: hoodie, brownies: brownie, smoothies: smoothie, beanies: beanie,
-  zombies: zombie, selfies: selfie, veggies: veggie, onesies: onesie, calories: calorie,
-  goalies: goalie, rookies: rookie, pies: pie, ties: tie, lies: lie, sweeties: sweetie}
+  scarves: scarf, children: child, kids: kid, feet: foot, teeth: tooth, mice: mouse,
+  geese: goose, men: man, women: woman, people: person, cookies: cookie, hooks: hook,
+  shoes: shoe, movies: movie, hoodies: hoodie, brownies: brownie, smoothies: smoothie,
+  beanies: beanie, zombies: zombie, selfies: selfie, veggies: veggie, onesies: onesie,
+  calories: calorie, goalies: goalie, rookies: rookie, pies: pie, ties: tie, lies: lie,
+  sweeties: sweetie}
+# Adjectives whose comparatives are also nouns ("lighter", "cleaner", "cooler"): folded to the
+# adjective all the same, as a request means it far more often than the noun. Other words
+# ending in -er fold only when they are not nouns ("dresser", "folder" stay).
+gradable_adjectives: [light, small, large, heavy, dark, clean, old, new, long, short, tall, high,
+  low, soft, hard, warm, cool, cold, thick, thin, wide, narrow, fresh, dirty, dry, wet, tiny,
+  big, fat, hot, young, great, bright, sharp, safe, close, near, far, deep, flat, full, loose,
+  tight, late, early, cheap, fancy, messy, easy, pretty, nice, dressy]
+invariant_nouns: [clothes, series, species, jeans, pants, shorts, glasses-case, scissors, news,
+  bus, gas, lens, canvas, atlas, iris, tennis, trousers, leggings, tights, pyjamas, pajamas,
+  tongs, tweezers, headphones, earphones, goggles, sweatpants, clothing, data, this, is, was,
+  has, its, his, as, us, "yes", always, perhaps, sometimes, downstairs, upstairs, less, thanks,
+  towards, backwards, afterwards, electronics, whereas, cds, dvds]
 
 # Attribute axes: a category word of one pole tells an object's side from its own name
 # (cue words) or, failing that, from its embedding closeness to the pole descriptions.

@@ -25,7 +25,6 @@ class Vocabulary:
 
     fillers: FrozenSet[str]
     generic_nouns: FrozenSet[str]
-    irregular_plurals: Dict[str, str]
     receptacle_synonyms: Dict[str, Tuple[str, ...]]
     poles: Tuple[AttributePole, ...]
     surface_receptacles: FrozenSet[str]
@@ -62,8 +61,6 @@ def load_vocabulary() -> Vocabulary:
     return Vocabulary(
         fillers=_words(raw.get('fillers')),
         generic_nouns=_words(raw.get('generic_nouns')),
-        irregular_plurals={str(k): str(v)
-                           for k, v in (raw.get('irregular_plurals') or {}).items()},
         receptacle_synonyms=receptacle_word_synonyms(),
         poles=tuple(poles),
         surface_receptacles=_words(raw.get('surface_receptacles')),

@@ -10,6 +10,7 @@ import re
 from typing import List, Sequence
 
 from planner_pkg.core.language.lexicon import lexicon_data
+from planner_pkg.core.language.morphology import noun_lemma
 from planner_pkg.core.offline.vocabulary import load_vocabulary
 
 _TOKEN = re.compile(r"[a-z0-9]+(?:['’\-][a-z0-9]+)*|[,;:.!?()]")
@@ -47,19 +48,8 @@ def tokenize(text: str) -> List[str]:
 
 
 def singular(word: str) -> str:
-    """Return a rough singular form of an English noun (enough for matching names)."""
-    irregular = load_vocabulary().irregular_plurals
-    if word in irregular:
-        return irregular[word]
-    if len(word) > 4 and word.endswith('ies'):
-        return word[:-3] + 'y'
-    if len(word) > 4 and word.endswith('ves'):
-        return word[:-3] + 'f'
-    if len(word) > 3 and word.endswith(('ches', 'shes', 'sses', 'xes', 'zes')):
-        return word[:-2]
-    if len(word) > 3 and word.endswith('s') and not word.endswith(('ss', 'us', 'is')):
-        return word[:-1]
-    return word
+    """Return the singular of an English noun (spaCy's lemmatiser tables, plus the lexicon)."""
+    return noun_lemma(word)
 
 
 def content_words(words: Sequence[str]) -> List[str]:
