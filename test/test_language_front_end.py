@@ -194,3 +194,29 @@ def test_comparatives_fold_but_nouns_in_er_stay(word, base):
     from planner_pkg.core.language.morphology import base_form
 
     assert base_form(word) == base
+
+
+# ------------------------------------------------------------------ receptacle first
+
+
+@pytest.mark.parametrize('text, scene, expected', [
+    ('so bin one is for the cans and bin two is for the bottles', ('bin 1', 'bin 2'),
+     'so the cans -> bin 1 and the bottles -> bin 2'),
+    ('crate one gets the blocks and crate two gets the toys', ('crate 1', 'crate 2'),
+     'the blocks -> crate 1 and the toys -> crate 2'),
+    ('the desk is where the laptop lives', ('desk', 'shelf'), 'the laptop -> desk'),
+    ('the fridge is for drinks and snacks', (), 'drinks and snacks -> fridge'),
+])
+def test_a_clause_that_names_the_place_first_is_turned_round(text, scene, expected):
+    out = normalize(text, scene)
+    assert out.text == expected
+    assert 'receptacle_first' in out.kinds
+
+
+@pytest.mark.parametrize('text, scene', [
+    ('the shelf has a crack, put the books in the bin', ('shelf', 'bin')),
+    ('put the books on the shelf', ('shelf',)),
+    ('the bin is full', ('bin',)),
+])
+def test_other_sentences_about_a_receptacle_stay(text, scene):
+    assert 'receptacle_first' not in normalize(text, scene).kinds

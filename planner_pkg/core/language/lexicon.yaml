@@ -744,6 +744,10 @@ placement_verbs: [put, place, store, keep, move, go, belong, leave, toss, throw,
                   arrange, return, bring, take, carry, load, dump, stash, lay, live, sit,
                   stay, fold, pack, tidy, want, need, prefer]
 
+# Verbs (lemmas) whose subject is a place and whose object is the things it receives: "crate
+# one gets the blocks", "the top drawer holds the forks" (with "be for" and "be where ... go").
+receiving_verbs: [get, hold, take, keep, store, house, contain]
+
 # Modifiers people name receptacles by (with receptacle_nouns and the scene's own names, what a
 # typo may be corrected to).
 place_modifiers: [top, bottom, middle, upper, lower, left, right, front, back, inside, under,

@@ -36,6 +36,7 @@ class _Edit:
         self.sentences = _sentences(doc)
         self.replace: Dict[int, str] = {}
         self.insert_before: Dict[int, str] = {}
+        self.names: List[Tuple[int, int]] = []   # spans replaced by a scene's name
 
     def words(self, start: int = 0, end: Optional[int] = None) -> List[int]:
         """Return the indices of live word tokens in [start, end)."""
@@ -64,12 +65,15 @@ class _Edit:
 
 def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> str:
     """Apply the parse-based steps to `doc`; record each in `out`; return the new text."""
+    from planner_pkg.core.language.constructions import receptacle_subjects
+
     edit = _Edit(doc)
     mentions = _receptacle_mentions(edit, receptacles)
     _self_repairs(edit, out)
     _clause_openers(edit, out)
     _tag_questions(edit, out)
     _numbers(edit, out, receptacles)
+    receptacle_subjects(edit, out, _receptacle_mentions(edit, receptacles))
     _chit_chat(edit, out, mentions)
     _telegraphic(edit, out, mentions)
     return edit.text()
@@ -180,6 +184,7 @@ def _numbers(edit: _Edit, out: Normalized, receptacles: Tuple[str, ...]) -> None
                 edit.drop(k + 1, k + size)
                 edit.alive[k] = True
                 edit.replace[k] = name
+                edit.names.append((k, k + size))
                 out.rewrites.append(Rewrite('number', ' '.join(variant), name))
 
 

@@ -1,0 +1,117 @@
+"""Receptacle-first clauses: "bin two is for the bottles" -> "the bottles -> bin two".
+
+"crate one gets the blocks" and "the desk is where the laptop lives" are the same shape.
+English often names the place first and the things after a verb of receiving. The readers
+expect the things first, so the front end turns such a clause round into the plain
+"<things> -> <receptacle>" (the notes style every reader knows). A clause counts when it
+starts (after a determiner) with a receptacle mention, goes on with one of the lexicon's
+`receiving_verbs` (or "be for", or "be where ... <verb>"), and names things after it. Words
+are the lexicon's; the clause is found on spaCy's lemmas.
+"""
+
+from __future__ import annotations
+
+from typing import Any, List, Optional, Sequence, Tuple
+
+from planner_pkg.core.language.normalize import Normalized, Rewrite, words
+
+_BREAKS = {',', ';', '.', '!', '?', 'and', 'then', 'but', 'while'}
+
+
+def receptacle_subjects(edit: Any, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:
+    """Turn every receiving clause round; record each in `out`."""
+    doc = edit.doc
+    mentions = sorted(set(mentions) | set(edit.names))
+    for start, end in mentions:
+        first = _clause_start(edit, start) if edit.alive[start] else None
+        if first is None:
+            continue
+        found = _receiving(edit, end)
+        if found is None:
+            continue
+        items_start, items_end, verb_end = found
+        stop = _clause_end(edit, items_start, mentions)
+        items = [k for k in range(items_start, stop) if edit.alive[k]]
+        items = [k for k in items if not (verb_end and k >= verb_end)]
+        if not items or any((s <= k < e) for s, e in mentions for k in items):
+            continue
+        said = doc[first:stop].text
+        place = ' '.join(edit.replace.get(k, doc[k].text) for k in range(start, end)
+                         if edit.alive[k])
+        things = ' '.join(edit.replace.get(k, doc[k].text) for k in items)
+        edit.drop(first, stop)
+        edit.alive[first] = True
+        edit.replace[first] = f'{things} -> {place}'
+        out.rewrites.append(Rewrite('receptacle_first', said, f'{things} -> {place}'))
+
+
+def _clause_start(edit: Any, start: int) -> Optional[int]:
+    """Return where the clause starts when only determiners precede `start` in it, else None."""
+    k = start - 1
+    while k >= 0 and (not edit.alive[k] or edit.doc[k].pos_ == 'DET'):
+        k -= 1
+    first = next(j for j in range(k + 1, start + 1) if edit.alive[j])
+    if k < 0 or edit.lower[k] in _BREAKS or edit.doc[k].pos_ in {'INTJ', 'ADV'} and (
+            k == 0 or edit.lower[k - 1] in _BREAKS):
+        return first
+    return None
+
+
+def _next_alive(edit: Any, k: int) -> Optional[int]:
+    while k < len(edit.doc) and not edit.alive[k]:
+        k += 1
+    return k if k < len(edit.doc) else None
+
+
+def _receiving(edit: Any, end: int) -> Optional[Tuple[int, int, int]]:
+    """Return (items start, items end, verb-after-items end) after a receptacle, or None.
+
+    "is for X", "gets X", "holds X": the items follow. "is where X go": the items stand
+    between "where" and the verb, which is dropped with them (verb_end marks it).
+    """
+    verb = _next_alive(edit, end)
+    if verb is None:
+        return None
+    lemma = edit.lemma[verb]
+    after = _next_alive(edit, verb + 1)
+    if after is None:
+        return None
+    if lemma == 'be' and edit.lower[after] == 'for':
+        first = _next_alive(edit, after + 1)
+        return (first, len(edit.doc), 0) if first is not None else None
+    if lemma in words()['receiving_verbs'] and edit.doc[verb].pos_ in {'VERB', 'AUX'}:
+        return after, len(edit.doc), 0
+    if lemma == 'be' and edit.lower[after] == 'where':
+        first = _next_alive(edit, after + 1)
+        if first is None:
+            return None
+        verbs = words()['placement_verbs']
+        last = next((k for k in range(first, len(edit.doc)) if edit.alive[k]
+                     and edit.lemma[k] in verbs), None)
+        if last is None or last == first:
+            return None
+        return first, last, last
+    return None
+
+
+def _clause_end(edit: Any, k: int, mentions: Sequence[Tuple[int, int]]) -> int:
+    """Return where the clause of items from `k` ends: a break before another clause."""
+    starts = {s for s, _ in mentions}
+    doc = edit.doc
+    while k < len(doc):
+        if doc[k].text in {',', ';', '.', '!', '?'}:
+            return k
+        if edit.lower[k] in _BREAKS - {','} and _starts_clause(edit, k + 1, starts):
+            return k
+        k += 1
+    return k
+
+
+def _starts_clause(edit: Any, k: int, starts: set) -> bool:
+    """Return True when a receptacle (after determiners) or a verb starts at `k`."""
+    while k < len(edit.doc) and (not edit.alive[k] or edit.doc[k].pos_ == 'DET'):
+        k += 1
+    return k in starts or (k < len(edit.doc) and edit.doc[k].pos_ in {'VERB', 'AUX', 'PRON'})
+
+
+__all__: List[str] = ['receptacle_subjects']
