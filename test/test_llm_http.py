@@ -1,11 +1,8 @@
 """The gemini and openai backends against a fake HTTP server on 127.0.0.1 (no real network)."""
 
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
-import json
-import socket
-import threading
 import time
 
+from fake_llm_server import FakeServer, chat_reply, dead_url
 import pytest
 
 from planner_pkg.core.backends import make_llm
@@ -18,52 +15,6 @@ from planner_pkg.core.llm import (
 )
 
 
-class FakeServer:
-    """Answer each POST with the next queued (status, body, delay); record the requests."""
-
-    def __init__(self):
-        self.queue = []
-        self.requests = []
-        fake = self
-
-        class Handler(BaseHTTPRequestHandler):
-            def do_POST(self):
-                length = int(self.headers.get('Content-Length', 0))
-                body = json.loads(self.rfile.read(length) or b'{}')
-                fake.requests.append((self.path, dict(self.headers), body))
-                status, payload, delay = (fake.queue.pop(0) if fake.queue
-                                          else (500, {'error': 'nothing queued'}, 0))
-                if delay:
-                    time.sleep(delay)
-                data = json.dumps(payload).encode()
-                try:
-                    self.send_response(status)
-                    self.send_header('Content-Type', 'application/json')
-                    self.send_header('Content-Length', str(len(data)))
-                    self.end_headers()
-                    self.wfile.write(data)
-                except (BrokenPipeError, ConnectionResetError):
-                    pass
-
-            def log_message(self, *args):
-                pass
-
-        self.server = ThreadingHTTPServer(('127.0.0.1', 0), Handler)
-        self.server.daemon_threads = True
-        self.server.block_on_close = False
-        self.url = f'http://127.0.0.1:{self.server.server_address[1]}'
-        self.thread = threading.Thread(target=self.server.serve_forever, args=(0.05,),
-                                       daemon=True)
-        self.thread.start()
-
-    def reply(self, payload, status=200, delay=0.0):
-        self.queue.append((status, payload, delay))
-
-    def close(self):
-        self.server.shutdown()
-        self.server.server_close()
-
-
 @pytest.fixture
 def server():
     fake = FakeServer()
@@ -71,25 +22,9 @@ def server():
     fake.close()
 
 
-def dead_url():
-    """Return a URL on a local port nothing listens on (connection refused)."""
-    with socket.socket() as sock:
-        sock.bind(('127.0.0.1', 0))
-        port = sock.getsockname()[1]
-    return f'http://127.0.0.1:{port}'
-
-
 def gemini_reply(text, reason='STOP'):
     return {'candidates': [{'content': {'role': 'model', 'parts': [{'text': text}]},
                             'finishReason': reason}]}
-
-
-def chat_reply(content, refusal=None, reason='stop'):
-    message = {'role': 'assistant', 'content': content}
-    if refusal:
-        message['refusal'] = refusal
-    return {'id': 'c1', 'object': 'chat.completion', 'created': 0, 'model': 'm',
-            'choices': [{'index': 0, 'message': message, 'finish_reason': reason}]}
 
 
 def completion_reply(text):

@@ -65,6 +65,10 @@ class ServerError(LLMError):
     transient = True
 
 
+class MalformedReplyError(LLMError):
+    """The server answered, but not in its API's format (a body that is not JSON, no choices)."""
+
+
 class RefusalError(LLMError):
     """The model refused to answer (safety block, content filter, empty reply)."""
 

@@ -15,6 +15,7 @@ import threading
 import time
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
+from planner_pkg.core.deadline import current_deadline, deadline_scope
 from planner_pkg.core.errors import LLMConfigError, check_cancel
 from planner_pkg.core.grounding import Grounder
 from planner_pkg.core.llm.base import can_score
@@ -173,9 +174,11 @@ class LLMPlanner:
     def _call(self, prompt: str, template: Template, temperature: float,
               diagnostics: PlanDiagnostics, cancel: Optional[threading.Event]) -> str:
         check_cancel(cancel)
-        reply = self.llm.generate(prompt, stop=template.stop,
-                                  max_tokens=self.max_tokens or template.max_tokens,
-                                  temperature=temperature)
+        # The backend bounds its tries by the current deadline; `cancel` also stops retries.
+        with deadline_scope(current_deadline().with_cancel(cancel)):
+            reply = self.llm.generate(prompt, stop=template.stop,
+                                      max_tokens=self.max_tokens or template.max_tokens,
+                                      temperature=temperature)
         diagnostics.llm_calls += 1
         diagnostics.raw_outputs.append(reply)
         check_cancel(cancel)

@@ -5,7 +5,10 @@ once. A worker thread runs `planner.plan(...)` with a cancel event and a timeout
 - a newer request sets the cancel event of the call in flight and waits to run after it, so a
   burst of requests yields one plan, for the newest state;
 - the result of a call that a newer request superseded is dropped, never published;
-- a call that outlives `timeout` is abandoned (status `failed`) and the next request starts.
+- the call runs under a `Deadline` of `timeout` seconds (planner_pkg.core.deadline): the LLM
+  backends bound each try and their retries by it and stop at once when the call is cancelled,
+  so they report their own timeout sentence; a planner that ignores the deadline is abandoned
+  `ABANDON_GRACE` seconds later (status `failed`) and the next request starts.
 """
 
 from __future__ import annotations
@@ -16,10 +19,13 @@ import threading
 import time
 from typing import Callable, Dict, List, Mapping, Optional
 
+from planner_pkg.core.deadline import Deadline, deadline_scope
 from planner_pkg.core.protocols import Planner
 from planner_pkg.core.types import Plan, Preference, Scene
 
 LOG = logging.getLogger(__name__)
+
+ABANDON_GRACE = 1.0  # seconds after the deadline before a call that ignores it is abandoned
 
 
 @dataclass
@@ -40,6 +46,7 @@ class _Call:
     thread: Optional[threading.Thread] = None
     abandoned: bool = False
     timer: Optional[threading.Timer] = None
+    timeout: float = 0.0
 
 
 PublishPlan = Callable[[Plan, PlanRequest], None]
@@ -93,14 +100,15 @@ class PlanCoordinator:
         req, self._pending = self._pending, None
         if req is None or self._closed:
             return
-        call = _Call(req, threading.Event(), self._clock())
+        call = _Call(req, threading.Event(), self._clock(), timeout=float(self.timeout))
         call.thread = threading.Thread(target=self._run, args=(call,),
                                        name=f'plan-{req.generation}', daemon=True)
         self._call = call
         self._publish_status('planning', req.preference.revision,
                              f'planning for preference revision {req.preference.revision}')
-        if self.timeout > 0:
-            call.timer = threading.Timer(self.timeout, self._on_timeout, args=(call,))
+        if call.timeout > 0:
+            call.timer = threading.Timer(call.timeout + ABANDON_GRACE, self._on_timeout,
+                                         args=(call,))
             call.timer.daemon = True
             call.timer.start()
         call.thread.start()
@@ -110,8 +118,9 @@ class PlanCoordinator:
         plan: Optional[Plan] = None
         error: Optional[BaseException] = None
         try:
-            plan = self.planner.plan(req.scene, req.preference, placed=req.placed,
-                                     cancel=call.cancel)
+            with deadline_scope(Deadline.after(call.timeout, call.cancel)):
+                plan = self.planner.plan(req.scene, req.preference, placed=req.placed,
+                                         cancel=call.cancel)
         except Exception as exc:  # noqa: BLE001 - every planner failure is reported
             error = exc
         self._finish(call, plan, error)
@@ -124,11 +133,12 @@ class PlanCoordinator:
             call.cancel.set()
             self._call = None
             self.failed.append(call.request.generation)
-            LOG.warning('plan request %d timed out after %.1f s; abandoned',
-                        call.request.generation, self.timeout)
+            LOG.warning('plan request %d outlived its %.1f s plan_timeout; abandoned',
+                        call.request.generation, call.timeout)
             if self._pending is None:
                 self._publish_status('failed', call.request.preference.revision,
-                                     f'planner timed out after {self.timeout:g} s')
+                                     f'the {self.planner.name} planner did not finish within '
+                                     f'the {call.timeout:g} s plan_timeout.')
             self._start_pending()
 
     def _finish(self, call: _Call, plan: Optional[Plan],

@@ -13,6 +13,7 @@ from planner_pkg.core.errors import (
     LLMConfigError,
     LLMError,
     LLMTimeoutError,
+    MalformedReplyError,
     MissingKeyError,
     NoRecordedReplyError,
     RateLimitedError,
@@ -25,7 +26,7 @@ from planner_pkg.core.llm.cache import CachedLLM
 
 __all__ = [
     'AuthenticationError', 'BackendOptions', 'BackendUnavailableError', 'CachedLLM', 'LLM',
-    'LLMConfigError', 'LLMError', 'LLMTimeoutError', 'MissingKeyError', 'NoRecordedReplyError',
-    'RateLimitedError', 'RefusalError', 'ServerError', 'ServerUnreachableError', 'can_score',
-    'with_retries',
+    'LLMConfigError', 'LLMError', 'LLMTimeoutError', 'MalformedReplyError', 'MissingKeyError',
+    'NoRecordedReplyError', 'RateLimitedError', 'RefusalError', 'ServerError',
+    'ServerUnreachableError', 'can_score', 'with_retries',
 ]

@@ -5,10 +5,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field, fields
 import hashlib
 import logging
-import time
-from typing import Any, Callable, Dict, List, Optional, Sequence, TypeVar
+from typing import Any, Callable, Dict, Optional, Sequence, TypeVar
 
-from planner_pkg.core.errors import LLMError
+import tenacity
+
+from planner_pkg.core.deadline import Deadline, current_deadline
+from planner_pkg.core.errors import LLMError, LLMTimeoutError, PlanCancelled
 from planner_pkg.core.protocols import LLM
 
 __all__ = ['BackendOptions', 'can_score', 'LLM', 'prompt_digest', 'setting', 'truncate_at_stop',
@@ -43,28 +45,46 @@ def truncate_at_stop(text: str, stop: Optional[Sequence[str]]) -> str:
 
 
 def with_retries(call: Callable[[], T], attempts: int = 3, backoff: float = 0.5,
-                 max_backoff: float = 8.0, sleep: Callable[[float], None] = time.sleep,
-                 what: str = 'LLM call') -> T:
-    """Run `call`, retrying transient `LLMError`s at most `attempts` times in all.
+                 max_backoff: float = 8.0, sleep: Optional[Callable[[float], None]] = None,
+                 what: str = 'LLM call', deadline: Optional[Deadline] = None) -> T:
+    """Run `call`, retrying transient `LLMError`s at most `attempts` times in all (tenacity).
 
     The wait doubles after each failure, starting at `backoff` seconds, capped at
-    `max_backoff`. Permanent errors (missing key, refusal, ...) are raised at once.
+    `max_backoff`. Permanent errors (missing key, refusal, ...) are raised at once. The
+    `deadline` (default: the current one, see `planner_pkg.core.deadline`) bounds the whole:
+    no try starts once it is cancelled or its time is up, no wait outlasts it, and a cancel
+    during a wait ends the wait; a cancelled call raises `PlanCancelled`.
     """
+    deadline = deadline or current_deadline()
+
+    def out_of_time(state: tenacity.RetryCallState) -> bool:
+        left = deadline.remaining()
+        return deadline.cancelled() or (left is not None and left <= state.upcoming_sleep)
+
+    def log_retry(state: tenacity.RetryCallState) -> None:
+        LOG.warning('%s failed (%s); retry %d of %d in %.1f s', what,
+                    state.outcome.exception() if state.outcome else '?',
+                    state.attempt_number, attempts - 1, state.upcoming_sleep)
+
+    def attempt() -> T:
+        deadline.check()
+        if deadline.expired():
+            raise LLMTimeoutError(f'no time was left for {what}: {deadline.describe()} '
+                                  'ran out.')
+        return call()
+
     attempts = max(1, int(attempts))
-    errors: List[LLMError] = []
-    delay = backoff
-    for attempt in range(1, attempts + 1):
-        try:
-            return call()
-        except LLMError as exc:
-            if not exc.transient or attempt == attempts:
-                raise
-            errors.append(exc)
-            LOG.warning('%s failed (%s); retry %d of %d in %.1f s',
-                        what, exc, attempt, attempts - 1, delay)
-            sleep(delay)
-            delay = min(max_backoff, delay * 2)
-    raise AssertionError('unreachable')  # pragma: no cover
+    retrying = tenacity.Retrying(
+        stop=tenacity.stop_after_attempt(attempts) | out_of_time,
+        wait=tenacity.wait_exponential(multiplier=backoff, max=max_backoff),
+        retry=tenacity.retry_if_exception(lambda e: isinstance(e, LLMError) and e.transient),
+        sleep=sleep or deadline.sleep, before_sleep=log_retry, reraise=True)
+    try:
+        return retrying(attempt)
+    except LLMError as exc:
+        if deadline.cancelled():
+            raise PlanCancelled('planning was cancelled') from exc
+        raise
 
 
 def setting(default: Any, help: str, choices: Sequence[str] = ()) -> Any:

@@ -7,16 +7,11 @@ import logging
 import os
 from typing import Any, Optional, Sequence
 
+from planner_pkg.core.deadline import current_deadline
 from planner_pkg.core.errors import (
-    AuthenticationError,
     BackendUnavailableError,
-    LLMError,
-    LLMTimeoutError,
     MissingKeyError,
-    RateLimitedError,
     RefusalError,
-    ServerError,
-    ServerUnreachableError,
 )
 from planner_pkg.core.llm.base import (
     BackendOptions,
@@ -25,6 +20,7 @@ from planner_pkg.core.llm.base import (
     truncate_at_stop,
     with_retries,
 )
+from planner_pkg.core.llm.faults import translate
 
 LOG = logging.getLogger(__name__)
 
@@ -41,32 +37,6 @@ def gemini_key_from_env() -> Optional[str]:
         if value:
             return value
     return None
-
-
-def transport_error(exc: BaseException, where: str, timeout: float) -> Optional[LLMError]:
-    """Translate an httpx-style transport exception into an `LLMError`, or return None."""
-    names = {cls.__name__ for cls in type(exc).__mro__}
-    if names & {'TimeoutException', 'ReadTimeout', 'ConnectTimeout', 'TimeoutError',
-                'APITimeoutError'}:
-        return LLMTimeoutError(f'{where} did not answer within {timeout:g} s.')
-    if names & {'ConnectError', 'NetworkError', 'ConnectionError', 'APIConnectionError',
-                'RemoteProtocolError', 'TransportError'}:
-        return ServerUnreachableError(f'cannot reach {where} ({exc}).')
-    return None
-
-
-def status_error(code: Optional[int], where: str, message: str) -> LLMError:
-    """Translate an HTTP error status from a server into an `LLMError`."""
-    message = ' '.join(str(message).split())[:200]
-    if code in (401, 403):
-        return AuthenticationError(f'{where} rejected the API key (HTTP {code}): {message}')
-    if code == 429:
-        return RateLimitedError(f'{where} is rate limiting us (HTTP 429): {message}')
-    if code in (408, 504):
-        return LLMTimeoutError(f'{where} timed out (HTTP {code}): {message}')
-    if code is not None and code >= 500:
-        return ServerError(f'{where} failed (HTTP {code}): {message}')
-    return LLMError(f'{where} refused the request (HTTP {code}): {message}')
 
 
 @dataclass
@@ -123,35 +93,33 @@ class GeminiLLM:
 
     def generate(self, prompt: str, stop: Optional[Sequence[str]] = None,
                  max_tokens: int = 256, temperature: float = 0.0) -> str:
-        """Return Gemini's reply to `prompt`, cut at the first stop sequence."""
+        """Return Gemini's reply to `prompt`, cut at the first stop sequence.
+
+        The current deadline (`planner_pkg.core.deadline`) bounds every try and the retries.
+        """
         client = self._get_client()
-        config = self._types.GenerateContentConfig(
-            temperature=temperature, max_output_tokens=max_tokens,
-            stop_sequences=[s for s in (stop or []) if s][:5] or None)
+        types = self._types
+        deadline = current_deadline()
         LOG.debug('gemini %s prompt %s', self.model, prompt_digest(prompt))
 
         def call() -> str:
+            timeout = deadline.bound(self.timeout)
+            config = types.GenerateContentConfig(
+                temperature=temperature, max_output_tokens=max_tokens,
+                stop_sequences=[s for s in (stop or []) if s][:5] or None,
+                http_options=types.HttpOptions(timeout=max(1, int(timeout * 1000))))
             try:
                 response = client.models.generate_content(
                     model=self.model, contents=prompt, config=config)
             except Exception as exc:  # noqa: BLE001 - the SDK raises many types
-                raise self._translate(exc) from exc
+                raise translate(exc, self._where, timeout, getattr(exc, 'code', None),
+                                getattr(exc, 'message', None) or exc, deadline,
+                                deadline.limits(self.timeout)) from exc
             return self._text(response)
 
         text = with_retries(call, attempts=self.retries, backoff=self.backoff,
-                            what=f'gemini {self.model}')
+                            what=f'gemini {self.model}', deadline=deadline)
         return truncate_at_stop(text, stop)
-
-    def _translate(self, exc: BaseException) -> LLMError:
-        if isinstance(exc, LLMError):
-            return exc
-        error = transport_error(exc, self._where, self.timeout)
-        if error is not None:
-            return error
-        code = getattr(exc, 'code', None)
-        if isinstance(code, int):
-            return status_error(code, self._where, getattr(exc, 'message', None) or exc)
-        return LLMError(f'{self._where} call failed: {type(exc).__name__}: {exc}')
 
     def _text(self, response: Any) -> str:
         feedback = getattr(response, 'prompt_feedback', None)

@@ -7,10 +7,12 @@ import logging
 import os
 from typing import Any, Optional, Sequence
 
+from planner_pkg.core.deadline import current_deadline
 from planner_pkg.core.errors import (
     BackendUnavailableError,
     LLMConfigError,
     LLMError,
+    MalformedReplyError,
     MissingKeyError,
     RefusalError,
 )
@@ -21,7 +23,7 @@ from planner_pkg.core.llm.base import (
     truncate_at_stop,
     with_retries,
 )
-from planner_pkg.core.llm.gemini import status_error, transport_error
+from planner_pkg.core.llm.faults import not_json, translate
 
 LOG = logging.getLogger(__name__)
 
@@ -92,47 +94,64 @@ class OpenAILLM:
 
     def generate(self, prompt: str, stop: Optional[Sequence[str]] = None,
                  max_tokens: int = 256, temperature: float = 0.0) -> str:
-        """Return the server's completion of `prompt`, cut at the first stop sequence."""
+        """Return the server's completion of `prompt`, cut at the first stop sequence.
+
+        The current deadline (`planner_pkg.core.deadline`) bounds every try and the retries.
+        """
         client = self._get_client()
         stops = [s for s in (stop or []) if s][:4] or None
         LOG.debug('openai %s %s prompt %s', self.model, self.mode, prompt_digest(prompt))
+        deadline = current_deadline()
+        if self.mode == 'chat':
+            messages = [{'role': 'user', 'content': prompt}]
+            if self.system:
+                messages.insert(0, {'role': 'system', 'content': self.system})
+            endpoint, request = client.chat.completions, {'messages': messages}
+        else:
+            endpoint, request = client.completions, {'prompt': prompt}
 
         def call() -> str:
+            timeout = deadline.bound(self.timeout)
             try:
-                if self.mode == 'chat':
-                    messages = [{'role': 'user', 'content': prompt}]
-                    if self.system:
-                        messages.insert(0, {'role': 'system', 'content': self.system})
-                    response = client.chat.completions.create(
-                        model=self.model, messages=messages, stop=stops,
-                        max_tokens=max_tokens, temperature=temperature)
-                    return self._chat_text(response)
-                response = client.completions.create(
-                    model=self.model, prompt=prompt, stop=stops, max_tokens=max_tokens,
-                    temperature=temperature)
-                return self._completion_text(response)
+                raw = endpoint.with_raw_response.create(
+                    model=self.model, stop=stops, max_tokens=max_tokens,
+                    temperature=temperature, timeout=timeout, **request)
+                response = self._parse(raw)
             except LLMError:
                 raise
             except Exception as exc:  # noqa: BLE001 - the SDK raises many types
-                raise self._translate(exc) from exc
+                raise translate(exc, self._where, timeout, getattr(exc, 'status_code', None),
+                                getattr(exc, 'message', None) or exc, deadline,
+                                deadline.limits(self.timeout)) from exc
+            if self.mode == 'chat':
+                return self._chat_text(response)
+            return self._completion_text(response)
 
         text = with_retries(call, attempts=self.retries, backoff=self.backoff,
-                            what=f'openai {self.model}')
+                            what=f'openai {self.model}', deadline=deadline)
         return truncate_at_stop(text, stop)
 
-    def _translate(self, exc: BaseException) -> LLMError:
-        error = transport_error(exc, self._where, self.timeout)
-        if error is not None:
-            return error
-        code = getattr(exc, 'status_code', None)
-        if isinstance(code, int):
-            return status_error(code, self._where, getattr(exc, 'message', None) or exc)
-        return LLMError(f'{self._where} call failed: {type(exc).__name__}: {exc}')
+    def _parse(self, raw: Any) -> Any:
+        """Return the parsed reply; a 200 whose body is not JSON is a `MalformedReplyError`."""
+        try:
+            response = raw.parse()
+        except ValueError:  # json.JSONDecodeError: a body that claims JSON and is not
+            response = None
+        if response is None or isinstance(response, (str, bytes)):
+            raise not_json(self._where, raw.text, raw.headers.get('content-type', ''))
+        return response
+
+    def _choices(self, response: Any) -> list:
+        choices = getattr(response, 'choices', None)
+        if not isinstance(choices, list):
+            raise MalformedReplyError(f'{self._where} answered JSON without a "choices" list; '
+                                      'is it an OpenAI-compatible server?')
+        if not choices:
+            raise MalformedReplyError(f'{self._where} answered with an empty "choices" list.')
+        return choices
 
     def _chat_text(self, response: Any) -> str:
-        choices = getattr(response, 'choices', None) or []
-        if not choices:
-            raise RefusalError(f'{self._where} returned no choice for the prompt.')
+        choices = self._choices(response)
         choice = choices[0]
         message = getattr(choice, 'message', None)
         refusal = getattr(message, 'refusal', None)
@@ -143,9 +162,7 @@ class OpenAILLM:
         return getattr(message, 'content', None) or ''
 
     def _completion_text(self, response: Any) -> str:
-        choices = getattr(response, 'choices', None) or []
-        if not choices:
-            raise RefusalError(f'{self._where} returned no choice for the prompt.')
+        choices = self._choices(response)
         if getattr(choices[0], 'finish_reason', None) == 'content_filter':
             raise RefusalError(f'{self._where} filtered the reply (content_filter).')
         return getattr(choices[0], 'text', None) or ''
