@@ -34,8 +34,12 @@ replanner:
     scripted_file: ''
     base_url: ''
     api_key_env: OPENAI_API_KEY
-    # Seconds before a planner call is abandoned and /planner_status says failed.
+    # Seconds a whole planner call may take, HTTP retries and backoff included; then
+    # /planner_status says failed (0 = no limit).
     plan_timeout: 60.0
+    # A failed LLM backend (no key, dead server, timeout, bad reply): none = status failed,
+    # the last plan stays, the next /preference plans again; offline = plan offline instead.
+    fallback: none
     # Encoder of the embedding backend: minilm, mpnet (after `make mpnet`) or a folder
     # ('' = $PLANNER_EMBEDDING_MODEL, else minilm).
     embedding_model: ''

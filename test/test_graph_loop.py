@@ -215,7 +215,8 @@ def test_closed_loop_graph(graph):
     # /gate_decision and /plan are separate topics: under load the plan can arrive first
     graph.spin_until(lambda: len(probe.log['gate']) >= 3, 30, 'the third gate decision')
     assert probe.log['gate'][-1].decision == 'new'
-    graph.spin_until(lambda: probe.log['status'] and probe.log['status'][-1].state == 'ready'
+    # Once the plan is carried out the replanner has nothing left to plan: `idle`.
+    graph.spin_until(lambda: probe.log['status'] and probe.log['status'][-1].state == 'idle'
                      and probe.log['scene']
                      and all(latest_scene(probe).get(o) for o in OBJECTS)
                      and all(latest_scene(probe)[o] == 'shelf' for o in TOYS), 40,
@@ -239,7 +240,8 @@ def test_closed_loop_graph(graph):
                      'the late joiner to catch up')
     assert late.log['plan'][-1].revision == 2
     assert max(p.revision for p in late.log['pref']) == 1
-    assert late.log['status'][-1].state == 'ready'
+    assert late.log['status'][-1].state == 'idle'
+    assert late.log['status'][-1].revision == 2
     assert dict(zip(late.log['scene'][-1].objects,
                     late.log['scene'][-1].object_locations)) == final
     graph.executor.remove_node(late)
@@ -259,7 +261,7 @@ def test_superseded_llm_call_yields_one_plan_for_the_latest(graph):
     graph.spin_until(lambda: len(probe.log['gate']) >= 3, 20, 'three gate decisions')
     assert [d.decision for d in probe.log['gate']] == ['new', 'new', 'new']
     graph.spin_until(lambda: len(probe.log['plan']) >= 2
-                     and probe.log['status'][-1].state == 'ready', 30, 'the replan')
+                     and probe.log['status'][-1].state in ('ready', 'idle'), 30, 'the replan')
     # Let any stray plan of a superseded call surface before judging.
     deadline = time.monotonic() + 2.5
     graph.spin_until(lambda: time.monotonic() > deadline, 5, 'a quiet period')

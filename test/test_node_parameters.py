@@ -84,9 +84,11 @@ def test_the_executor_applies_its_live_parameters_at_the_next_boundary(context):
     (['-p', 'strategy:=telepathy'], 'strategy'),
     (['-p', 'backend:=scripted'], 'scripted_file'),
     (['-p', 'plan_timeout:=-3.0'], 'plan_timeout'),
-    (['-p', 'backend:=gemini'], 'GEMINI_API_KEY'),
+    (['-p', 'fallback:=maybe'], 'fallback'),
 ])
 def test_a_bad_start_up_value_is_one_line_and_exit_2(args, named, tmp_path):
+    # A missing API key is a backend fault, not a bad value: the node stays up and says so
+    # on /planner_status (test_graph_faults.py).
     env = child_env(0)
     for key in ('GEMINI_API_KEY', 'GOOGLE_API_KEY'):
         env.pop(key, None)

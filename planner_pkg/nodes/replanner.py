@@ -4,6 +4,12 @@ Planning runs on a worker thread (`PlanCoordinator`), so callbacks never wait on
 On a new preference it plans the objects not yet placed and passes the placed ones as
 `placed`, so the planner adds a move step for any the new preference sends elsewhere. A newer
 preference cancels the call in flight; a burst of preferences yields one plan for the newest.
+
+Backend faults stay inside the node: a backend that cannot be built (no API key) or a call that
+fails (dead server, timeout, bad reply) is one sentence on /planner_status (`failed`), the last
+plan stays, and the next /preference or /scene plans again (with the offline planner when
+`fallback` is `offline`). /planner_status is `idle` when there is nothing to plan: before the
+first /scene and /preference, and once /scene shows every step of the newest plan carried out.
 """
 
 from __future__ import annotations
@@ -17,9 +23,16 @@ from planner_msgs.msg import Preference as PreferenceMsg
 from planner_msgs.msg import Scene as SceneMsg
 from rclpy.node import Node
 
-from planner_pkg.core.backends import get_backend, llm_from_settings, make_planner, resolve_backend
+from planner_pkg.core.backends import (
+    OFFLINE,
+    get_backend,
+    llm_from_settings,
+    make_planner,
+    resolve_backend,
+)
 from planner_pkg.core.embeddings import shared_embedder
-from planner_pkg.core.errors import PlanCancelled
+from planner_pkg.core.errors import BackendUnavailableError, MissingKeyError, PlanCancelled
+from planner_pkg.core.fallback import FallbackPlanner, OnFallback, UnavailablePlanner
 from planner_pkg.core.prompts import strategies
 from planner_pkg.core.protocols import Planner
 from planner_pkg.core.types import Plan, Preference, Scene
@@ -43,18 +56,24 @@ from planner_pkg.nodes.parameters import ParamSpec, backend_params, declare_para
 from planner_pkg.runtime.coordinator import PlanCoordinator, PlanRequest
 
 NODE_NAME = 'replanner'
+FALLBACKS = ('none', 'offline')
 
 PARAMS = backend_params('Planner') + [
     ParamSpec('strategy', 'few_shot', 'Prompting strategy of an LLM backend (applied from '
               'the next plan on).', choices=strategies(), live=True),
     ParamSpec('self_repair', False, 'Run the self-repair post-pass on LLM plans (applied '
               'from the next plan on).', live=True),
-    ParamSpec('plan_timeout', 60.0, 'Seconds before a planner call is abandoned (status '
-              'failed); 0 disables the timeout. Applied from the next call on.', low=0.0,
+    ParamSpec('plan_timeout', 60.0, 'Seconds a whole planner call may take, HTTP retries and '
+              'backoff included (then status failed); 0 disables the limit. Applied from the '
+              'next call on.', low=0.0,
               high=3600.0, live=True),
     ParamSpec('embedding_model', '', 'Sentence encoder of the embedding backend: minilm, '
               'mpnet (after `make mpnet`) or a sentence-transformers folder; "" = '
               '$PLANNER_EMBEDDING_MODEL, else minilm. Loaded at start-up when set.'),
+    ParamSpec('fallback', 'none', 'What a failed LLM backend (no key, dead server, timeout, '
+              'bad reply) leads to: none = status failed, the last plan stays, the next '
+              '/preference plans again; offline = plan with the offline planner instead '
+              '(status ready, the detail names the failure).', choices=FALLBACKS, live=True),
     ParamSpec('llm_delay', 0.0, 'Extra seconds every planner call takes (a test aid to '
               'exercise supersession; keep 0).', low=0.0, high=600.0, live=True),
 ]
@@ -64,7 +83,7 @@ class DelayedPlanner:
     """Wrap a planner so every call first waits `delay` seconds (cancellable)."""
 
     def __init__(self, planner: Planner, delay: float) -> None:
-        self._planner = planner
+        self.primary = planner
         self.delay = delay
         self.name = planner.name
         self.strategy = planner.strategy
@@ -74,12 +93,32 @@ class DelayedPlanner:
         event = cancel or threading.Event()
         if event.wait(self.delay):
             raise PlanCancelled('cancelled by a newer preference')
-        return self._planner.plan(scene, preference, placed=placed, cancel=cancel)
+        return self.primary.plan(scene, preference, placed=placed, cancel=cancel)
 
 
-def build_planner(values: Dict[str, Any], logger=None) -> Planner:
-    """Build the planner the parameters name; warn about a strategy the backend ignores."""
+def build_planner(values: Dict[str, Any], logger=None,
+                  on_fallback: Optional[OnFallback] = None) -> Planner:
+    """Build the planner the parameters name; warn about a strategy the backend ignores.
+
+    A backend that cannot work here (no API key, SDK missing) gives an `UnavailablePlanner`
+    that fails every call with that sentence; `fallback: offline` wraps the planner in a
+    `FallbackPlanner`. Bad parameter values still raise (the node does not start).
+    """
     backend, _ = resolve_backend(values['backend'])  # make_planner logs which and why
+    try:
+        planner = _backend_planner(backend, values, logger)
+    except (MissingKeyError, BackendUnavailableError) as exc:
+        planner = UnavailablePlanner(backend, values['strategy'], exc)
+    if values['fallback'] == 'offline' and get_backend(backend).generative:
+        model = values['embedding_model']
+        planner = FallbackPlanner(planner, lambda: make_planner(
+            OFFLINE, embedder=shared_embedder(model) if model else None), on_fallback)
+    if values['llm_delay'] > 0:
+        planner = DelayedPlanner(planner, values['llm_delay'])
+    return planner
+
+
+def _backend_planner(backend: str, values: Dict[str, Any], logger=None) -> Planner:
     if not get_backend(backend).generative:
         if logger is not None and values['strategy'] != 'few_shot':
             logger.warning(f'strategy {values["strategy"]} is ignored: the {backend} backend '
@@ -90,8 +129,6 @@ def build_planner(values: Dict[str, Any], logger=None) -> Planner:
         planner = make_planner(backend, strategy=values['strategy'],
                                self_repair=values['self_repair'],
                                llm=llm_from_settings(backend, values))
-    if values['llm_delay'] > 0:
-        planner = DelayedPlanner(planner, values['llm_delay'])
     return planner
 
 
@@ -102,10 +139,12 @@ class ReplannerNode(Node):
         super().__init__(NODE_NAME, **node_kwargs)
         self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
         self._own_planner = planner is None
-        if planner is None:
-            planner = build_planner(self.params, self.get_logger())
-        self.planner = planner
         self._lock = threading.RLock()
+        self._state = ''
+        self._plan_steps: Dict[str, str] = {}  # the newest plan: object -> receptacle
+        if planner is None:
+            planner = build_planner(self.params, self.get_logger(), self._on_fallback)
+        self.planner = planner
         self._plan_pub = self.create_publisher(PlanMsg, TOPIC_PLAN, STATE_QOS)
         self._status_pub = self.create_publisher(PlannerStatus, TOPIC_STATUS, STATE_QOS)
         self.coordinator = PlanCoordinator(self.planner, self._publish_plan,
@@ -121,17 +160,44 @@ class ReplannerNode(Node):
         self.create_subscription(PreferenceMsg, TOPIC_PREFERENCE, self._on_preference,
                                  STATE_QOS)
         self.create_subscription(ActionDone, TOPIC_ACTION_DONE, self._on_done, ACTION_DONE_QOS)
+        self._announce_planner()
+
+    def _announce_planner(self) -> None:
+        """Say whether the planner can work: `idle`, or `failed` naming why it cannot."""
+        chain = [self.planner]  # the wrappers (delay, fallback), then the backend's planner
+        while getattr(chain[-1], 'primary', None) is not None:
+            chain.append(chain[-1].primary)
+        planner = chain[-1]
+        fallback = next((p for p in chain if isinstance(p, FallbackPlanner)), None)
+        if fallback is not None:
+            fallback.warm_up()
+        if isinstance(planner, UnavailablePlanner):
+            detail = str(planner.error)
+            if fallback is not None:
+                detail = (f'{detail.rstrip(".")}; plans come from the offline planner '
+                          '(fallback: offline).')
+            self.get_logger().error(f'cannot plan with the {planner.name} backend: {detail} '
+                                    'The node stays up and says so on /planner_status.')
+            self._publish_status('failed', 0, detail)
+            return
         self._publish_status('idle', 0, 'waiting for /scene and /preference')
         self.get_logger().info(f'planner {self.planner.name} / {self.planner.strategy} ready')
+
+    def _on_fallback(self, error: Exception, preference: Preference) -> None:
+        """Say on /planner_status that the backend failed and the offline planner takes over."""
+        self._publish_status('planning', preference.revision,
+                             f'{str(error).rstrip(".")}; planning with the offline planner '
+                             'instead (fallback: offline).')
 
     def _on_params(self, changed: Dict[str, Any]) -> None:
         """Apply live parameters: the next plan uses them, the call in flight is left alone."""
         self.params.update(changed)
         if 'plan_timeout' in changed:
             self.coordinator.timeout = float(changed['plan_timeout'])
-        if self._own_planner and {'strategy', 'self_repair', 'llm_delay'} & set(changed):
+        if self._own_planner and {'strategy', 'self_repair', 'llm_delay',
+                                  'fallback'} & set(changed):
             try:
-                planner = build_planner(self.params, self.get_logger())
+                planner = build_planner(self.params, self.get_logger(), self._on_fallback)
             except Exception as exc:  # noqa: BLE001 - keep the old planner, say why
                 self.get_logger().error(f'planner not changed: {exc}')
                 return
@@ -149,6 +215,8 @@ class ReplannerNode(Node):
             key = (tuple(msg.objects), tuple(msg.receptacles))
             changed = key != self._scene_key
             self._scene_key = key
+        if not changed:
+            self._idle_if_done()
         if changed:
             self.get_logger().info(f'scene: {len(msg.objects)} objects, '
                                    f'{len(msg.receptacles)} receptacles')
@@ -167,6 +235,7 @@ class ReplannerNode(Node):
             self.revision = max(self.revision, int(msg.plan_revision))
             if msg.success:
                 self.placed[msg.object_name] = msg.receptacle
+        self._idle_if_done()
 
     # -- planning ------------------------------------------------------------------------
 
@@ -194,14 +263,34 @@ class ReplannerNode(Node):
             msg.header.stamp = self.get_clock().now().to_msg()
             self._plan_pub.publish(msg)
             self.planned_preference = request.preference.revision
+            self._plan_steps = {s.object_name: s.receptacle for s in plan.steps}
+            fallback = [r.detail for r in plan.diagnostics.repairs if r.kind == 'fallback']
             self._publish_status('ready', request.preference.revision,
-                                 f'{plan.backend}/{plan.strategy}, {len(plan.steps)} steps')
+                                 f'{plan.backend}/{plan.strategy}, {len(plan.steps)} steps'
+                                 + ''.join(f'; {why}' for why in fallback))
+            self._idle_if_done()
         self.get_logger().info(f'published plan revision {plan.revision} for preference '
                                f'revision {request.preference.revision}: '
                                f'{len(plan.steps)} steps')
 
+    def _idle_if_done(self) -> None:
+        """Go from `ready` to `idle` once every step of the newest plan is carried out.
+
+        Call it without holding `_lock`, or from the coordinator's thread (lock order:
+        coordinator, then node).
+        """
+        busy = self.coordinator.busy
+        with self._lock:
+            if self._state != 'ready' or busy:
+                return
+            if all(self.placed.get(o) == r for o, r in self._plan_steps.items()):
+                self._publish_status('idle', self.planned_preference or 0,
+                                     f'plan revision {self.revision} carried out; waiting for '
+                                     'a new /preference or /scene')
+
     def _publish_status(self, state: str, preference_revision: int, detail: str) -> None:
         with self._lock:
+            self._state = state
             msg = status_msg(state, self.revision, preference_revision, detail)
             msg.header.stamp = self.get_clock().now().to_msg()
             if self.context.ok():
