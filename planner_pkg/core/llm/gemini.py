@@ -44,7 +44,8 @@ class GeminiOptions(BackendOptions):
     """Settings of the gemini backend; the key comes from GEMINI_API_KEY or GOOGLE_API_KEY."""
 
     model: str = setting('', f'Gemini model name ("" = {DEFAULT_MODEL}).')
-    timeout: float = setting(0.0, 'Seconds per HTTP call (0 = 60).')
+    timeout: float = setting(0.0, 'Seconds per HTTP try (0 = 60); plan_timeout bounds a '
+                             'whole planner call.')
 
     @classmethod
     def create(cls, **kwargs: Any) -> 'GeminiLLM':

@@ -40,7 +40,8 @@ class OpenAIOptions(BackendOptions):
     api_key_env: str = setting('', 'Environment variable holding the key ("" = '
                                'OPENAI_API_KEY; a self-hosted server may need none).')
     mode: str = setting('', 'Call style: chat or completion ("" = chat).', MODES)
-    timeout: float = setting(0.0, 'Seconds per HTTP call (0 = 60).')
+    timeout: float = setting(0.0, 'Seconds per HTTP try (0 = 60); plan_timeout bounds a '
+                             'whole planner call.')
 
     @classmethod
     def create(cls, **kwargs: Any) -> 'OpenAILLM':
