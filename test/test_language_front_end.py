@@ -220,3 +220,23 @@ def test_a_clause_that_names_the_place_first_is_turned_round(text, scene, expect
 ])
 def test_other_sentences_about_a_receptacle_stay(text, scene):
     assert 'receptacle_first' not in normalize(text, scene).kinds
+
+
+@pytest.mark.parametrize('text, scene, expected', [
+    ('the games not the top shelf the bottom one', ('top shelf', 'bottom shelf'),
+     'the games -> the bottom shelf'),
+    ('put the games not on the top shelf on the bottom one', ('top shelf', 'bottom shelf'),
+     'put the games on the bottom shelf'),
+])
+def test_a_correction_without_a_marker_keeps_the_later_phrase(text, scene, expected):
+    out = normalize(text, scene)
+    assert out.text == expected
+    assert 'self_repair' in out.kinds
+
+
+@pytest.mark.parametrize('text', [
+    'put the cups not the mugs in the cabinet',      # a negated object, then a place
+    'put the toys not in the box but in the bin',    # "but" marks the written form
+])
+def test_a_negation_followed_by_another_phrase_is_not_a_correction(text):
+    assert 'self_repair' not in normalize(text, ('cabinet', 'box', 'bin')).kinds

@@ -11,9 +11,11 @@ are the lexicon's; the clause is found on spaCy's lemmas.
 
 from __future__ import annotations
 
-from typing import Any, List, Optional, Sequence, Tuple
+from typing import Any, Optional, Sequence, Tuple
 
 from planner_pkg.core.language.normalize import Normalized, Rewrite, words
+
+__all__ = ['not_corrections', 'receptacle_subjects']
 
 _BREAKS = {',', ';', '.', '!', '?', 'and', 'then', 'but', 'while'}
 
@@ -114,4 +116,50 @@ def _starts_clause(edit: Any, k: int, starts: set) -> bool:
     return k in starts or (k < len(edit.doc) and edit.doc[k].pos_ in {'VERB', 'AUX', 'PRON'})
 
 
-__all__: List[str] = ['receptacle_subjects']
+
+
+# ------------------------------------------------------------------ "not X, the Y one"
+
+_PHRASE = {'DET', 'ADJ', 'NOUN', 'PROPN', 'NUM'}
+
+
+def _phrase(edit: Any, k: int) -> Tuple[int, int]:
+    """Return the [k, end) run of phrase words from `k`, with one leading preposition."""
+    doc = edit.doc
+    end = k + 1 if k < len(doc) and doc[k].pos_ == 'ADP' else k
+    end += 1 if end < len(doc) and doc[end].pos_ == 'DET' else 0
+    while end < len(doc) and edit.alive[end] and (doc[end].pos_ in _PHRASE - {'DET'}
+                                                   or edit.lower[end] in {'one', 'ones'}):
+        end += 1
+    return k, end
+
+
+def not_corrections(edit: Any, out: Normalized) -> None:
+    """Read "the cookware not the top cabinet the bottom one" as "... -> the bottom cabinet".
+
+    A spoken correction without a marker: "not" and a phrase, straight away another phrase
+    (from a determiner or a preposition) with the same head noun or "one" for it. The first
+    phrase is dropped and "one" takes its head noun; with no preposition before either
+    phrase the corrected one gets the arrow every reader takes as "goes to".
+    """
+    doc = edit.doc
+    for i in range(len(doc) - 3):
+        if not edit.alive[i] or edit.lower[i] != 'not':
+            continue
+        _, wrong_end = _phrase(edit, i + 1)
+        start, end = _phrase(edit, wrong_end)
+        if wrong_end - i < 3 or end - start < 2 or doc[start].pos_ not in {'DET', 'ADP'}:
+            continue
+        wrong_head = doc[wrong_end - 1]
+        if wrong_head.pos_ not in {'NOUN', 'PROPN'}:
+            continue
+        if edit.lower[end - 1] in {'one', 'ones'}:
+            edit.replace[end - 1] = wrong_head.text
+        elif edit.lemma[end - 1] != edit.lemma[wrong_end - 1]:
+            continue
+        dropped = edit.drop(i, wrong_end)
+        preposition = doc[i + 1].pos_ == 'ADP' or doc[start].pos_ == 'ADP' or (
+            i > 0 and doc[i - 1].pos_ == 'ADP')
+        if not preposition and i > 0 and doc[i - 1].pos_ in {'NOUN', 'PROPN'}:
+            edit.insert_before[start] = '->'
+        out.rewrites.append(Rewrite('self_repair', dropped, doc[start:end].text))

@@ -65,11 +65,12 @@ class _Edit:
 
 def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> str:
     """Apply the parse-based steps to `doc`; record each in `out`; return the new text."""
-    from planner_pkg.core.language.constructions import receptacle_subjects
+    from planner_pkg.core.language.constructions import not_corrections, receptacle_subjects
 
     edit = _Edit(doc)
     mentions = _receptacle_mentions(edit, receptacles)
     _self_repairs(edit, out)
+    not_corrections(edit, out)
     _clause_openers(edit, out)
     _tag_questions(edit, out)
     _numbers(edit, out, receptacles)
