@@ -30,11 +30,16 @@ def rules_of(text: str, revision: int, receptacles: Sequence[str] = (),
 
 
 def effective_rules(history: Sequence[str], receptacles: Sequence[str] = (),
-                    lexicon: Optional[Lexicon] = None) -> List[PreferenceRule]:
-    """Return the rules in force after every text of `history` (oldest first)."""
+                    lexicon: Optional[Lexicon] = None,
+                    first_revision: int = 0) -> List[PreferenceRule]:
+    """Return the rules in force after every text of `history` (oldest first).
+
+    `history[i]` was accepted at preference revision `first_revision + i` (0: a history that
+    starts at the summary; a forget starts it again at a later revision).
+    """
     lexicon = lexicon or load_lexicon()
     rules: List[PreferenceRule] = []
-    for revision, text in enumerate(history):
+    for revision, text in enumerate(history, start=first_revision):
         for rule in rules_of(text, revision, receptacles, lexicon):
             rules = [kept for old in rules for kept in _without(old, rule)]
             rules.append(rule)

@@ -30,6 +30,9 @@ TOPIC_GATE = '/gate_decision'
 TOPIC_PLAN = '/plan'
 TOPIC_ACTION_DONE = '/action_done'
 TOPIC_STATUS = '/planner_status'
+TOPIC_GATE_STATUS = '/gate_status'
+SERVICE_RESET = '/reset_preference'
+SERVICE_HISTORY = '/preference_history'
 
 
 def event_qos(depth: int = 10) -> QoSProfile:
@@ -46,8 +49,13 @@ def state_qos() -> QoSProfile:
                       durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
-FEEDBACK_QOS = event_qos(10)
-GATE_QOS = event_qos(10)
+# Requests and verdicts come in bursts (a flood test sends 100 a second): both ends keep up
+# to BURST_DEPTH samples, so the reliable reader acks at once and nothing is overwritten
+# while the gate works through its queue. Depth does not take part in QoS matching, so a
+# depth-10 `ros2 topic pub` still connects.
+BURST_DEPTH = 1000
+FEEDBACK_QOS = event_qos(BURST_DEPTH)
+GATE_QOS = event_qos(BURST_DEPTH)
 ACTION_DONE_QOS = event_qos(50)
 STATE_QOS = state_qos()
 

@@ -1,14 +1,20 @@
 """`say "text"`: publish one /user_feedback, print the gate's decision and the new plan's diff.
 
 The stand-in for `ros2 topic pub --once /user_feedback std_msgs/msg/String "{data: ...}"`
-where ros2cli is absent. Exit codes: 0 the request was taken (new plan printed, or a
-rephrasing), 1 the gate rejected it (reason printed), 2 no gate answered within --timeout,
+where ros2cli is absent. It publishes only once the semantic gate says `ready` on the
+latched /gate_status and both topics are matched, so a request is never sent into
+discovery. `say --history` prints the gate's recorded preference history, `say --forget`
+goes back to the example summary (both services of the gate). Exit codes: 0 the request was
+taken (new plan printed, or a rephrasing; history printed; preference reset), 1 the gate
+rejected it (reason printed) or refused the reset, 2 no gate answered within --timeout,
 3 the gate accepted it but no plan for it arrived within --plan-timeout.
 """
 
 from __future__ import annotations
 
 import argparse
+import datetime
+import json
 import sys
 import time
 from typing import Any, List, Optional, Sequence
@@ -20,13 +26,17 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.utilities import remove_ros_args
 from std_msgs.msg import String
+from std_srvs.srv import Trigger
 
 from planner_pkg.nodes.common import (
     FEEDBACK_QOS,
     GATE_QOS,
+    SERVICE_HISTORY,
+    SERVICE_RESET,
     STATE_QOS,
     TOPIC_FEEDBACK,
     TOPIC_GATE,
+    TOPIC_GATE_STATUS,
     TOPIC_PLAN,
     TOPIC_STATUS,
 )
@@ -46,13 +56,51 @@ class SayNode(Node):
         self.decisions: List[GateDecision] = []
         self.plans: List[PlanMsg] = []
         self.status: Optional[PlannerStatus] = None
+        self.gate_status: Optional[PlannerStatus] = None
         self.publisher = self.create_publisher(String, TOPIC_FEEDBACK, FEEDBACK_QOS)
-        self.create_subscription(GateDecision, TOPIC_GATE, self.decisions.append, GATE_QOS)
+        self.decision_sub = self.create_subscription(GateDecision, TOPIC_GATE,
+                                                     self.decisions.append, GATE_QOS)
         self.create_subscription(PlanMsg, TOPIC_PLAN, self.plans.append, STATE_QOS)
         self.create_subscription(PlannerStatus, TOPIC_STATUS, self._on_status, STATE_QOS)
+        self.create_subscription(PlannerStatus, TOPIC_GATE_STATUS, self._on_gate_status,
+                                 STATE_QOS)
 
     def _on_status(self, msg: PlannerStatus) -> None:
         self.status = msg
+
+    def _on_gate_status(self, msg: PlannerStatus) -> None:
+        self.gate_status = msg
+
+    def gate_ready(self) -> bool:
+        """Return True when the gate said `ready` and both request topics are matched."""
+        return (self.gate_status is not None and self.gate_status.state == 'ready'
+                and self.publisher.get_subscription_count() > 0
+                and self.decision_sub.get_publisher_count() > 0)
+
+    def wait_for_gate(self, timeout: float) -> Optional[str]:
+        """Wait until the gate is ready; return None, or why it is not (one sentence)."""
+        if self.spin_until(self.gate_ready, timeout):
+            return None
+        if self.gate_status is None:
+            return (f'no semantic_gate is listening on {TOPIC_FEEDBACK} after {timeout:g} s '
+                    '(nothing on /gate_status); is the graph running (bringup, or '
+                    'planner-demo --interactive) on this ROS_DOMAIN_ID?')
+        if self.gate_status.state != 'ready':
+            return (f'the semantic_gate is still {self.gate_status.state} after {timeout:g} s '
+                    f'({self.gate_status.detail}); try a longer --timeout')
+        return (f'the semantic_gate is ready but {TOPIC_FEEDBACK} or {TOPIC_GATE} did not '
+                f'connect within {timeout:g} s')
+
+    def call(self, service: str, timeout: float) -> Optional[Trigger.Response]:
+        """Call one of the gate's Trigger services; None when it does not answer in time."""
+        client = self.create_client(Trigger, service)
+        deadline = time.monotonic() + timeout
+        if not client.wait_for_service(timeout_sec=timeout):
+            return None
+        future = client.call_async(Trigger.Request())
+        if not self.spin_until(future.done, max(0.0, deadline - time.monotonic()) + 5.0):
+            return None
+        return future.result()
 
     def current_plan(self, timeout: float) -> Optional[PlanMsg]:
         """Return the plan the robot follows now (None when the replanner has published none).
@@ -84,15 +132,25 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
         prog='say', description='Send one request to the tidying robot on /user_feedback and '
         'print the semantic gate decision and, if it is new, the new plan as a diff. '
         'Exit codes: 0 taken, 1 rejected, 2 no gate answered, 3 no plan arrived.')
-    parser.add_argument('text', help='the request, e.g. "put the toys on the shelf"')
-    parser.add_argument('--timeout', type=float, default=10.0,
-                        help='seconds to wait for a semantic_gate to listen and answer '
-                        '(default 10)')
+    parser.add_argument('text', nargs='?', default=None,
+                        help='the request, e.g. "put the toys on the shelf"')
+    parser.add_argument('--timeout', type=float, default=30.0,
+                        help='seconds to wait for the semantic_gate to be ready and answer '
+                        '(default 30)')
     parser.add_argument('--plan-timeout', type=float, default=60.0,
                         help='seconds to wait for the plan of an accepted request (default 60)')
     parser.add_argument('--no-plan', action='store_true',
                         help='print the gate decision only, do not wait for the plan')
-    return parser.parse_args(list(argv))
+    parser.add_argument('--history', action='store_true',
+                        help="print the gate's recorded preference history and exit")
+    parser.add_argument('--forget', action='store_true',
+                        help='go back to the example summary (recorded in the history; the '
+                        'robot replans) and exit')
+    options = parser.parse_args(list(argv))
+    wanted = [options.text is not None, options.history, options.forget]
+    if sum(wanted) != 1:
+        parser.error('give one request text, or --history, or --forget')
+    return options
 
 
 def _normal(text: str) -> str:
@@ -148,15 +206,45 @@ def _print_plan(plan: PlanMsg, previous: Optional[PlanMsg], latency: float, out)
             print(line, file=out)
 
 
+def format_history(answer: dict) -> List[str]:
+    """Return the lines `say --history` prints for the gate's /preference_history answer."""
+    lines = [f'preference history ({answer.get("state_file", "?")}), current revision '
+             f'{answer.get("revision", -1)}:']
+    for entry in answer.get('entries', []):
+        when = datetime.datetime.fromtimestamp(entry['created']).strftime('%Y-%m-%d %H:%M:%S')
+        what = ('back to the example summary' if entry['kind'] == 'forget'
+                else json.dumps(entry['text'], ensure_ascii=False))
+        lines.append(f'  {entry["revision"]:>4}  {when}  {entry["kind"]:<8} {what}')
+    if not answer.get('entries'):
+        lines.append('  (nothing recorded yet)')
+    return lines
+
+
+def run_service(node: SayNode, options: argparse.Namespace, out=sys.stdout) -> int:
+    """Do --history or --forget through the gate's services; return the exit code."""
+    service = SERVICE_HISTORY if options.history else SERVICE_RESET
+    response = node.call(service, options.timeout)
+    if response is None:
+        print(f'say: no semantic_gate answered {service} within {options.timeout:g} s; is the '
+              'graph running on this ROS_DOMAIN_ID?', file=sys.stderr)
+        return EXIT_NO_GATE
+    if options.history:
+        for line in format_history(json.loads(response.message)):
+            print(line, file=out)
+        return EXIT_OK
+    print(f'{"forgot" if response.success else "not reset"}: {response.message}', file=out)
+    return EXIT_OK if response.success else EXIT_REJECTED
+
+
 def run(node: SayNode, options: argparse.Namespace, out=sys.stdout) -> int:
     """Publish the request, wait for the answers, print them; return the exit code."""
-    if not node.spin_until(lambda: node.publisher.get_subscription_count() > 0,
-                           options.timeout):
-        print(f'say: no semantic_gate is listening on {TOPIC_FEEDBACK} after '
-              f'{options.timeout:g} s; is the graph running (bringup, or planner-demo '
-              '--interactive) on this ROS_DOMAIN_ID?', file=sys.stderr)
+    if options.history or options.forget:
+        return run_service(node, options, out)
+    problem = node.wait_for_gate(options.timeout)
+    if problem is not None:
+        print(f'say: {problem}', file=sys.stderr)
         return EXIT_NO_GATE
-    previous = node.current_plan(options.timeout)
+    previous = None if options.no_plan else node.current_plan(options.timeout)
     seen = len(node.decisions)
     node.publisher.publish(String(data=options.text))
     started = time.monotonic()

@@ -1,39 +1,65 @@
 """The semantic_gate node: decides whether each /user_feedback is new, a rephrasing, or rejected.
 
-It publishes a /gate_decision for every message and, only for a `new` request, the next
-/preference revision (the merged history: old rules hold where the new request is silent),
-with the effective rules read from it (`planner_pkg.gate.rules`).
+Every /user_feedback message gets exactly one /gate_decision. The subscription takes it on
+the executor thread into a bounded queue (`queue_size`) that one worker thread decides in
+order, so a burst never waits behind a decision; when the queue is full the request is
+answered at once `rejected`/`overloaded`. Requests that arrive while the models load are
+held and decided once the gate is ready; the latched /gate_status says `starting`, then
+`ready` (what `say` waits for).
+
+Only a `new` request makes the next /preference revision (the merged history: old rules hold
+where the new request is silent), with the effective rules read from it
+(`planner_pkg.gate.rules`). Every revision is committed to the household's state database
+(`planner_pkg.runtime.preference_store`) before it is published; on restart the gate
+restores the full history and reconciles with the latched /preference (the highest revision
+wins). The services /reset_preference (back to the example summary, recorded) and
+/preference_history (the recorded revisions as JSON) are `std_srvs/srv/Trigger`.
 The decision itself is `planner_pkg.gate.SemanticGate` (pure Python).
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+import json
 import os
 import threading
 from typing import Any, List, Optional
 
-from planner_msgs.msg import GateDecision
+from planner_msgs.msg import GateDecision, PlannerStatus
 from planner_msgs.msg import Preference as PreferenceMsg
 from planner_msgs.msg import Scene as SceneMsg
 from rclpy.node import Node
 from std_msgs.msg import String
+from std_srvs.srv import Trigger
 
 from planner_pkg.core.embeddings import minilm_path, shared_embedder
 from planner_pkg.core.protocols import Gate
 from planner_pkg.core.types import Preference
 from planner_pkg.gate.rules import effective_rules
+from planner_pkg.gate.text import strip_controls
 from planner_pkg.nodes.common import (
     FEEDBACK_QOS,
     GATE_QOS,
+    SERVICE_HISTORY,
+    SERVICE_RESET,
     STATE_QOS,
     TOPIC_FEEDBACK,
     TOPIC_GATE,
+    TOPIC_GATE_STATUS,
     TOPIC_PREFERENCE,
     TOPIC_SCENE,
     run_node,
 )
-from planner_pkg.nodes.conversions import gate_decision_msg, preference_from_msg, preference_to_msg
+from planner_pkg.nodes.conversions import (
+    gate_decision_msg,
+    preference_from_msg,
+    preference_to_msg,
+    status_msg,
+)
 from planner_pkg.nodes.parameters import ParamSpec, declare_parameters
+from planner_pkg.runtime.preference_store import PreferenceStore
+from planner_pkg.runtime.state import resolve_state_dir
+from planner_pkg.runtime.work_queue import WorkQueue
 
 NODE_NAME = 'semantic_gate'
 
@@ -46,8 +72,29 @@ PARAMS = [
               '`make mpnet`) or a sentence-transformers folder; "" = $PLANNER_EMBEDDING_MODEL, '
               'else minilm. The shipped thresholds are calibrated for minilm.'),
     ParamSpec('warm_up', True, 'Load the sentence-embedding model at start-up instead of on '
-              'the first request.'),
+              'the first request (requests that arrive meanwhile are held, then decided).'),
+    ParamSpec('queue_size', 200, 'Requests waiting for a decision at most; one more is '
+              'answered rejected/overloaded at once.', low=1, high=100000),
+    ParamSpec('state_dir', '', 'Where the preference history is kept (semantic_gate.sqlite3); '
+              '"" = $PLANNER_STATE_DIR, else ~/.local/share/planner_pkg/<household>; '
+              '"none" = keep nothing (in memory).'),
+    ParamSpec('household', 'default', 'Whose profile: the folder name under '
+              '~/.local/share/planner_pkg when state_dir and $PLANNER_STATE_DIR are unset.'),
 ]
+
+NEW, REJECTED, OVERLOADED = 'new', 'rejected', 'overloaded'
+
+
+@dataclass
+class Verdict:
+    """A decision the node makes itself (overloaded, shutting down, internal error)."""
+
+    decision: str
+    reason: str
+    text: str
+    similarity: float = 0.0
+    matched: str = ''
+    flags: List[str] = field(default_factory=list)
 
 
 def build_gate(values: dict, logger=None) -> Gate:
@@ -78,64 +125,185 @@ def build_gate(values: dict, logger=None) -> Gate:
 class SemanticGateNode(Node):
     """Gate /user_feedback; publish /gate_decision and, on `new`, /preference."""
 
-    def __init__(self, gate: Optional[Gate] = None, **node_kwargs: Any) -> None:
+    def __init__(self, gate: Optional[Gate] = None, store: Optional[PreferenceStore] = None,
+                 **node_kwargs: Any) -> None:
         super().__init__(NODE_NAME, **node_kwargs)
         self.params = declare_parameters(self, PARAMS)
+        self.store = store if store is not None else PreferenceStore.open(
+            resolve_state_dir(self.params['state_dir'], self.params['household']))
         self.gate = gate if gate is not None else build_gate(self.params, self.get_logger())
-        self._lock = threading.Lock()
-        self.preference: Optional[Preference] = None
+        self._lock = threading.RLock()          # preference, receptacles, store, publishing
+        self._closing = False
+        self.preference: Optional[Preference] = self.store.latest()
+        self.seen_revision = -1                 # the newest revision seen on /preference
         self.receptacles: List[str] = []
         self._preference_pub = self.create_publisher(PreferenceMsg, TOPIC_PREFERENCE,
                                                      STATE_QOS)
         self._decision_pub = self.create_publisher(GateDecision, TOPIC_GATE, GATE_QOS)
+        self._status_pub = self.create_publisher(PlannerStatus, TOPIC_GATE_STATUS, STATE_QOS)
+        self.queue: WorkQueue[str] = WorkQueue(
+            self._decide, self.params['queue_size'], name='gate',
+            prepare=self._warm_up if self.params['warm_up'] else None, on_ready=self._on_ready)
+        self._publish_status()
         self.create_subscription(PreferenceMsg, TOPIC_PREFERENCE, self._on_preference,
                                  STATE_QOS)
         self.create_subscription(SceneMsg, TOPIC_SCENE, self._on_scene, STATE_QOS)
         self.create_subscription(String, TOPIC_FEEDBACK, self._on_feedback, FEEDBACK_QOS)
-        if self.params['warm_up']:
-            self._warm_up()
-        self.get_logger().info('semantic gate ready')
+        self.create_service(Trigger, SERVICE_RESET, self._on_reset)
+        self.create_service(Trigger, SERVICE_HISTORY, self._on_history)
+        restored = self.preference.revision if self.preference is not None else 'none'
+        self.get_logger().info(f'semantic gate starting: history in {self.store.path} '
+                               f'(restored revision {restored})')
+        self.queue.start()
 
+    # -- readiness ----------------------------------------------------------------------
     def _warm_up(self) -> None:
         try:
             self.gate.warm_up()
         except Exception as exc:  # noqa: BLE001 - warm-up is an optimisation only
             self.get_logger().warning(f'warm-up skipped: {exc}')
 
-    def _on_preference(self, msg: PreferenceMsg) -> None:
+    def _on_ready(self) -> None:
+        """Announce the restored preference (unless a newer one was seen), then readiness."""
         with self._lock:
-            if self.preference is None or msg.revision > self.preference.revision:
-                self.preference = preference_from_msg(msg)
+            restored = self.preference
+            if restored is not None and restored.revision > max(0, self.seen_revision):
+                self._publish(self._preference_pub, preference_to_msg(restored))
+            self._publish_status()
+        self.get_logger().info('semantic gate ready')
+
+    def _publish_status(self) -> None:
+        state = 'ready' if self.queue.ready.is_set() else 'starting'
+        revision = self.preference.revision if self.preference is not None else 0
+        detail = (f'history in {self.store.path}' if state == 'ready' else
+                  'loading the models; requests are held and decided once ready')
+        self._publish(self._status_pub, status_msg(state, revision, revision, detail))
+
+    def _publish(self, publisher, msg) -> None:
+        if self._closing or not self.context.ok():
+            return
+        try:
+            publisher.publish(msg)
+        except Exception as exc:  # noqa: BLE001 - a shutdown race must not kill the worker
+            self.get_logger().warning(f'publish on {publisher.topic_name} failed: {exc}')
+
+    # -- inputs -------------------------------------------------------------------------
+    def _on_preference(self, msg: PreferenceMsg) -> None:
+        """Reconcile with /preference: the highest revision wins, and is recorded."""
+        incoming = preference_from_msg(msg)
+        with self._lock:
+            self.seen_revision = max(self.seen_revision, incoming.revision)
+            if incoming.source == 'summary' and incoming.revision == 0:
+                self.store.remember_summary(incoming)
+            if self.preference is not None and incoming.revision <= self.preference.revision:
+                return
+            kind = 'summary' if incoming.revision == 0 else 'adopted'
+            said = incoming.history[-1] if incoming.history else incoming.text
+            self.store.record(incoming, kind, said)
+            self.preference = incoming
+            self._publish_status()
 
     def _on_scene(self, msg: SceneMsg) -> None:
         with self._lock:
             self.receptacles = list(msg.receptacles)
 
     def _on_feedback(self, msg: String) -> None:
+        """Queue the request for the worker; answer `overloaded` at once when it is full."""
+        if self.queue.submit(msg.data):
+            return
+        self._answer(Verdict(REJECTED, OVERLOADED, strip_controls(msg.data)[:500]))
+        self.get_logger().warning(f'gate queue full ({self.queue.capacity} waiting): '
+                                  'requests are rejected as overloaded',
+                                  throttle_duration_sec=5.0)
+
+    # -- decisions ----------------------------------------------------------------------
+    def _decide(self, text: str) -> None:
+        """Decide one request against the current preference; commit and answer it."""
         with self._lock:
             current = self.preference or Preference(text='', revision=0, history=[])
             receptacles = list(self.receptacles)
-        result = self.gate.decide(msg.data, current, receptacles)
-        revision = 0
-        if result.decision == 'new':
-            if self.preference is None:
-                nxt = Preference(text=result.text, revision=1, source='feedback',
-                                 history=[result.text])
-            else:
-                nxt = current.with_update(result.text)
-            nxt.rules = effective_rules(nxt.history, receptacles)
-            with self._lock:
-                self.preference = nxt
-            revision = nxt.revision
-            self._preference_pub.publish(preference_to_msg(nxt))
-        decision = gate_decision_msg(result, revision)
-        decision.header.stamp = self.get_clock().now().to_msg()
-        self._decision_pub.publish(decision)
+            try:
+                result = self.gate.decide(text, current, receptacles)
+                revision = self._accept(result, receptacles) if result.decision == NEW else 0
+            except Exception as exc:  # noqa: BLE001 - every request gets its answer
+                self.get_logger().error(f'deciding a request failed: {exc!r}')
+                result = Verdict(REJECTED, 'internal_error',
+                                 text[:500] if isinstance(text, str) else '')
+                revision = 0
+            self._answer(result, revision)
         detail = f' -> preference revision {revision}' if revision else ''
         matched = f', matched {result.matched!r}' if result.matched else ''
         self.get_logger().info(f'{result.decision} ({result.reason}, similarity '
                                f'{result.similarity:.2f}{matched}){detail}: '
                                f'{result.text[:80]!r}')
+
+    def _accept(self, result: Any, receptacles: List[str]) -> int:
+        """Record and publish the next revision for an accepted request; return it."""
+        if self.preference is None:
+            nxt = Preference(text=result.text, revision=max(1, self.store.revision() + 1),
+                             source='feedback', history=[result.text])
+        else:
+            nxt = self.preference.with_update(result.text)
+        self._commit(nxt, 'request', result.text, receptacles)
+        return nxt.revision
+
+    def _commit(self, nxt: Preference, kind: str, text: str, receptacles: List[str]) -> None:
+        """Read `nxt`'s rules, record it (durable first), adopt and publish it."""
+        nxt.rules = effective_rules(nxt.history, receptacles,
+                                    first_revision=max(0, nxt.revision - len(nxt.history) + 1))
+        self.store.record(nxt, kind, text)
+        self.preference = nxt
+        self._publish(self._preference_pub, preference_to_msg(nxt))
+        self._publish_status()
+
+    def _answer(self, result: Any, revision: int = 0) -> None:
+        decision = gate_decision_msg(result, revision)
+        decision.header.stamp = self.get_clock().now().to_msg()
+        self._publish(self._decision_pub, decision)
+
+    # -- services -----------------------------------------------------------------------
+    def _on_reset(self, request: Trigger.Request, response: Trigger.Response
+                  ) -> Trigger.Response:
+        """Go back to the example summary as a new revision (recorded, nothing deleted)."""
+        with self._lock:
+            summary = self.store.summary()
+            if summary is None:
+                response.success = False
+                response.message = ('no example summary has been seen on /preference yet; '
+                                    'there is nothing to go back to')
+                return response
+            current = self.preference.revision if self.preference is not None else 0
+            forgotten = len(self.preference.updates) if self.preference is not None else 0
+            nxt = Preference(text=summary.text, revision=max(current, self.store.revision()) + 1,
+                             source='summary', history=[summary.text],
+                             examples=list(summary.examples))
+            self._commit(nxt, 'forget', summary.text, list(self.receptacles))
+        self.get_logger().info(f'preference reset to the example summary: revision '
+                               f'{nxt.revision} ({forgotten} requests forgotten)')
+        response.success = True
+        response.message = (f'preference revision {nxt.revision}: back to the example summary '
+                            f'({forgotten} requests forgotten; the history keeps them)')
+        return response
+
+    def _on_history(self, request: Trigger.Request, response: Trigger.Response
+                    ) -> Trigger.Response:
+        """Answer the recorded revisions as JSON (`say --history` prints them)."""
+        with self._lock:
+            entries = [entry.to_dict() for entry in self.store.entries()]
+            revision = self.preference.revision if self.preference is not None else -1
+        response.success = True
+        response.message = json.dumps({'revision': revision, 'state_file': self.store.path,
+                                       'entries': entries})
+        return response
+
+    def destroy_node(self) -> None:
+        """Stop the worker; answer what it never reached (`shutting_down`); close the store."""
+        for text in self.queue.stop(timeout=5.0):
+            self._answer(Verdict(REJECTED, 'shutting_down', strip_controls(text)[:500]))
+        with self._lock:
+            self._closing = True
+            self.store.db.close()
+        super().destroy_node()
 
 
 def main(args=None) -> None:
