@@ -23,7 +23,14 @@ semantic_gate:
     # Sentence encoder: minilm, mpnet (after `make mpnet`) or a folder
     # ('' = $PLANNER_EMBEDDING_MODEL, else minilm). The thresholds are calibrated for minilm.
     embedding_model: ''
+    # Load the models at start-up; requests that arrive meanwhile are held, then decided.
     warm_up: true
+    # Requests waiting for a decision at most; one more is answered rejected/overloaded.
+    queue_size: 200
+    # The preference history (semantic_gate.sqlite3): '' = $PLANNER_STATE_DIR, else
+    # ~/.local/share/planner_pkg/<household>; 'none' keeps nothing.
+    state_dir: ''
+    household: default
 
 replanner:
   ros__parameters:
