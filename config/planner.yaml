@@ -27,6 +27,8 @@ semantic_gate:
     warm_up: true
     # Requests waiting for a decision at most; one more is answered rejected/overloaded.
     queue_size: 200
+    # Seconds a request may wait once the gate is ready; longer: overloaded (0 = no limit).
+    max_wait: 5.0
     # The preference history (semantic_gate.sqlite3): '' = $PLANNER_STATE_DIR, else
     # ~/.local/share/planner_pkg/<household>; 'none' keeps nothing.
     state_dir: ''

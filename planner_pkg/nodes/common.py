@@ -83,6 +83,11 @@ def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None) -
             executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except RuntimeError:
+        # Ctrl-C shuts the context down from the signal handler; a message being taken at
+        # that moment fails with a RuntimeError instead of ExternalShutdownException.
+        if node.context.ok():
+            raise
     finally:
         if executor is not None:
             executor.shutdown(timeout_sec=1.0)

@@ -23,7 +23,8 @@ from dataclasses import dataclass, field
 import json
 import os
 import threading
-from typing import Any, List, Optional
+import time
+from typing import Any, List, Optional, Tuple
 
 from planner_msgs.msg import GateDecision, PlannerStatus
 from planner_msgs.msg import Preference as PreferenceMsg
@@ -75,6 +76,9 @@ PARAMS = [
               'the first request (requests that arrive meanwhile are held, then decided).'),
     ParamSpec('queue_size', 200, 'Requests waiting for a decision at most; one more is '
               'answered rejected/overloaded at once.', low=1, high=100000),
+    ParamSpec('max_wait', 5.0, 'Seconds a request may wait in the queue once the gate is '
+              'ready; one that waited longer is answered rejected/overloaded instead of '
+              'decided late. 0 = no limit.', low=0.0, high=3600.0),
     ParamSpec('state_dir', '', 'Where the preference history is kept (semantic_gate.sqlite3); '
               '"" = $PLANNER_STATE_DIR, else ~/.local/share/planner_pkg/<household>; '
               '"none" = keep nothing (in memory).'),
@@ -141,7 +145,8 @@ class SemanticGateNode(Node):
                                                      STATE_QOS)
         self._decision_pub = self.create_publisher(GateDecision, TOPIC_GATE, GATE_QOS)
         self._status_pub = self.create_publisher(PlannerStatus, TOPIC_GATE_STATUS, STATE_QOS)
-        self.queue: WorkQueue[str] = WorkQueue(
+        self._ready_at = 0.0
+        self.queue: WorkQueue[Tuple[str, float]] = WorkQueue(
             self._decide, self.params['queue_size'], name='gate',
             prepare=self._warm_up if self.params['warm_up'] else None, on_ready=self._on_ready)
         self._publish_status()
@@ -165,6 +170,7 @@ class SemanticGateNode(Node):
 
     def _on_ready(self) -> None:
         """Announce the restored preference (unless a newer one was seen), then readiness."""
+        self._ready_at = time.monotonic()
         with self._lock:
             restored = self.preference
             if restored is not None and restored.revision > max(0, self.seen_revision):
@@ -209,16 +215,25 @@ class SemanticGateNode(Node):
 
     def _on_feedback(self, msg: String) -> None:
         """Queue the request for the worker; answer `overloaded` at once when it is full."""
-        if self.queue.submit(msg.data):
+        if self.queue.submit((msg.data, time.monotonic())):
             return
-        self._answer(Verdict(REJECTED, OVERLOADED, strip_controls(msg.data)[:500]))
-        self.get_logger().warning(f'gate queue full ({self.queue.capacity} waiting): '
-                                  'requests are rejected as overloaded',
+        self._shed(msg.data, f'gate queue full ({self.queue.capacity} waiting)')
+
+    def _shed(self, text: str, why: str) -> None:
+        """Answer `text` rejected/overloaded without deciding it."""
+        self._answer(Verdict(REJECTED, OVERLOADED, strip_controls(text)[:500]))
+        self.get_logger().warning(f'{why}: requests are rejected as overloaded',
                                   throttle_duration_sec=5.0)
 
     # -- decisions ----------------------------------------------------------------------
-    def _decide(self, text: str) -> None:
+    def _decide(self, item: Tuple[str, float]) -> None:
         """Decide one request against the current preference; commit and answer it."""
+        text, arrived = item
+        waited = time.monotonic() - max(arrived, self._ready_at)
+        if 0 < self.params['max_wait'] < waited:
+            self._shed(text, f'a request waited {waited:.1f} s (max_wait '
+                       f'{self.params["max_wait"]:g} s)')
+            return
         with self._lock:
             current = self.preference or Preference(text='', revision=0, history=[])
             receptacles = list(self.receptacles)
@@ -298,7 +313,7 @@ class SemanticGateNode(Node):
 
     def destroy_node(self) -> None:
         """Stop the worker; answer what it never reached (`shutting_down`); close the store."""
-        for text in self.queue.stop(timeout=5.0):
+        for text, _arrived in self.queue.stop(timeout=5.0):
             self._answer(Verdict(REJECTED, 'shutting_down', strip_controls(text)[:500]))
         with self._lock:
             self._closing = True

@@ -211,6 +211,10 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
                         help='skip the per-step PNG snapshots (faster)')
     parser.add_argument('--timeout', type=float, default=600.0,
                         help='give up after this many seconds (default 600)')
+    parser.add_argument('--state-dir', default='',
+                        help='durable node state (the preference history) for this run '
+                        '(default: a fresh <run folder>/state, so every run starts from the '
+                        'example summary; give a fixed folder to keep a profile across runs)')
     parser.add_argument('--verbose', action='store_true',
                         help="also show the nodes' own INFO logs (default: warnings only, so "
                         'the timeline reads on its own; --interactive always shows them)')
@@ -218,9 +222,10 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
 
 
 def _ros_overrides(options: argparse.Namespace, examples_path: str, scene: str,
-                   steps_dir: str) -> List[str]:
+                   steps_dir: str, state_dir: str) -> List[str]:
     args = ['--ros-args', '-p', f'backend:={options.backend}',
-            '-p', f'examples_file:={examples_path}', '-p', f'gui:={str(options.gui).lower()}']
+            '-p', f'examples_file:={examples_path}', '-p', f'gui:={str(options.gui).lower()}',
+            '-p', f'state_dir:={state_dir}']
     if scene:
         args += ['-p', f'scene_file:={scene}']
     if steps_dir:
@@ -347,8 +352,9 @@ def main(args=None) -> None:
     skip_steps = options.no_snapshots or options.interactive
     steps_dir = '' if skip_steps else os.path.join(folder, 'steps')
     os.makedirs(folder, exist_ok=True)
+    state_dir = os.path.abspath(options.state_dir or os.path.join(folder, 'state'))
     ros_args = graph_args(args, extra=_ros_overrides(options, examples_path, spec['scene'],
-                                                     steps_dir))
+                                                     steps_dir, state_dir))
     started = time.monotonic()
     quiet_libraries()
     rclpy.init(args=ros_args)
