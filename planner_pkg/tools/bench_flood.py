@@ -26,7 +26,7 @@ import tempfile
 import time
 from typing import Any, Dict, List
 
-from planner_pkg.tools.bench_graph import percentile, requests
+from planner_pkg.tools.bench_graph import _Probe, percentile, requests
 
 SUMMARY = ('Put the toys in the storage box, the books on the shelf, the cups on the tray and '
            'everything else in the bin.')
@@ -43,45 +43,29 @@ def memory_kb(pid: int) -> Dict[str, int]:
     return out
 
 
-class FloodProbe:
-    """A node of the benchmark's own: publishes the summary and the flood, records answers."""
+class FloodProbe(_Probe):
+    """The benchmark's node: publishes the summary and the flood, records answers and status."""
 
     def __init__(self, domain: int) -> None:
-        from planner_msgs.msg import GateDecision, PlannerStatus
+        from planner_msgs.msg import PlannerStatus
         from planner_msgs.msg import Preference as PreferenceMsg
-        import rclpy
-        from rclpy.executors import SingleThreadedExecutor
-        from std_msgs.msg import String
 
         from planner_pkg.core.types import Preference
         from planner_pkg.nodes import common
         from planner_pkg.nodes.conversions import preference_to_msg
 
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context, domain_id=domain)
-        self.node = rclpy.create_node('flood_probe', context=self.context)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
-        self.answers: List[Any] = []
+        super().__init__(domain)
         self.status: List[Any] = []
-        self.node.create_subscription(GateDecision, common.TOPIC_GATE,
-                                      lambda m: self.answers.append((time.monotonic(), m)),
-                                      common.GATE_QOS)
         self.node.create_subscription(PlannerStatus, common.TOPIC_GATE_STATUS,
                                       self.status.append, common.STATE_QOS)
         self.summary = self.node.create_publisher(PreferenceMsg, common.TOPIC_PREFERENCE,
                                                   common.STATE_QOS)
         self.summary.publish(preference_to_msg(Preference(SUMMARY, history=[SUMMARY])))
-        self.pub = self.node.create_publisher(String, common.TOPIC_FEEDBACK,
-                                              common.FEEDBACK_QOS)
-        self.message = String
 
-    def spin_until(self, pred, timeout: float) -> bool:
-        """Spin until `pred()` holds or `timeout` seconds pass; return `pred()`."""
-        deadline = time.monotonic() + timeout
-        while not pred() and time.monotonic() < deadline:
-            self.executor.spin_once(timeout_sec=0.005)
-        return pred()
+    @property
+    def answers(self) -> List[Any]:
+        """Return (arrival time, decision) pairs, in arrival order."""
+        return list(zip(self.decision_times, self.decisions))
 
     def ready(self) -> bool:
         """Return True once the gate said ready and listens to the probe."""
@@ -98,14 +82,6 @@ class FloodProbe:
             sent[text] = time.monotonic()
             self.pub.publish(self.message(data=text))
         return sent
-
-    def close(self) -> None:
-        """Destroy the probe and its context."""
-        import rclpy
-
-        self.executor.shutdown()
-        self.node.destroy_node()
-        rclpy.try_shutdown(context=self.context)
 
 
 def _start_gate(folder: str, domain: int, rate_limit: int, queue_size: int) -> subprocess.Popen:
@@ -152,7 +128,7 @@ def run(options: argparse.Namespace, folder: str) -> Dict[str, Any]:
             started = time.monotonic()
             sent = probe.flood(texts, options.rate)
             flood_s = time.monotonic() - started
-            probe.spin_until(lambda: len(probe.answers) >= len(texts), options.drain_timeout)
+            probe.spin_until(lambda: len(probe.decisions) >= len(texts), options.drain_timeout)
             drained_s = time.monotonic() - started
             after = memory_kb(gate.pid)
         finally:

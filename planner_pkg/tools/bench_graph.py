@@ -115,7 +115,8 @@ class _Probe:
         self.node.create_subscription(Plan, common.TOPIC_PLAN,
                                       lambda m: self.plans.append((time.monotonic(), m)),
                                       common.STATE_QOS)
-        self.node.create_subscription(GateDecision, common.TOPIC_GATE, self.decisions.append,
+        self.decision_times: List[float] = []
+        self.node.create_subscription(GateDecision, common.TOPIC_GATE, self._on_decision,
                                       common.GATE_QOS)
         self.node.create_subscription(ActionDone, common.TOPIC_ACTION_DONE, self.done.append,
                                       common.ACTION_DONE_QOS)
@@ -123,11 +124,15 @@ class _Probe:
                                               common.FEEDBACK_QOS)
         self.message = String
 
+    def _on_decision(self, msg) -> None:
+        self.decision_times.append(time.monotonic())
+        self.decisions.append(msg)
+
     def spin_until(self, pred, timeout: float) -> bool:
         """Spin until `pred()` holds or `timeout` seconds pass; return `pred()`."""
         deadline = time.monotonic() + timeout
         while not pred() and time.monotonic() < deadline:
-            self.executor.spin_once(timeout_sec=0.01)
+            self.executor.spin_once(timeout_sec=0.005)
         return pred()
 
     def plan_latency(self, text: str) -> Optional[float]:
