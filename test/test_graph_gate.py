@@ -98,7 +98,8 @@ def test_a_flood_gets_exactly_one_answer_per_request_and_sheds_with_a_reason(gra
                if d.reason == 'overloaded')
 
 
-def test_requests_sent_before_ready_are_held_and_answered(graph):  # noqa: F811
+def test_requests_sent_as_soon_as_the_gate_subscribes_are_all_answered(graph):  # noqa: F811
+    """Usually sent during warm-up (/gate_status `starting`); test_node_gate holds it for sure."""
     start_gate(graph)
     graph.spin_until(lambda: graph.probe.feedback.get_subscription_count() > 0, 90,
                      'the gate to subscribe')

@@ -44,3 +44,13 @@ def test_say_without_a_gate_exits_2_with_a_clear_message():
         alone = say(domain, '--timeout', '2', 'put the toys on the shelf', timeout=60)
     assert alone.returncode == 2
     assert 'no semantic_gate is listening' in alone.stderr
+
+
+def test_say_history_and_forget_without_a_gate_exit_2():
+    with rosenv.isolated_domain() as domain:
+        for flag in ('--history', '--forget'):
+            alone = say(domain, '--timeout', '2', flag, timeout=60)
+            assert alone.returncode == 2, alone.stdout + alone.stderr
+            assert 'no semantic_gate answered' in alone.stderr
+    both = say(0, '--history', 'put the toys on the shelf', timeout=60)
+    assert both.returncode == 2 and 'give one request text' in both.stderr
