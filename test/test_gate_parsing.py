@@ -113,3 +113,13 @@ def test_british_and_american_words_fold_together():
 def test_not_there_negates_the_last_receptacle():
     assert rules('Keep the boots in the hall cupboard? No, not there.') == [
         (('boot',), 'hall cupboard', False), (('boot',), 'hall cupboard', True)]
+
+
+def test_a_scene_name_ending_in_one_is_not_the_one_before_it():
+    from planner_pkg.gate.parsing import parse_request
+
+    request = parse_request('the bottles go in bin two and the cans in bin one',
+                            ['bin one', 'bin two'])
+    assert [a.receptacle_text for a in request.assignments] == ['bin two', 'bin one']
+    again = parse_request('the mugs go in the left cabinet and the cups in the right one')
+    assert [a.receptacle_text for a in again.assignments] == ['left cabinet', 'right cabinet']

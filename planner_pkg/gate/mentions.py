@@ -140,10 +140,13 @@ def _noun_mentions(toks: Sequence[str], known: FrozenSet[Tuple[str, ...]],
     return mentions
 
 
-def resolve_receptacle(words: Tuple[str, ...], previous: Optional[Tuple[str, ...]]
-                       ) -> Tuple[str, ...]:
-    """Complete "the other one", "the left" with the previous receptacle's head noun."""
-    if not previous:
+def resolve_receptacle(words: Tuple[str, ...], previous: Optional[Tuple[str, ...]],
+                       known: FrozenSet[Tuple[str, ...]] = frozenset()) -> Tuple[str, ...]:
+    """Complete "the other one", "the left" with the previous receptacle's head noun.
+
+    A scene's own name stays as it is ("bin one" is a bin, not "the one" before it).
+    """
+    if not previous or tuple(stem(w) for w in words) in known:
         return words
     if words[-1] in ('one', 'ones'):
         return words[:-1] + previous[-1:]

@@ -96,6 +96,7 @@ class _Reader:
     """What reading the clauses of a request in order carries from one clause to the next."""
 
     lexicon: Lexicon
+    known: FrozenSet[Tuple[str, ...]] = frozenset()   # the scene's stemmed names
     assignments: List[Assignment] = field(default_factory=list)
     pending: List[Item] = field(default_factory=list)    # items waiting for a receptacle
     last_items: Optional[List[Item]] = None
@@ -148,7 +149,7 @@ class _Reader:
             if not items and self.last_items and not (forward and index == len(mentions) - 1):
                 items = list(self.last_items)
             items = resolve_ones(items, self.last_items, lexicon)
-            receptacle = resolve_receptacle(mention.words, self.last_receptacle)
+            receptacle = resolve_receptacle(mention.words, self.last_receptacle, self.known)
             if not items:
                 self.waiting.append(len(self.assignments))
             self.assignments.append(Assignment(tuple(items), receptacle, negated,
@@ -176,7 +177,7 @@ def _parse_cached(text: str, known: FrozenSet[Tuple[str, ...]], lexicon: Lexicon
     toks = tokens(text.replace(UPDATE_SEPARATOR.strip(), '.'))
     clauses = [_drop_leading_verb(c) for c in _split_clauses(toks)]
     found = [find_mentions(clause, known, lexicon) for clause in clauses]
-    reader = _Reader(lexicon)
+    reader = _Reader(lexicon, known)
     for k, (clause, mentions) in enumerate(zip(clauses, found)):
         if not mentions:
             reader.item_clause(clause)
