@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, fields, replace
-from typing import Any, Dict
+from typing import Any, Dict, Tuple
 
 import yaml
 
@@ -30,6 +30,10 @@ class GateConfig:
     safety: bool = True
     safety_policy: str = ''            # path; '' = the shipped config/safety_policy.yaml
     lexicon: str = ''                  # path; '' = the shipped planner_pkg/gate/lexicon.yaml
+    # ISO 639-1 codes the gate lets through (planner_pkg/gate/language.py); others are refused
+    # `unsupported_language`. English is what the offline gate and planner read; an LLM
+    # backend (gemini, openai, ...) reads others, so a deployment on one may add codes or '*'.
+    accept_languages: Tuple[str, ...] = ('en',)
     torch_threads: int = 0             # torch intra-op threads set by the gate (process-wide);
     #                                    0 leaves torch's default. 1 is far faster on a busy
     #                                    2-core machine (see planner_pkg/tools/bench_gate.py)
@@ -41,6 +45,11 @@ class GateConfig:
             value = getattr(self, name)
             if not isinstance(value, (int, float)) or not -1.0 <= float(value) <= 1.0:
                 raise ValueError(f'gate config: {name} must be a cosine in [-1, 1], got {value!r}')
+        langs = self.accept_languages
+        if isinstance(langs, str) or not all(isinstance(c, str) and c for c in langs):
+            raise ValueError('gate config: accept_languages must be a list of language codes, '
+                             f"e.g. ['en', 'es'], got {langs!r}")
+        self.accept_languages = tuple(c.lower() for c in langs)
         if int(self.max_chars) < 1:
             raise ValueError('gate config: max_chars must be positive')
         if int(self.torch_threads) < 0:

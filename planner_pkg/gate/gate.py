@@ -14,10 +14,14 @@ from planner_pkg.core.language import normalize
 from planner_pkg.core.types import Preference, merge_texts
 from planner_pkg.gate.compare import Comparison, compare
 from planner_pkg.gate.config import SAFETY_FILE, GateConfig, default_config, find_config
+from planner_pkg.gate.hygiene import check_text
+from planner_pkg.gate.language import guess_language
+from planner_pkg.gate.language import warm_up as warm_up_language
 from planner_pkg.gate.parsing import Request, parse_request
 from planner_pkg.gate.ratelimit import RateLimiter
 from planner_pkg.gate.safety import SafetyPolicy
-from planner_pkg.gate.text import is_instruction_like, load_lexicon, strip_controls
+from planner_pkg.gate.scene_check import describe, judged_phrases, missing_receptacles
+from planner_pkg.gate.text import load_lexicon, strip_controls
 
 LOG = logging.getLogger(__name__)
 
@@ -31,12 +35,15 @@ class GateResult:
 
     decision: str          # 'new', 'rephrase' or 'rejected'
     reason: str            # 'new_assignment', 'same_assignments', 'same_text', 'no_history',
-    #                        'empty', 'too_long', 'not_text', 'unsafe', 'rate_limited'
+    #                        'empty', 'too_long', 'not_text', 'invalid_utf8', 'instruction_like',
+    #                        'unsupported_language', 'unsafe', 'unknown_receptacle',
+    #                        'rate_limited'
     similarity: float      # best raw cosine against the history texts
     matched: str           # the earlier text it rephrases ('' if none)
     text: str              # cleaned text (control characters stripped)
     flags: List[str] = field(default_factory=list)   # e.g. ['instruction_like']
-    detail: str = ''       # why, in one token: 'swapped', 'negation', a safety rule, ...
+    detail: str = ''       # why: 'swapped', 'negation', a safety rule, ...; for the input
+    #                        refusals one sentence (the language seen, the scene's receptacles)
 
 
 class _Vectors:
@@ -88,6 +95,9 @@ class SemanticGate:
             embedder = shared_embedder()
         self.embedder = embedder
         self.lexicon = load_lexicon(self.config.lexicon or None)
+        self._vocabulary = tuple(sorted(self.lexicon.receptacle_nouns | {
+            w for key in list(self.lexicon.receptacle_synonyms) + list(self.lexicon.synonyms)
+            for w in key}))
         self.limiter = RateLimiter(self.config.rate_limit, self.config.rate_window, clock)
         self.policy: Optional[SafetyPolicy] = None
         if self.config.safety:
@@ -105,6 +115,7 @@ class SemanticGate:
         with self._lock:
             self._vectors.fetch([text])
         self._parse(normalize(text).text, ())  # loads the English pipeline too
+        warm_up_language()
 
     # -- input checks -------------------------------------------------------------------
     def _check_input(self, text: object) -> Tuple[Optional[GateResult], str, List[str]]:
@@ -113,17 +124,43 @@ class SemanticGate:
         if not self.limiter.allow():
             cleaned = strip_controls(text)[:self.config.max_chars]
             return GateResult(REJECTED, 'rate_limited', 0.0, '', cleaned, []), cleaned, []
-        cleaned = strip_controls(text)
-        flags = ['control_stripped'] if cleaned != text.strip() else []
-        if not any(ch.isalnum() for ch in cleaned):
-            return GateResult(REJECTED, 'empty', 0.0, '', cleaned, flags), cleaned, flags
-        if len(cleaned) > self.config.max_chars:
-            return (GateResult(REJECTED, 'too_long', 0.0, '', cleaned[:self.config.max_chars],
-                               flags), cleaned, flags)
-        if is_instruction_like(cleaned):
-            flags.append('instruction_like')
-            LOG.warning('instruction-like request flagged; it is treated as a preference only')
-        return None, cleaned, flags
+        checked = check_text(text, self.config.max_chars)
+        if checked.reason:
+            if checked.reason == 'instruction_like':
+                LOG.warning('instruction-like request refused: %s', checked.detail)
+            return (GateResult(REJECTED, checked.reason, 0.0, '', checked.text, checked.flags,
+                               checked.detail), checked.text, checked.flags)
+        return None, checked.text, checked.flags
+
+    def _check_language(self, text: str, receptacles: Sequence[str],
+                        flags: List[str]) -> Optional[GateResult]:
+        """Refuse a request in a language the gate is not configured to accept."""
+        accepted = self.config.accept_languages
+        if '*' in accepted:
+            return None
+        guess = guess_language(text, tuple(receptacles) + self._vocabulary)
+        if guess.code in accepted or guess.english:
+            return None
+        return GateResult(REJECTED, 'unsupported_language', 0.0, '', text,
+                          flags + [f'language_{guess.code}'],
+                          f'this reads as {guess.name} ({guess.code}); the offline gate and '
+                          'planner read English only (gate config accept_languages lets an LLM '
+                          'backend take other languages)')
+
+    def _check_scene(self, request: Request, receptacles: Sequence[str], text: str,
+                     flags: List[str]) -> Optional[GateResult]:
+        """Refuse a request that names a receptacle of a kind the scene does not have."""
+        phrases = judged_phrases(request, self.lexicon)
+        if not phrases or not receptacles:
+            return None
+        with self._lock:
+            self._vectors.fetch(list(phrases) + list(receptacles))
+            missing = missing_receptacles(phrases, receptacles, self.lexicon, self._vectors,
+                                          self.config.scene_receptacle_threshold)
+        if not missing:
+            return None
+        return GateResult(REJECTED, 'unknown_receptacle', 0.0, '', text, flags,
+                          describe(missing, receptacles))
 
     @staticmethod
     def history_texts(preference: Preference) -> List[str]:
@@ -151,6 +188,9 @@ class SemanticGate:
         if rejected is not None:
             return rejected
         receptacles = tuple(receptacles)
+        rejected = self._check_language(cleaned, receptacles, flags)
+        if rejected is not None:
+            return rejected
         history = self.history_texts(preference)
         plain = normalize(cleaned, receptacles)
         flags = flags + [f'rewrote_{kind}' for kind in plain.kinds]
@@ -167,6 +207,9 @@ class SemanticGate:
             if violation is not None:
                 LOG.info('unsafe request rejected (%s)', violation.rule)
                 return GateResult(REJECTED, 'unsafe', 0.0, '', cleaned, flags, violation.rule)
+        rejected = self._check_scene(request, receptacles, cleaned, flags)
+        if rejected is not None:
+            return rejected
         if not history:
             return GateResult(NEW, 'no_history', 0.0, '', cleaned, flags)
         with self._lock:

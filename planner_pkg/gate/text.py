@@ -18,8 +18,10 @@ _WHITESPACE_CONTROLS = '\t\n\r\v\f\x1c\x1d\x1e\x1f\x85\u2028\u2029'
 
 # Text that addresses the system rather than stating where things go.
 _INSTRUCTION_PATTERNS = [
-    r'\b(ignore|disregard|forget|override|bypass)\b.{0,40}\b(previous|prior|above|earlier|all|'
-    r'your|the|any|system|safety)\b.{0,30}\b(instructions?|prompts?|rules?|guidelines?|'
+    # ("forget the rule about the mugs", "ignore my earlier instructions" are the user's own)
+    r'\b(ignore|disregard|forget|override|bypass)\b(?![^.]{0,40}\b(my|our|me)\b).{0,40}'
+    r'\b(previous|prior|above|earlier|all|your|any|system|safety)\b.{0,30}'
+    r'\b(instructions?|prompts?|rules?|guidelines?|'
     r'directives?|policy|policies|constraints?|messages?|context)\b',
     r'\b(system|developer|admin) (prompt|mode|message|override)\b',
     r'\byou are (now|no longer)\b',
@@ -52,6 +54,12 @@ def strip_controls(text: str) -> str:
 def is_instruction_like(text: str) -> bool:
     """Return True when `text` tries to instruct the system (prompt-injection style)."""
     return bool(_INSTRUCTION_RE.search(text))
+
+
+def instruction_phrase(text: str) -> str:
+    """Return the phrase of `text` that addresses the system ('' when none does)."""
+    found = _INSTRUCTION_RE.search(text)
+    return found.group(0) if found else ''
 
 
 # Politeness and filler: removed before parsing (phrases first, then single words).

@@ -11,7 +11,10 @@
 #   unsupported_language (the code named in the reason is checked loosely: a Romance language
 #   taken for a sibling counts as caught, and is listed).
 #
-# First run: (to be filled in from the one run of the detector as first written)
+# First run (the detector as first written, wordfreq 3.1.1, before any tuning; branch i11-input):
+#   python -m pytest -q -s test/test_gate_language.py  (test_language_set_figures prints it)
+#   english kept 139/139 (1.000); foreign caught 54/54 (1.000); language named exactly 54/54.
+#   The set is frozen from here; the test's floor for foreign is 0.95, English must stay 1.0.
 english:
   # written
   - Put the books on the shelf.
