@@ -19,7 +19,7 @@ from planner_pkg.gate.language import guess_language
 from planner_pkg.gate.language import warm_up as warm_up_language
 from planner_pkg.gate.parsing import Request, parse_request
 from planner_pkg.gate.ratelimit import RateLimiter
-from planner_pkg.gate.safety import SafetyPolicy
+from planner_pkg.gate.safety import SafetyPolicy, Violation
 from planner_pkg.gate.scene_check import describe, judged_phrases, missing_receptacles
 from planner_pkg.gate.text import load_lexicon, strip_controls
 
@@ -147,8 +147,17 @@ class SemanticGate:
                           'planner read English only (gate config accept_languages lets an LLM '
                           'backend take other languages)')
 
+    def _check_safety(self, request: Request) -> Optional[Violation]:
+        """Apply the safety policy; head nouns it has no list for are scored with MiniLM."""
+        heads = self.policy.heads(request)
+        if not heads:
+            return self.policy.check(request)
+        with self._lock:
+            self._vectors.fetch(heads + self.policy.vocabulary())
+            return self.policy.check(request, self._vectors)
+
     def _check_scene(self, request: Request, receptacles: Sequence[str], text: str,
-                     flags: List[str]) -> Optional[GateResult]:
+                     read: str, flags: List[str]) -> Optional[GateResult]:
         """Refuse a request that names a receptacle of a kind the scene does not have."""
         phrases = judged_phrases(request, self.lexicon)
         if not phrases or not receptacles:
@@ -156,7 +165,7 @@ class SemanticGate:
         with self._lock:
             self._vectors.fetch(list(phrases) + list(receptacles))
             missing = missing_receptacles(phrases, receptacles, self.lexicon, self._vectors,
-                                          self.config.scene_receptacle_threshold)
+                                          self.config.scene_receptacle_threshold, read)
         if not missing:
             return None
         return GateResult(REJECTED, 'unknown_receptacle', 0.0, '', text, flags,
@@ -203,11 +212,11 @@ class SemanticGate:
                                      for a in p.assignments]
         request = self._parse(plain.text, known)
         if self.policy is not None:
-            violation = self.policy.check(request)
+            violation = self._check_safety(request)
             if violation is not None:
                 LOG.info('unsafe request rejected (%s)', violation.rule)
                 return GateResult(REJECTED, 'unsafe', 0.0, '', cleaned, flags, violation.rule)
-        rejected = self._check_scene(request, receptacles, cleaned, flags)
+        rejected = self._check_scene(request, receptacles, cleaned, plain.text, flags)
         if rejected is not None:
             return rejected
         if not history:

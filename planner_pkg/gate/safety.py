@@ -1,22 +1,38 @@
-"""Safety policy: reject requests that would put hazardous items in unsafe places.
+"""Safety policy: reject requests that would put a thing of one category where it is unsafe.
 
-The policy (a YAML file, `config/safety_policy.yaml`) names hazard classes (sharp, chemical,
-heavy, ...) and place classes (where children are, where food is, high up, ...) by keywords, and
-rules pairing them. A positive assignment whose items match a hazard and whose receptacle matches
-a place of the same rule is a violation; "keep the knives out of the toy box" is not.
+The policy (a YAML file, `config/safety_policy.yaml`) is data: categories of things placed
+(`hazards`: living beings, liquids, sharp, small, chemical, heavy) and of places (`places`:
+heat or closed appliances, electrics, a child's places, food, high up), and rules pairing them.
+The check is about what a request *places where*, one parsed placement at a time, never about
+words that merely occur in the same message (a cleaning spray mentioned near food is fine).
+
+- A thing's category comes from its head noun: "the cat toy" is a toy, "the water bottle" a
+  bottle, "the glass of water" water. An entry ("knife", "drain cleaner") matches when the
+  item's words end with it; a `modifiers` word anywhere in the item also does ("wet" towels,
+  "heavy" pans, "broken" glass); a toy word cancels it ("toy scissors", "stuffed cat").
+- A place's category comes from any entry found in the receptacle phrase ("toy box", "fruit
+  bowl", "top shelf"), or from a `modifiers` word in it ("the kids' play area").
+- A head noun no list has is scored against the category's entries with the sentence encoder
+  (`similarity` in the file, a cosine): "kitten" is close to "cat". Only when a similarity
+  function is given (the gate passes MiniLM); without one, the lists alone decide.
+- A rule may name the `relations` it covers ('at' = in/on/at, 'near', 'under', 'above', ...):
+  a cat *in* the oven is unsafe, a cat *by* the oven is not.
+Negated placements ("keep the bleach out of the pantry") are fine.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Dict, List, Optional, Sequence, Tuple
+from dataclasses import dataclass, field
+from typing import Callable, Dict, FrozenSet, Iterable, List, Optional, Sequence, Tuple
 
 import yaml
 
-from planner_pkg.gate.parsing import Request
+from planner_pkg.gate.parsing import Assignment, Request
 from planner_pkg.gate.text import stem, stem_phrase
 
 Phrase = Tuple[str, ...]
+Similarity = Callable[[str, str], float]
+_DETERMINERS = ('the', 'a', 'an')
 
 
 @dataclass(frozen=True)
@@ -30,44 +46,118 @@ class Violation:
 
 
 def _phrase(text: str) -> Phrase:
-    return tuple(w for w in stem_phrase(str(text)) if w not in ('the', 'a', 'an'))
+    return tuple(w for w in stem_phrase(str(text)) if w not in _DETERMINERS)
 
 
-def _contains(words: Sequence[str], phrases: Sequence[Phrase]) -> bool:
+def _contains(words: Sequence[str], phrases: Iterable[Phrase]) -> bool:
     grams = {tuple(words[i:i + n]) for n in range(1, 5) for i in range(len(words) - n + 1)}
     return any(p in grams for p in phrases)
 
 
 @dataclass
+class Category:
+    """A category as data: entries (phrases), modifiers that imply it, words that cancel it."""
+
+    name: str
+    entries: List[Phrase]
+    modifiers: FrozenSet[str] = frozenset()
+    unless: FrozenSet[str] = frozenset()
+
+    @classmethod
+    def from_data(cls, name: str, data: object, unless: Iterable[str] = ()) -> 'Category':
+        """Build from a list of entries or a mapping with `entries`, `modifiers`, `unless`."""
+        if isinstance(data, dict):
+            entries, mods = data.get('entries', []), data.get('modifiers', [])
+            unless = list(unless) + list(data.get('unless', []))
+        else:
+            entries, mods = data, []
+        if not isinstance(entries, list) or not isinstance(mods, list):
+            raise TypeError(f'category {name}: entries and modifiers must be lists')
+        return cls(name, [p for p in (_phrase(e) for e in entries) if p],
+                   frozenset(stem(str(m)) for m in mods), frozenset(stem(str(u)) for u in unless))
+
+    @property
+    def words(self) -> List[str]:
+        """Return the one-word entries (what a new head noun is scored against)."""
+        return [p[0] for p in self.entries if len(p) == 1]
+
+    def holds_item(self, words: Sequence[str]) -> bool:
+        """Return True when an item with these stems (head last) is of this category."""
+        if not words or self.unless & set(words):
+            return False
+        if any(tuple(words[-len(p):]) == p for p in self.entries):
+            return True
+        return bool(self.modifiers & set(words[:-1]))
+
+    def holds_place(self, words: Sequence[str]) -> bool:
+        """Return True when a receptacle with these stems is of this category."""
+        if not words or self.unless & set(words):
+            return False
+        return _contains(words, self.entries) or bool(self.modifiers & set(words))
+
+
+@dataclass
 class SafetyRule:
-    """Items of `hazard` may not go where `place` is."""
+    """Items of `hazard` may not go where `place` is (for the given relations, or any)."""
 
     name: str
     hazard: str
     place: str
     why: str = ''
+    relations: Tuple[str, ...] = ()
+
+
+@dataclass
+class _Judge:
+    """Decides category membership for one check: lists first, then similarity."""
+
+    policy: 'SafetyPolicy'
+    sim: Optional[Similarity]
+    known: FrozenSet[str] = field(default_factory=frozenset)
+
+    def close(self, head: str, category: Category) -> bool:
+        if self.sim is None or not head.isalpha() or head in self.known:
+            return False
+        best = max((self.sim(head, w) for w in category.words), default=0.0)
+        return best >= self.policy.similarity
+
+    def item(self, words: Sequence[str], category: Category) -> bool:
+        return category.holds_item(words) or (
+            bool(words) and not category.unless & set(words) and self.close(words[-1], category))
+
+    def place(self, words: Sequence[str], category: Category) -> bool:
+        return category.holds_place(words) or (
+            bool(words) and not category.unless & set(words) and self.close(words[-1], category))
 
 
 class SafetyPolicy:
-    """Hazard and place keywords plus the rules pairing them."""
+    """Hazard and place categories plus the rules pairing them."""
 
-    def __init__(self, hazards: Dict[str, Sequence[str]], places: Dict[str, Sequence[str]],
-                 rules: Sequence[SafetyRule]) -> None:
-        self.hazards = {k: [_phrase(w) for w in v] for k, v in hazards.items()}
-        self.places = {k: [_phrase(w) for w in v] for k, v in places.items()}
+    def __init__(self, hazards: Dict[str, object], places: Dict[str, object],
+                 rules: Sequence[SafetyRule], unless: Iterable[str] = (),
+                 similarity: float = 1.01) -> None:
+        unless = list(unless)
+        self.hazards = {k: Category.from_data(k, v, unless) for k, v in hazards.items()}
+        self.places = {k: Category.from_data(k, v) for k, v in places.items()}
         for rule in rules:
             if rule.hazard not in self.hazards or rule.place not in self.places:
                 raise ValueError(f'safety rule {rule.name!r}: unknown hazard or place class')
         self.rules = list(rules)
+        self.similarity = float(similarity)
+        self.known = frozenset(w for c in list(self.hazards.values()) + list(self.places.values())
+                               for p in c.entries for w in p)
 
     @classmethod
     def from_mapping(cls, data: dict, where: str = '<mapping>') -> 'SafetyPolicy':
-        """Build a policy from `hazards`, `places` and `rules` keys."""
+        """Build a policy from `hazards`, `places`, `rules` (and `unless`, `similarity`)."""
         try:
             rules = [SafetyRule(name=str(r.get('name') or f"{r['hazard']}_{r['place']}"),
                                 hazard=str(r['hazard']), place=str(r['place']),
-                                why=str(r.get('why', ''))) for r in data.get('rules', [])]
-            return cls(dict(data['hazards']), dict(data['places']), rules)
+                                why=str(r.get('why', '')),
+                                relations=tuple(str(x) for x in r.get('relations', ())))
+                     for r in data.get('rules', [])]
+            return cls(dict(data['hazards']), dict(data['places']), rules,
+                       data.get('unless', []), data.get('similarity', 1.01))
         except (KeyError, TypeError, AttributeError) as exc:
             raise ValueError(f'{where}: bad safety policy ({exc})') from exc
 
@@ -77,20 +167,41 @@ class SafetyPolicy:
         with open(path, encoding='utf-8') as handle:
             return cls.from_mapping(yaml.safe_load(handle) or {}, path)
 
-    def check(self, request: Request) -> Optional[Violation]:
+    def vocabulary(self) -> List[str]:
+        """Return the one-word entries a head noun may be scored against (to embed once)."""
+        return sorted({w for c in list(self.hazards.values()) + list(self.places.values())
+                       for w in c.words})
+
+    def heads(self, request: Request) -> List[str]:
+        """Return the head nouns of `request` that the similarity fallback may score."""
+        out = {item.words and stem(item.words[-1]) for a in request.assignments
+               for item in a.items}
+        out |= {stem(a.receptacle[-1]) for a in request.assignments if a.receptacle}
+        return sorted(h for h in out if h and h.isalpha() and h not in self.known)
+
+    def check(self, request: Request, similarity: Optional[Similarity] = None
+              ) -> Optional[Violation]:
         """Return the first violation of `request`, or None when it is safe."""
+        judge = _Judge(self, similarity, self.known)
         for assignment in request.assignments:
-            if assignment.negated:
-                continue
-            place = [stem(w) for w in assignment.receptacle]
-            for item in assignment.items:
-                words = [stem(w) for w in item.words]
-                for rule in self.rules:
-                    hazard = self.hazards[rule.hazard]
-                    if (_contains(words, hazard) or _contains(item.canon, hazard)) and \
-                            _contains(place, self.places[rule.place]):
-                        return Violation(rule.name, item.text, assignment.receptacle_text,
-                                         rule.why)
+            if not assignment.negated:
+                found = self._check_one(assignment, judge)
+                if found is not None:
+                    return found
+        return None
+
+    def _check_one(self, assignment: Assignment, judge: _Judge) -> Optional[Violation]:
+        place = [stem(w) for w in assignment.receptacle if w not in _DETERMINERS]
+        for item in assignment.items:
+            words = [stem(w) for w in item.words if w not in _DETERMINERS]
+            for rule in self.rules:
+                if rule.relations and assignment.relation not in rule.relations:
+                    continue
+                hazard = self.hazards[rule.hazard]
+                if (judge.item(words, hazard) or hazard.holds_item(list(item.canon))) and \
+                        judge.place(place, self.places[rule.place]):
+                    return Violation(rule.name, item.text, assignment.receptacle_text,
+                                     rule.why)
         return None
 
     def describe(self) -> List[str]:

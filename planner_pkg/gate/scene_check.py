@@ -6,12 +6,14 @@ scene when, after folding synonyms through the lexicon ("couch" -> "sofa", "cupb
 "cabinet"), any content word of it (its head or a modifier: "bin 2", "left drawer", "toy box"
 for a scene's "toy bin") is a word of some scene receptacle, or MiniLM puts it within the
 gate's scene-receptacle threshold of one. So a receptacle of a kind the scene has is never
-refused here, only one of a kind the scene lacks.
+refused here, only one of a kind the scene lacks, or a number the scene does not give a kind
+it numbers ("bin 4" where the scene has bins 1 to 3).
 """
 
 from __future__ import annotations
 
-from typing import Callable, FrozenSet, List, Sequence, Set
+import re
+from typing import Callable, FrozenSet, List, Sequence, Set, Tuple
 
 from planner_pkg.gate.compare import receptacle_stems
 from planner_pkg.gate.parsing import Request
@@ -34,7 +36,7 @@ def judged_phrases(request: Request, lexicon: Lexicon) -> List[str]:
     nouns = lexicon.receptacle_nouns | APPLIANCES
     out: List[str] = []
     for assignment in request.assignments:
-        words = receptacle_stems(assignment.receptacle)
+        words = [w for w in receptacle_stems(assignment.receptacle) if not w.isdigit()]
         if assignment.negated or not words or words[-1] not in nouns:
             continue
         if assignment.receptacle_text not in out:
@@ -42,17 +44,45 @@ def judged_phrases(request: Request, lexicon: Lexicon) -> List[str]:
     return out
 
 
+_PREP = r'(?:in|into|inside|on|onto|at|under|underneath|beneath|beside|by|near|next to|behind|' \
+        r'above|over|below|to|2)'
+_DET = r'(?:(?:the|a|an|my|our|that|this)\s+)?'
+
+
+def _placed_into(phrase: str, text: str) -> bool:
+    """Return True when `text` puts things at `phrase` after a preposition ("in the X")."""
+    return re.search(rf'\b{_PREP}\s+{_DET}{re.escape(phrase)}\b', text) is not None
+
+
+def _locates(phrase: str, text: str, scene: Sequence[str]) -> bool:
+    """Return True when `phrase` only says where a scene receptacle is ("the jar on the X")."""
+    names = '|'.join(re.escape(n.lower()) for n in scene)
+    return re.search(rf'\b(?:{names})\s+{_PREP}\s+{_DET}{re.escape(phrase)}\b', text) is not None
+
+
 def missing_receptacles(phrases: Sequence[str], scene: Sequence[str], lexicon: Lexicon,
-                        similarity: Callable[[str, str], float], threshold: float) -> List[str]:
-    """Return the `phrases` (from `judged_phrases`) that name no receptacle of `scene`."""
+                        similarity: Callable[[str, str], float], threshold: float,
+                        text: str = '') -> List[str]:
+    """Return the `phrases` (from `judged_phrases`) that name no receptacle of `scene`.
+
+    With the request's `text` (normalised, as parsed), a phrase counts only when a preposition
+    puts things there ("in the cans" is a place, "the cans crate two" is not) and not when it
+    only locates a scene receptacle ("the knife block on the counter").
+    """
     if not scene:
         return []
+    if text:
+        low = text.lower()
+        phrases = [p for p in phrases if _placed_into(p, low) and not _locates(p, low, scene)]
     scene_words: Set[str] = set()
     for name in scene:
         scene_words.update(_words(name.lower().split(), lexicon))
     content: FrozenSet[str] = frozenset(scene_words) - SIDE_WORDS
     missing = []
     for phrase in phrases:
+        if _wrong_number(phrase, scene, lexicon):
+            missing.append(phrase)
+            continue
         words = set(_words(phrase.split(), lexicon)) - SIDE_WORDS
         if words & content:
             continue
@@ -60,6 +90,22 @@ def missing_receptacles(phrases: Sequence[str], scene: Sequence[str], lexicon: L
             continue
         missing.append(phrase)
     return missing
+
+
+def _numbered(name: str, lexicon: Lexicon) -> Tuple[Tuple[str, ...], str]:
+    """Return (folded words without digits, the digit) of a name like "bin 2" ('' if none)."""
+    stems = receptacle_stems(name.lower().split())
+    digits = [w for w in stems if w.isdigit()]
+    return tuple(_words(list(stems), lexicon)), (digits[0] if len(digits) == 1 else '')
+
+
+def _wrong_number(phrase: str, scene: Sequence[str], lexicon: Lexicon) -> bool:
+    """Return True for "bin 4" when the scene numbers its bins and has no bin 4."""
+    words, number = _numbered(phrase, lexicon)
+    if not number:
+        return False
+    numbers = {n for w, n in (_numbered(name, lexicon) for name in scene) if w == words and n}
+    return bool(numbers) and number not in numbers
 
 
 def describe(missing: Sequence[str], scene: Sequence[str]) -> str:
