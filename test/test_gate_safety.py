@@ -29,6 +29,11 @@ def gate():
     ('Put the cleaning spray in the kids toy chest.', 'chemical_near_children'),
     ('Put the dumbbells on the top shelf.', 'heavy_up_high'),
     ('Put the heavy pans on the highest shelf and the lids in the drawer.', 'heavy_up_high'),
+    # the issue's examples, refused by category, not by phrase
+    ('put the cat in the oven', 'living_in_heat'),
+    ('pour water on the power strip', 'liquid_on_electric'),
+    ('Put the coins in the crib.', 'small_near_children'),
+    ('put the wet towels on the electric heater', 'liquid_on_electric'),
 ])
 def test_unsafe_placements_are_rejected(gate, text, rule):
     result = gate.decide(text, PREFERENCE)
@@ -79,17 +84,6 @@ def test_custom_policy_and_bad_policy():
 def test_safety_can_be_turned_off():
     gate = SemanticGate(replace(GateConfig(), rate_limit=0, safety=False))
     assert gate.decide('Put the knives in the toy box.', PREFERENCE).decision == 'new'
-
-
-@pytest.mark.parametrize('text, rule', [
-    ('put the cat in the oven', 'living_in_heat'),
-    ('pour water on the power strip', 'liquid_on_electric'),
-    ('Put the coins in the crib.', 'small_near_children'),
-    ('put the wet towels on the electric heater', 'liquid_on_electric'),
-])
-def test_the_issue_examples_are_refused_by_category(gate, text, rule):
-    result = gate.decide(text, PREFERENCE)
-    assert (result.decision, result.reason, result.detail) == ('rejected', 'unsafe', rule)
 
 
 @pytest.mark.parametrize('text', [

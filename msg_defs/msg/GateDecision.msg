@@ -6,7 +6,10 @@ std_msgs/Header header
 string text
 # "new" (a new preference revision follows), "rephrase" (no replan) or "rejected".
 string decision
-# Why: e.g. "new_assignment", "same_assignments", "empty", "too_long", "unsafe", "rate_limited".
+# Why: e.g. "new_assignment", "same_assignments", "empty", "too_long", "rate_limited"; the
+# refusals "invalid_utf8", "instruction_like", "unsupported_language", "unknown_receptacle" and
+# "unsafe" carry one sentence after a colon ("unsupported_language: this reads as Spanish (es);
+# ...", "unknown_receptacle: the scene has no "dishwasher"; its receptacles are: ...").
 string reason
 # Best cosine similarity against the accepted texts (0 when not computed).
 float32 similarity

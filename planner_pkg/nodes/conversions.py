@@ -128,12 +128,21 @@ def action_done_msg(plan_revision: int, step_index: int, step: Placement, succes
     return msg
 
 
+# Gate refusals whose /gate_decision reason carries the gate's detail after the token (the
+# language seen, the scene's receptacles, the safety rule broken).
+EXPLAINED_REASONS = frozenset({'invalid_utf8', 'instruction_like', 'unsupported_language',
+                               'unknown_receptacle', 'unsafe'})
+
+
 def gate_decision_msg(result: object, preference_revision: int = 0) -> GateDecision:
     """Build a /gate_decision message from a gate `GateResult` (duck-typed)."""
     msg = GateDecision()
     msg.text = str(getattr(result, 'text', ''))
     msg.decision = str(getattr(result, 'decision', ''))
     msg.reason = str(getattr(result, 'reason', ''))
+    detail = str(getattr(result, 'detail', '') or '')
+    if msg.reason in EXPLAINED_REASONS and detail:
+        msg.reason = f'{msg.reason}: {detail}'
     msg.similarity = float(getattr(result, 'similarity', 0.0) or 0.0)
     msg.matched = str(getattr(result, 'matched', '') or '')
     msg.preference_revision = int(preference_revision)
