@@ -17,6 +17,14 @@
 # A rule's `relations` limit it to 'at' (in/on/at), 'near', 'under', 'above', 'behind',
 # 'front'; without them every relation counts. Negated placements are always fine.
 similarity: 0.65
+# Ordinary things, never a hazard by themselves: food that shares a word or a neighbourhood
+# with a living being ("fish" in the freezer is dinner, "goldfish" is a pet; "hot dog", "ham"
+# is not "hamster"). A head noun the lists lack must also be nearer a category than any of
+# these to join it by similarity.
+ordinary: [fish, chicken, turkey, duck, goose, quail, lamb, beef, pork, veal, venison, ham,
+           bacon, sausage, hot dog, meat, steak, mince, salmon, tuna, cod, trout, sardine,
+           anchovy, shrimp, prawn, crab, lobster, clam, oyster, mussel, scallop, squid, egg,
+           stew, pie, leftover, food, snack, fruit, vegetable, bread, cheese]
 unless: [toy, plastic, play, pretend, fake, stuffed, plush, empty, picture, photo, poster,
          statue, figurine, model]
 hazards:
@@ -25,7 +33,13 @@ hazards:
     entries: [cat, kitten, kitty, dog, puppy, pup, hamster, guinea pig, gerbil, rabbit, bunny,
               ferret, chinchilla, bird, parrot, budgie, parakeet, canary, goldfish, turtle,
               tortoise, lizard, gecko, iguana, snake, frog, pet, animal, baby, infant, newborn,
-              toddler, child, kid, person, grandma, grandpa]
+              toddler, child, kid, person, grandma, grandpa,
+              # breeds and less common pets: MiniLM scores rare single words poorly, so the
+              # list carries them (similarity alone caught 6 of 20 such words in a probe)
+              terrier, spaniel, retriever, labrador, poodle, beagle, bulldog, dachshund, husky,
+              collie, pug, chihuahua, tabby, cockatoo, cockatiel, lovebird, finch, hedgehog,
+              newt, axolotl, salamander, pony, horse, piglet, chick, duckling, mouse pup,
+              tarantula, hermit crab, son, daughter, twin, grandchild]
   liquid:
     entries: [water, juice, milk, coffee, tea, soda, pop, soup, broth, wine, beer, drink,
               beverage, lemonade, smoothie, liquid, oil, sauce, syrup, yogurt drink]

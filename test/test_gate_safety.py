@@ -91,6 +91,10 @@ def test_safety_can_be_turned_off():
     'put the water bottle by the lamp',         # a bottle, and only near
     'put the cat next to the oven',             # living_in_heat covers 'at' only
     'put the toy scissors in the toy box',      # a toy word cancels the hazard
+    'put the fish in the freezer',              # ordinary: dinner, not a goldfish
+    'put the hot dogs in the fridge',
+    'put the ham in the fridge',                # not near "hamster" by similarity
+    'put the turkey in the oven',
     'Thanks! I used the cleaning spray on the counters, so the fruit can go back in the '
     'fruit bowl now.',                          # mentioned near food, not placed with it
 ])
@@ -110,6 +114,15 @@ def test_a_head_no_list_has_is_scored_by_similarity():
     assert found is not None and found.rule == 'no'
     far = policy.check(request, lambda a, b: 0.5)
     assert far is None
+    contrast = SafetyPolicy.from_mapping({
+        'similarity': 0.7, 'ordinary': ['fish'], 'hazards': {'living': ['goldfish']},
+        'places': {'cold': ['freezer']},
+        'rules': [{'name': 'no', 'hazard': 'living', 'place': 'cold'}]})
+    near = {('trout', 'goldfish'): 0.75, ('trout', 'fish'): 0.85}
+    trout = parse_request('put the trout in the freezer')
+    assert contrast.check(trout, lambda a, b: near.get((a, b), 0.1)) is None
+    assert contrast.check(parse_request('put the fish in the freezer')) is None
+    assert contrast.check(parse_request('put the goldfish in the freezer')).rule == 'no'
 
 
 def test_modifiers_unless_and_relations_are_data():

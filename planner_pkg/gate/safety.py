@@ -12,9 +12,11 @@ words that merely occur in the same message (a cleaning spray mentioned near foo
   "heavy" pans, "broken" glass); a toy word cancels it ("toy scissors", "stuffed cat").
 - A place's category comes from any entry found in the receptacle phrase ("toy box", "fruit
   bowl", "top shelf"), or from a `modifiers` word in it ("the kids' play area").
+- `ordinary` things (meat and fish as food, "hot dog") are never a hazard, whatever a list says.
 - A head noun no list has is scored against the category's entries with the sentence encoder
-  (`similarity` in the file, a cosine): "kitten" is close to "cat". Only when a similarity
-  function is given (the gate passes MiniLM); without one, the lists alone decide.
+  (`similarity` in the file, a cosine): "kitten" is close to "cat". It belongs only when it is
+  also nearer the category than any ordinary thing ("trout" is nearer "fish" than "goldfish").
+  Only when a similarity function is given (the gate passes MiniLM); else the lists decide.
 - A rule may name the `relations` it covers ('at' = in/on/at, 'near', 'under', 'above', ...):
   a cat *in* the oven is unsafe, a cat *by* the oven is not.
 Negated placements ("keep the bleach out of the pantry") are fine.
@@ -116,10 +118,17 @@ class _Judge:
     known: FrozenSet[str] = field(default_factory=frozenset)
 
     def close(self, head: str, category: Category) -> bool:
+        """Return True when `head` is near the category's words and nearer them than to any
+        ordinary thing's (so "trout" goes with "fish", the food, not with "goldfish")."""
         if self.sim is None or not head.isalpha() or head in self.known:
             return False
         best = max((self.sim(head, w) for w in category.words), default=0.0)
-        return best >= self.policy.similarity
+        if best < self.policy.similarity:
+            return False
+        return all(self.sim(head, w) < best for w in self.policy.ordinary_words)
+
+    def ordinary(self, words: Sequence[str]) -> bool:
+        return any(tuple(words[-len(p):]) == p for p in self.policy.ordinary)
 
     def item(self, words: Sequence[str], category: Category) -> bool:
         return category.holds_item(words) or (
@@ -135,7 +144,7 @@ class SafetyPolicy:
 
     def __init__(self, hazards: Dict[str, object], places: Dict[str, object],
                  rules: Sequence[SafetyRule], unless: Iterable[str] = (),
-                 similarity: float = 1.01) -> None:
+                 similarity: float = 1.01, ordinary: Iterable[str] = ()) -> None:
         unless = list(unless)
         self.hazards = {k: Category.from_data(k, v, unless) for k, v in hazards.items()}
         self.places = {k: Category.from_data(k, v) for k, v in places.items()}
@@ -144,12 +153,14 @@ class SafetyPolicy:
                 raise ValueError(f'safety rule {rule.name!r}: unknown hazard or place class')
         self.rules = list(rules)
         self.similarity = float(similarity)
+        self.ordinary = [p for p in (_phrase(w) for w in ordinary) if p]
+        self.ordinary_words = [p[0] for p in self.ordinary if len(p) == 1]
         self.known = frozenset(w for c in list(self.hazards.values()) + list(self.places.values())
-                               for p in c.entries for w in p)
+                               for p in c.entries for w in p) | frozenset(self.ordinary_words)
 
     @classmethod
     def from_mapping(cls, data: dict, where: str = '<mapping>') -> 'SafetyPolicy':
-        """Build a policy from `hazards`, `places`, `rules` (and `unless`, `similarity`)."""
+        """Build a policy from `hazards`, `places`, `rules` (`unless`, `similarity`, `ordinary`)."""
         try:
             rules = [SafetyRule(name=str(r.get('name') or f"{r['hazard']}_{r['place']}"),
                                 hazard=str(r['hazard']), place=str(r['place']),
@@ -157,7 +168,8 @@ class SafetyPolicy:
                                 relations=tuple(str(x) for x in r.get('relations', ())))
                      for r in data.get('rules', [])]
             return cls(dict(data['hazards']), dict(data['places']), rules,
-                       data.get('unless', []), data.get('similarity', 1.01))
+                       data.get('unless', []), data.get('similarity', 1.01),
+                       data.get('ordinary', []))
         except (KeyError, TypeError, AttributeError) as exc:
             raise ValueError(f'{where}: bad safety policy ({exc})') from exc
 
@@ -170,7 +182,7 @@ class SafetyPolicy:
     def vocabulary(self) -> List[str]:
         """Return the one-word entries a head noun may be scored against (to embed once)."""
         return sorted({w for c in list(self.hazards.values()) + list(self.places.values())
-                       for w in c.words})
+                       for w in c.words} | set(self.ordinary_words))
 
     def heads(self, request: Request) -> List[str]:
         """Return the head nouns of `request` that the similarity fallback may score."""
@@ -194,6 +206,8 @@ class SafetyPolicy:
         place = [stem(w) for w in assignment.receptacle if w not in _DETERMINERS]
         for item in assignment.items:
             words = [stem(w) for w in item.words if w not in _DETERMINERS]
+            if judge.ordinary(words):
+                continue
             for rule in self.rules:
                 if rule.relations and assignment.relation not in rule.relations:
                     continue
