@@ -118,8 +118,10 @@ class _Judge:
     known: FrozenSet[str] = field(default_factory=frozenset)
 
     def close(self, head: str, category: Category) -> bool:
-        """Return True when `head` is near the category's words and nearer them than to any
-        ordinary thing's (so "trout" goes with "fish", the food, not with "goldfish")."""
+        """Return True when `head` is near the category's words, and nearer than to any ordinary.
+
+        So "trout" goes with "fish", the food, not with "goldfish".
+        """
         if self.sim is None or not head.isalpha() or head in self.known:
             return False
         best = max((self.sim(head, w) for w in category.words), default=0.0)
