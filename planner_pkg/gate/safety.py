@@ -162,7 +162,7 @@ class SafetyPolicy:
 
     @classmethod
     def from_mapping(cls, data: dict, where: str = '<mapping>') -> 'SafetyPolicy':
-        """Build a policy from `hazards`, `places`, `rules` (`unless`, `similarity`, `ordinary`)."""
+        """Build a policy from `hazards`, `places`, `rules`; `unless`, `similarity`, `ordinary`."""
         try:
             rules = [SafetyRule(name=str(r.get('name') or f"{r['hazard']}_{r['place']}"),
                                 hazard=str(r['hazard']), place=str(r['place']),
