@@ -56,7 +56,7 @@ class _Vectors:
 
     def fetch(self, texts: Iterable[str] = ()) -> None:
         """Encode the recorded misses plus `texts` in one batch."""
-        wanted = sorted((self.missing | set(texts)) - set(self._vectors))
+        wanted = sorted(t for t in self.missing | set(texts) if t not in self._vectors)
         self.missing = set()
         if not wanted:
             return
@@ -112,8 +112,9 @@ class SemanticGate:
     def warm_up(self) -> None:
         """Run the model and the parser once so the first real request is not slow."""
         text = 'Put the books on the shelf and the toys in the box.'
+        vocabulary = self.policy.vocabulary() if self.policy is not None else []
         with self._lock:
-            self._vectors.fetch([text])
+            self._vectors.fetch([text] + vocabulary)
         self._parse(normalize(text).text, ())  # loads the English pipeline too
         warm_up_language()
 

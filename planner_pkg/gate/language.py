@@ -75,6 +75,11 @@ def _zipf(word: str, lang: str) -> float:
     return zipf_frequency(word, lang)
 
 
+@functools.lru_cache(maxsize=256)
+def _words_of(phrases: Tuple[str, ...]) -> FrozenSet[str]:
+    return frozenset(w.lower() for phrase in phrases for w in _WORD_RE.findall(phrase))
+
+
 def _script(ch: str) -> str:
     name = unicodedata.name(ch, '')
     for prefix in _SCRIPTS:
@@ -125,7 +130,7 @@ def _best_of(words: Sequence[str], langs: Iterable[str], known: FrozenSet[str]
 def guess_language(text: str, known: Iterable[str] = ()) -> LanguageGuess:
     """Return the language `text` reads as; `known` words (the scene's, ...) count as English."""
     words = [w.lower() for w in _WORD_RE.findall(text)]
-    known_set = frozenset(w.lower() for phrase in known for w in _WORD_RE.findall(phrase))
+    known_set = _words_of(tuple(known))
     script = _by_script(text)
     if script is not None:
         langs = _SCRIPTS[script]

@@ -25,6 +25,7 @@ Negated placements ("keep the bleach out of the pantry") are fine.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+import functools
 from typing import Callable, Dict, FrozenSet, Iterable, List, Optional, Sequence, Tuple
 
 import yaml
@@ -78,7 +79,7 @@ class Category:
         return cls(name, [p for p in (_phrase(e) for e in entries) if p],
                    frozenset(stem(str(m)) for m in mods), frozenset(stem(str(u)) for u in unless))
 
-    @property
+    @functools.cached_property
     def words(self) -> List[str]:
         """Return the one-word entries (what a new head noun is scored against)."""
         return [p[0] for p in self.entries if len(p) == 1]
@@ -87,9 +88,17 @@ class Category:
         """Return True when an item with these stems (head last) is of this category."""
         if not words or self.unless & set(words):
             return False
-        if any(tuple(words[-len(p):]) == p for p in self.entries):
+        if any(tuple(words[-n:]) in self._entry_set for n in self._lengths):
             return True
         return bool(self.modifiers & set(words[:-1]))
+
+    @functools.cached_property
+    def _entry_set(self) -> FrozenSet[Phrase]:
+        return frozenset(self.entries)
+
+    @functools.cached_property
+    def _lengths(self) -> Tuple[int, ...]:
+        return tuple(sorted({len(p) for p in self.entries}))
 
     def holds_place(self, words: Sequence[str]) -> bool:
         """Return True when a receptacle with these stems is of this category."""
@@ -116,6 +125,7 @@ class _Judge:
     policy: 'SafetyPolicy'
     sim: Optional[Similarity]
     known: FrozenSet[str] = field(default_factory=frozenset)
+    _memo: Dict[Tuple[str, str], bool] = field(default_factory=dict)
 
     def close(self, head: str, category: Category) -> bool:
         """Return True when `head` is near the category's words, and nearer than to any ordinary.
@@ -124,10 +134,12 @@ class _Judge:
         """
         if self.sim is None or not head.isalpha() or head in self.known:
             return False
-        best = max((self.sim(head, w) for w in category.words), default=0.0)
-        if best < self.policy.similarity:
-            return False
-        return all(self.sim(head, w) < best for w in self.policy.ordinary_words)
+        key = (head, category.name)
+        if key not in self._memo:
+            best = max((self.sim(head, w) for w in category.words), default=0.0)
+            self._memo[key] = best >= self.policy.similarity and all(
+                self.sim(head, w) < best for w in self.policy.ordinary_words)
+        return self._memo[key]
 
     def ordinary(self, words: Sequence[str]) -> bool:
         return any(tuple(words[-len(p):]) == p for p in self.policy.ordinary)
@@ -183,8 +195,12 @@ class SafetyPolicy:
 
     def vocabulary(self) -> List[str]:
         """Return the one-word entries a head noun may be scored against (to embed once)."""
-        return sorted({w for c in list(self.hazards.values()) + list(self.places.values())
-                       for w in c.words} | set(self.ordinary_words))
+        return list(self._vocabulary)
+
+    @functools.cached_property
+    def _vocabulary(self) -> Tuple[str, ...]:
+        return tuple(sorted({w for c in list(self.hazards.values()) + list(self.places.values())
+                             for w in c.words} | set(self.ordinary_words)))
 
     def heads(self, request: Request) -> List[str]:
         """Return the head nouns of `request` that the similarity fallback may score."""
