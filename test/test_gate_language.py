@@ -94,6 +94,8 @@ def test_an_llm_deployment_may_accept_other_languages(gate):
     assert anything.decide('Leg die Bücher ins Regal.', PREFERENCE).decision != 'rejected'
 
 
-def test_bad_language_config_is_refused():
+def test_language_config_reads_from_yaml_and_refuses_bad_values():
+    config = GateConfig.from_mapping({'gate': {'accept_languages': ['EN', 'es']}})
+    assert config.accept_languages == ('en', 'es')
     with pytest.raises(ValueError, match='accept_languages'):
         GateConfig(accept_languages='en')
