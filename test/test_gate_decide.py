@@ -159,3 +159,36 @@ def test_history_texts_skip_the_merged_join_but_keep_a_distinct_text():
                                                 'Put books on the shelf.']
     summary_only = Preference(text='Put fruit in the bowl.', history=[])
     assert SemanticGate.history_texts(summary_only) == ['Put fruit in the bowl.']
+
+
+# ------------------------------------------------------------------ against the rules in force
+
+BOOKS = 'Put the books on the shelf and the toys in the box.'
+CLOSET = 'Actually, put the books in the closet.'
+ROOM = ('shelf', 'box', 'closet')
+
+
+@pytest.fixture(scope='module')
+def history_gate():
+    from dataclasses import replace
+
+    from planner_pkg.gate import SemanticGate, default_config
+
+    return SemanticGate(replace(default_config(), rate_limit=0))
+
+
+@pytest.mark.parametrize('text, decision, detail', [
+    # restating the latest request: nothing changes
+    ('Please put the books in the closet.', 'rephrase', 'same_assignments'),
+    # restating the summary a later request overrode: a change back, not a rephrasing
+    (BOOKS, 'new', 'overridden'),
+    # the rules in force, drawn from both texts: nothing changes
+    ('put the toys in the box and the books in the closet', 'rephrase', 'effective_rules'),
+    ('put the toys in the closet', 'new', 'different_receptacle'),
+])
+def test_a_request_is_compared_with_the_rules_in_force(history_gate, text, decision, detail):
+    from planner_pkg.core.types import Preference
+
+    preference = Preference(text=BOOKS).with_update(CLOSET)
+    result = history_gate.decide(text, preference, ROOM)
+    assert (result.decision, result.detail) == (decision, detail)

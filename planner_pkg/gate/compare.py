@@ -277,3 +277,78 @@ def _moved(items: Sequence[Item], key: Tuple[Key, bool],
     keys: FrozenSet[FrozenSet[str]] = frozenset(i.key for i in items)
     return any(other.key in keys for k, group in new_groups.items() if k != key
                for other in group)
+
+
+def overridden(request: Request, later: Sequence[Request], sim: Similarity, th: Thresholds,
+               lexicon: Lexicon, scene: Sequence[str] = ()) -> bool:
+    """Return True when a later accepted text said otherwise about one of the request's items.
+
+    A request that restates an earlier text is a rephrasing of it only while that text still
+    holds: when a later one moved its items elsewhere ("books on the shelf", then "books in the
+    box"), saying the first again is a change back. Items match as in `compare`; a later rule
+    conflicts when it puts the item at another place, or negates the same place.
+    """
+    if not request.parsed or not later:
+        return False
+    if scene:
+        anchors = [(receptacle_stems(r.split()), r) for r in scene]
+    else:
+        anchors = [(receptacle_stems(a.receptacle), a.receptacle_text)
+                   for parse in [request, *later] for a in parse.assignments]
+    matcher = ReceptacleMatcher(anchors, lexicon, sim, th.receptacle, bool(scene))
+    mine = _groups(request, matcher)
+    for parse in later:
+        for (place, negated), items in _groups(parse, matcher).items():
+            for (my_place, my_negated), my_items in mine.items():
+                clash = (place != my_place and not negated and not my_negated) or (
+                    place == my_place and negated != my_negated)
+                if clash and any(item_match(x, y, sim, th, lexicon)[0] and
+                                 _same_key_or_close(x, y) for x in my_items for y in items):
+                    return True
+    return False
+
+
+def _same_key_or_close(a: Item, b: Item) -> bool:
+    """Return True unless one item only adds a modifier to the other ("books", "old books")."""
+    return a.key == b.key or not (a.mods < b.mods or b.mods < a.mods)
+
+
+def holds(request: Request, accepted: Sequence[Request], sim: Similarity, th: Thresholds,
+          lexicon: Lexicon, scene: Sequence[str] = ()) -> Optional[int]:
+    """Return the latest accepted text relied on when the rules in force say it all, else None.
+
+    Each of the request's items must be placed (or kept out) where the latest accepted text
+    that speaks of it says, and the items must come from two texts or more: restating the
+    rules in force drawn from several requests changes nothing. (A restatement of one text is
+    `compare`'s to judge, and a part of one text stays a change, as with a single text.)
+    """
+    if not request.parsed or not accepted or any(not a.items for a in request.assignments):
+        return None
+    if scene:
+        anchors = [(receptacle_stems(r.split()), r) for r in scene]
+    else:
+        anchors = [(receptacle_stems(a.receptacle), a.receptacle_text)
+                   for parse in [request, *accepted] for a in parse.assignments]
+    matcher = ReceptacleMatcher(anchors, lexicon, sim, th.receptacle, bool(scene))
+    history = [_groups(parse, matcher) for parse in accepted]
+    used = set()
+    for key, items in _groups(request, matcher).items():
+        for item in items:
+            said = _latest_word_on(item, history, sim, th, lexicon)
+            if said is None or key not in said[1]:
+                return None
+            used.add(said[0])
+    return max(used) if len(used) >= 2 else None
+
+
+def _latest_word_on(item: Item, history: Sequence[Dict[Tuple[Key, bool], List[Item]]],
+                    sim: Similarity, th: Thresholds, lexicon: Lexicon
+                    ) -> Optional[Tuple[int, List[Tuple[Key, bool]]]]:
+    """Return (index, places) of the latest text naming `item` (None: no text names it)."""
+    for index in range(len(history) - 1, -1, -1):
+        keys = [key for key, items in history[index].items()
+                if any(item_match(item, other, sim, th, lexicon)[0]
+                       and _same_key_or_close(item, other) for other in items)]
+        if keys:
+            return index, keys
+    return None

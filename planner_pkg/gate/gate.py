@@ -12,7 +12,7 @@ import numpy as np
 
 from planner_pkg.core.language import normalize
 from planner_pkg.core.types import Preference, merge_texts
-from planner_pkg.gate.compare import Comparison, compare
+from planner_pkg.gate.compare import Comparison, compare, holds, overridden
 from planner_pkg.gate.config import SAFETY_FILE, GateConfig, default_config, find_config
 from planner_pkg.gate.hygiene import check_text
 from planner_pkg.gate.language import guess_language
@@ -222,9 +222,11 @@ class SemanticGate:
             return rejected
         if not history:
             return GateResult(NEW, 'no_history', 0.0, '', cleaned, flags)
+        accepted = {strip_controls(h or '') for h in preference.history or [preference.text]}
+        later_count = sum(1 for h in history if h in accepted)
         with self._lock:
             comparisons, cosines = self._compare_all(old_parses, request, plain.text, read,
-                                                     receptacles)
+                                                     receptacles, later_count)
         best = int(np.argmax(cosines))
         same = [i for i, c in enumerate(comparisons) if c.same]
         if same:
@@ -236,9 +238,13 @@ class SemanticGate:
                           comparisons[best].detail)
 
     def _compare_all(self, old_parses: Sequence[Request], request: Request, cleaned: str,
-                     history: Sequence[str], receptacles: Sequence[str]
+                     history: Sequence[str], receptacles: Sequence[str], accepted: int = 0
                      ) -> Tuple[List[Comparison], List[float]]:
-        """Compare with every history text; all vectors needed are fetched in one batch."""
+        """Compare with every history text; all vectors needed are fetched in one batch.
+
+        The first `accepted` texts are the accepted requests, oldest first: a match with one
+        of them that a later one overrode is a change back (`overridden`), not a rephrasing.
+        """
         th = self.config.thresholds
         sim = self._vectors
         sim.missing = set()
@@ -252,6 +258,14 @@ class SemanticGate:
                     result = Comparison(same, 'similar_text' if same else 'different_text',
                                         structural=False)
                 out.append(result)
+            for i, result in enumerate(out[:accepted]):
+                if result.same and overridden(request, old_parses[i + 1:accepted], sim, th,
+                                              self.lexicon, receptacles):
+                    out[i] = Comparison(False, 'overridden')
+            relied = holds(request, old_parses[:accepted], sim, th, self.lexicon, receptacles) \
+                if accepted and not any(r.same for r in out) else None
+            if relied is not None:
+                out[relied] = Comparison(True, 'effective_rules')
             if not sim.missing:
                 return out, cosines
             sim.fetch()
