@@ -279,6 +279,17 @@ def _moved(items: Sequence[Item], key: Tuple[Key, bool],
                for other in group)
 
 
+def _matcher(parses: Sequence[Request], sim: Similarity, th: Thresholds, lexicon: Lexicon,
+             scene: Sequence[str]) -> ReceptacleMatcher:
+    """Return a matcher anchored on the scene's names, else on the parses' own phrases."""
+    if scene:
+        anchors = [(receptacle_stems(r.split()), r) for r in scene]
+    else:
+        anchors = [(receptacle_stems(a.receptacle), a.receptacle_text)
+                   for parse in parses for a in parse.assignments]
+    return ReceptacleMatcher(anchors, lexicon, sim, th.receptacle, bool(scene))
+
+
 def overridden(request: Request, later: Sequence[Request], sim: Similarity, th: Thresholds,
                lexicon: Lexicon, scene: Sequence[str] = ()) -> bool:
     """Return True when a later accepted text said otherwise about one of the request's items.
@@ -290,12 +301,7 @@ def overridden(request: Request, later: Sequence[Request], sim: Similarity, th: 
     """
     if not request.parsed or not later:
         return False
-    if scene:
-        anchors = [(receptacle_stems(r.split()), r) for r in scene]
-    else:
-        anchors = [(receptacle_stems(a.receptacle), a.receptacle_text)
-                   for parse in [request, *later] for a in parse.assignments]
-    matcher = ReceptacleMatcher(anchors, lexicon, sim, th.receptacle, bool(scene))
+    matcher = _matcher([request, *later], sim, th, lexicon, scene)
     mine = _groups(request, matcher)
     for parse in later:
         for (place, negated), items in _groups(parse, matcher).items():
@@ -324,12 +330,7 @@ def holds(request: Request, accepted: Sequence[Request], sim: Similarity, th: Th
     """
     if not request.parsed or not accepted or any(not a.items for a in request.assignments):
         return None
-    if scene:
-        anchors = [(receptacle_stems(r.split()), r) for r in scene]
-    else:
-        anchors = [(receptacle_stems(a.receptacle), a.receptacle_text)
-                   for parse in [request, *accepted] for a in parse.assignments]
-    matcher = ReceptacleMatcher(anchors, lexicon, sim, th.receptacle, bool(scene))
+    matcher = _matcher([request, *accepted], sim, th, lexicon, scene)
     history = [_groups(parse, matcher) for parse in accepted]
     used = set()
     for key, items in _groups(request, matcher).items():
