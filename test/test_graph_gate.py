@@ -33,8 +33,13 @@ def start_gate(graph, **params: str) -> None:  # noqa: F811 (fixture name)
     """Start the gate; give the probe a /gate_status log and the summary publisher."""
     if not hasattr(graph, 'gate_status'):
         graph.gate_status = []
-        graph.probe.create_subscription(PlannerStatus, TOPIC_GATE_STATUS,
-                                        graph.gate_status.append, STATE_QOS)
+        graph.prefs_at_status = []   # how many /preference messages were in at each status
+
+        def on_status(msg) -> None:
+            graph.gate_status.append(msg)
+            graph.prefs_at_status.append(len(graph.probe.log['pref']))
+
+        graph.probe.create_subscription(PlannerStatus, TOPIC_GATE_STATUS, on_status, STATE_QOS)
         graph.summary = graph.probe.create_publisher(PreferenceMsg, TOPIC_PREFERENCE,
                                                      STATE_QOS)
         graph.summary.publish(preference_to_msg(Preference(SUMMARY, history=[SUMMARY])))
@@ -42,8 +47,18 @@ def start_gate(graph, **params: str) -> None:  # noqa: F811 (fixture name)
 
 
 def wait_ready(graph, since: int = 0) -> None:  # noqa: F811
-    graph.spin_until(lambda: any(s.state == 'ready' for s in graph.gate_status[since:]), 90,
-                     'the gate to say ready on /gate_status')
+    """Wait for `ready` on /gate_status after index `since`.
+
+    After a restart (`since` > 0) the `ready` must follow the new gate's own `starting`: a
+    status the killed gate had in flight can still arrive after it died.
+    """
+    def ready() -> bool:
+        states = [s.state for s in graph.gate_status[since:]]
+        if since:
+            states = states[states.index('starting'):] if 'starting' in states else []
+        return 'ready' in states
+
+    graph.spin_until(ready, 90, 'the gate to say ready on /gate_status')
 
 
 def kill_gate(graph) -> None:  # noqa: F811
@@ -137,12 +152,16 @@ def test_kill_9_and_restart_restores_the_whole_history(graph):  # noqa: F811
 
     start_gate(graph, rate_limit='0')
     wait_ready(graph, seen_status)
+    # from the new gate's `starting` on: what the killed gate had in flight came before it
+    states = [st.state for st in graph.gate_status]
+    seen_prefs = graph.prefs_at_status[states.index('starting', seen_status)]
     graph.spin_until(lambda: any(p.revision >= announced for p in probe.log['pref'][seen_prefs:]),
                      30, 'the restored preference on /preference')
     after = probe.log['pref'][seen_prefs:]
     assert all(p.revision >= announced for p in after), [p.revision for p in after]
-    restored = [p for p in after if p.revision == announced][0]
-    assert list(restored.history) == list(before.history)
+    # the killed gate may have recorded one more revision than it managed to publish
+    restored = min(after, key=lambda p: p.revision)
+    assert list(restored.history)[:len(before.history)] == list(before.history)
     assert list(restored.history)[:3] == [SUMMARY, U1, U2]
     assert set(accepted) <= set(restored.history), 'an accepted request was lost'
     assert restored.rules, 'the rules did not come back'
