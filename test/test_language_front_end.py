@@ -240,3 +240,21 @@ def test_a_correction_without_a_marker_keeps_the_later_phrase(text, scene, expec
 ])
 def test_a_negation_followed_by_another_phrase_is_not_a_correction(text):
     assert 'self_repair' not in normalize(text, ('cabinet', 'box', 'bin')).kinds
+
+
+@pytest.mark.parametrize('text, expected', [
+    ('the oats go where the snacks go', 'the oats go in the same place as the snacks'),
+    ('put the mugs where the cups belong', 'put the mugs in the same place as the cups'),
+])
+def test_where_the_y_go_is_a_reference_to_their_place(text, expected):
+    out = normalize(text, ('shelf', 'cabinet'))
+    assert out.text == expected
+    assert 'reference' in out.kinds
+
+
+@pytest.mark.parametrize('text', [
+    'put the forks in the drawer where the spoons go',   # describes the drawer named
+    'i know where the cups go',                          # no placing verb before it
+])
+def test_where_after_a_receptacle_or_another_verb_stays(text):
+    assert 'reference' not in normalize(text, ('drawer', 'cabinet')).kinds

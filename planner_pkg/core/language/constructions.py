@@ -15,7 +15,7 @@ from typing import Any, Optional, Sequence, Tuple
 
 from planner_pkg.core.language.normalize import Normalized, Rewrite, words
 
-__all__ = ['not_corrections', 'receptacle_subjects']
+__all__ = ['not_corrections', 'receptacle_subjects', 'where_references']
 
 _BREAKS = {',', ';', '.', '!', '?', 'and', 'then', 'but', 'while'}
 
@@ -163,3 +163,35 @@ def not_corrections(edit: Any, out: Normalized) -> None:
         if not preposition and i > 0 and doc[i - 1].pos_ in {'NOUN', 'PROPN'}:
             edit.insert_before[start] = '->'
         out.rewrites.append(Rewrite('self_repair', dropped, doc[start:end].text))
+
+
+# ------------------------------------------------------------------ "where the Y go"
+
+
+def where_references(edit: Any, out: Normalized,
+                     mentions: Sequence[Tuple[int, int]]) -> None:
+    """Read "the oats go where the snacks go" as "... go in the same place as the snacks".
+
+    A reference back by place: "where" after a placing verb (not after a receptacle, which it
+    would describe: "the drawer where the spoons go"), then the things whose place it means
+    and a placing verb, which is dropped. Every reader knows "the same place as the Y".
+    """
+    doc = edit.doc
+    verbs = words()['placement_verbs']
+    ends = {e for _, e in mentions}
+    for k in range(1, len(doc) - 2):
+        if not edit.alive[k] or edit.lower[k] != 'where':
+            continue
+        before = max((j for j in range(k) if edit.alive[j]), default=None)
+        if before is None or before + 1 in ends or edit.lemma[before] not in verbs:
+            continue
+        verb = next((j for j in range(k + 2, len(doc)) if edit.alive[j]
+                     and edit.lemma[j] in verbs and doc[j].pos_ in {'VERB', 'AUX'}), None)
+        if verb is None or not any(doc[j].pos_ in {'NOUN', 'PROPN'}
+                                   for j in range(k + 1, verb)):
+            continue
+        said = doc[k:verb + 1].text
+        edit.replace[k] = 'in the same place as'
+        edit.drop(verb, verb + 1)
+        things = ' '.join(doc[j].text for j in range(k + 1, verb) if edit.alive[j])
+        out.rewrites.append(Rewrite('reference', said, f'in the same place as {things}'))

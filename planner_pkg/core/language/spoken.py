@@ -65,7 +65,8 @@ class _Edit:
 
 def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> str:
     """Apply the parse-based steps to `doc`; record each in `out`; return the new text."""
-    from planner_pkg.core.language.constructions import not_corrections, receptacle_subjects
+    from planner_pkg.core.language.constructions import (
+        not_corrections, receptacle_subjects, where_references)
 
     edit = _Edit(doc)
     mentions = _receptacle_mentions(edit, receptacles)
@@ -75,6 +76,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     _tag_questions(edit, out)
     _numbers(edit, out, receptacles)
     receptacle_subjects(edit, out, _receptacle_mentions(edit, receptacles))
+    where_references(edit, out, mentions)
     _chit_chat(edit, out, mentions)
     _telegraphic(edit, out, mentions)
     return edit.text()
