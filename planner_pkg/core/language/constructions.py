@@ -172,8 +172,9 @@ def where_references(edit: Any, out: Normalized,
                      mentions: Sequence[Tuple[int, int]]) -> None:
     """Read "the oats go where the snacks go" as "... go in the same place as the snacks".
 
-    A reference back by place: "where" after a placing verb (not after a receptacle, which it
-    would describe: "the drawer where the spoons go"), then the things whose place it means
+    A reference back by place: "where" after a placing verb or its object ("put the mugs
+    where ..."; not after a receptacle, which it would describe: "the drawer where the spoons
+    go"), then the things whose place it means
     and a placing verb, which is dropped. Every reader knows "the same place as the Y".
     """
     doc = edit.doc
@@ -183,7 +184,12 @@ def where_references(edit: Any, out: Normalized,
         if not edit.alive[k] or edit.lower[k] != 'where':
             continue
         before = max((j for j in range(k) if edit.alive[j]), default=None)
-        if before is None or before + 1 in ends or edit.lemma[before] not in verbs:
+        if before is None or before + 1 in ends:
+            continue
+        placed = edit.lemma[before] in verbs or doc[before].pos_ in {'NOUN', 'PROPN'} and any(
+            edit.alive[j] and edit.lemma[j] in verbs and doc[j].pos_ == 'VERB'
+            for j in range(before))
+        if not placed:
             continue
         verb = next((j for j in range(k + 2, len(doc)) if edit.alive[j]
                      and edit.lemma[j] in verbs and doc[j].pos_ in {'VERB', 'AUX'}), None)

@@ -66,7 +66,10 @@ class _Edit:
 def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> str:
     """Apply the parse-based steps to `doc`; record each in `out`; return the new text."""
     from planner_pkg.core.language.constructions import (
-        not_corrections, receptacle_subjects, where_references)
+        not_corrections,
+        receptacle_subjects,
+        where_references,
+    )
 
     edit = _Edit(doc)
     mentions = _receptacle_mentions(edit, receptacles)
