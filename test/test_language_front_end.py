@@ -258,3 +258,22 @@ def test_where_the_y_go_is_a_reference_to_their_place(text, expected):
 ])
 def test_where_after_a_receptacle_or_another_verb_stays(text):
     assert 'reference' not in normalize(text, ('drawer', 'cabinet')).kinds
+
+
+@pytest.mark.parametrize('text, expected', [
+    ('put the mail on the table b4 i get home', 'put the mail on the table'),
+    ('once you finish, put the shoes on the rack', 'put the shoes on the rack'),
+])
+def test_a_clause_of_time_that_places_nothing_is_an_aside(text, expected):
+    out = normalize(text, ())
+    assert out.text == expected
+    assert 'chit_chat' in out.kinds
+
+
+@pytest.mark.parametrize('text', [
+    'if the box is full put them on the shelf',       # a condition on a receptacle: a rule
+    'put the cups in the sink before the plates',     # "before" as a preposition
+    'when you get home',                               # nothing else is asked
+])
+def test_clauses_that_matter_stay(text):
+    assert 'chit_chat' not in normalize(text, ()).kinds

@@ -15,7 +15,8 @@ from typing import Any, Optional, Sequence, Tuple
 
 from planner_pkg.core.language.normalize import Normalized, Rewrite, words
 
-__all__ = ['not_corrections', 'receptacle_subjects', 'where_references']
+__all__ = ['not_corrections', 'receptacle_subjects', 'subordinate_asides',
+           'where_references']
 
 _BREAKS = {',', ';', '.', '!', '?', 'and', 'then', 'but', 'while'}
 
@@ -201,3 +202,37 @@ def where_references(edit: Any, out: Normalized,
         edit.drop(verb, verb + 1)
         things = ' '.join(doc[j].text for j in range(k + 1, verb) if edit.alive[j])
         out.rewrites.append(Rewrite('reference', said, f'in the same place as {things}'))
+
+
+# ------------------------------------------------------------------ "..., before i get home"
+
+
+def subordinate_asides(edit: Any, out: Normalized,
+                       mentions: Sequence[Tuple[int, int]]) -> None:
+    """Drop a subordinate clause of time or condition that places nothing.
+
+    "put the mail on the table before i get home", "once you finish, put the shoes on the
+    rack": the clause opened by one of the lexicon's `aside_openers` (spaCy's `mark` of an
+    adverbial clause) with a verb that places nothing and no receptacle in it. A clause that
+    names a receptacle ("if the box is full, put them on the shelf") is a rule and stays.
+    """
+    doc = edit.doc
+    openers = words()['aside_openers']
+    verbs = words()['placement_verbs']
+    starts = {s for s, _ in mentions}
+    for token in doc:
+        head = token.head
+        if token.pos_ != 'SCONJ' or token.lower_ not in openers or head.dep_ != 'advcl' \
+                or not edit.alive[token.i] or edit.lemma[head.i] in verbs:
+            continue
+        start, end = head.left_edge.i, head.right_edge.i + 1
+        if start != token.i or any(start <= s < end for s in starts):
+            continue
+        rest = [k for k in edit.words() if not start <= k < end]
+        if not any(s in rest for s in starts) and not any(edit.lemma[k] in verbs for k in rest):
+            continue   # the clause is all there is: nothing else asks
+        if end < len(doc) and doc[end].text == ',':
+            end += 1
+        elif start > 0 and doc[start - 1].text == ',':
+            start -= 1
+        out.rewrites.append(Rewrite('chit_chat', edit.drop(start, end)))

@@ -744,6 +744,11 @@ placement_verbs: [put, place, store, keep, move, go, belong, leave, toss, throw,
                   arrange, return, bring, take, carry, load, dump, stash, lay, live, sit,
                   stay, fold, pack, tidy, want, need, prefer]
 
+# Words that open a clause of time or condition ("before i get home", "once you finish"): such
+# a clause, when it names no receptacle and places nothing, is an aside and is dropped.
+aside_openers: [before, after, when, whenever, while, until, till, once, because, since, if,
+  as]
+
 # Verbs (lemmas) whose subject is a place and whose object is the things it receives: "crate
 # one gets the blocks", "the top drawer holds the forks" (with "be for" and "be where ... go").
 receiving_verbs: [get, hold, take, keep, store, house, contain]

@@ -68,6 +68,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     from planner_pkg.core.language.constructions import (
         not_corrections,
         receptacle_subjects,
+        subordinate_asides,
         where_references,
     )
 
@@ -80,6 +81,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     _numbers(edit, out, receptacles)
     receptacle_subjects(edit, out, _receptacle_mentions(edit, receptacles))
     where_references(edit, out, mentions)
+    subordinate_asides(edit, out, mentions)
     _chit_chat(edit, out, mentions)
     _telegraphic(edit, out, mentions)
     return edit.text()
