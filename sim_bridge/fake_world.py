@@ -2,14 +2,15 @@
 
 Same methods as the PyBullet world (docs/INTERFACES.md), no physics: a step takes
 `step_time` seconds and succeeds unless the names are unknown or the object is listed in
-`fail_once` (it then fails with `grasp_failed` the first time it is picked).
+`fail_once` (it then fails with `grasp_failed` the first time it is picked). An object's pose
+(`export_poses`, `import_poses`) is only the receptacle it rests in.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 import time
-from typing import Dict, Iterable, List, Optional, Sequence
+from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence
 
 
 @dataclass
@@ -60,6 +61,23 @@ class FakeWorld:
     def placements(self) -> Dict[str, Optional[str]]:
         """Return object -> receptacle (None where on the table)."""
         return dict(self._where)
+
+    def export_poses(self) -> Dict[str, Dict[str, Optional[str]]]:
+        """Return every object's pose: here only {'receptacle': name or None}."""
+        return {name: {'receptacle': where} for name, where in self._where.items()}
+
+    def import_poses(self, poses: Mapping[str, Mapping[str, Any]]) -> None:
+        """Put objects where `export_poses` said; unknown names or receptacles raise ValueError."""
+        checked = {}
+        for name, pose in poses.items():
+            if name not in self._where:
+                raise ValueError(f'no object {name!r} in this world')
+            where = pose.get('receptacle') if isinstance(pose, Mapping) else pose
+            if where is not None and where not in self.receptacle_names:
+                raise ValueError(f'pose of {name!r} names no receptacle of this world: '
+                                 f'{pose!r}')
+            checked[name] = where
+        self._where.update(checked)
 
     def snapshot(self, path: str, view: str = 'front') -> str:
         """Write a small PNG listing where every object is; return its path."""

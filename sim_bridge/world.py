@@ -12,7 +12,7 @@ inverse kinematics without disturbing the world.
 
 from __future__ import annotations
 
-from typing import Callable, Dict, List, Optional, Sequence
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence
 
 import pybullet as pb
 
@@ -115,6 +115,46 @@ class World:
     def placements(self) -> Dict[str, Optional[str]]:
         """Return where every object lies now (None: not in any receptacle)."""
         return {name: self.where(name) for name in self.object_names}
+
+    def export_poses(self) -> Dict[str, Dict[str, List[float]]]:
+        """Return every object's base pose: {'position': [x, y, z], 'orientation': [x, y, z, w]}.
+
+        Plain lists of floats, so the result can be stored as JSON and given to `import_poses`.
+        """
+        poses = {}
+        for name in self.object_names:
+            pos, orn = pb.getBasePositionAndOrientation(self._scene.bodies[name],
+                                                        physicsClientId=self.client)
+            poses[name] = {'position': [float(v) for v in pos],
+                           'orientation': [float(v) for v in orn]}
+        return poses
+
+    def import_poses(self, poses: Mapping[str, Mapping[str, Any]]) -> None:
+        """Put objects at the poses `export_poses` gave (at rest), then let the world settle.
+
+        Objects not named keep their pose. An unknown object or a malformed pose raises
+        ValueError before anything moves.
+        """
+        checked = {}
+        for name, pose in poses.items():
+            if name not in self._scene.bodies:
+                raise ValueError(f'no object {name!r} in this world (objects: '
+                                 f'{", ".join(self.object_names)})')
+            try:
+                pos = [float(v) for v in pose['position']]
+                orn = [float(v) for v in pose['orientation']]
+            except (KeyError, TypeError, ValueError) as exc:
+                raise ValueError(f'pose of {name!r} is not position + orientation: '
+                                 f'{pose!r}') from exc
+            if len(pos) != 3 or len(orn) != 4:
+                raise ValueError(f'pose of {name!r} needs 3 + 4 numbers: {pose!r}')
+            checked[name] = (pos, orn)
+        for name, (pos, orn) in checked.items():
+            body = self._scene.bodies[name]
+            pb.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=self.client)
+            pb.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=self.client)
+        if checked:
+            self.motion.run(0.2, 'settle')
 
     def is_at_rest(self, object_name: str, lin: float = 0.01, ang: float = 0.15) -> bool:
         """Return True when the object is (momentarily) still."""

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import threading
 from typing import (
+    Any,
     Dict,
     List,
     Mapping,
@@ -110,6 +111,12 @@ class World(Protocol):
 
     def placements(self) -> Dict[str, Optional[str]]:
         """Return object -> receptacle (None where it is not in one)."""
+
+    def export_poses(self) -> Dict[str, Mapping[str, Any]]:
+        """Return object -> pose, JSON-serialisable (what a restart gives `import_poses`)."""
+
+    def import_poses(self, poses: Mapping[str, Mapping[str, Any]]) -> None:
+        """Put objects at poses `export_poses` returned; raise ValueError on bad input."""
 
     def snapshot(self, path: str, view: str = 'front') -> str:
         """Write a PNG picture of the world; return its path."""

@@ -5,6 +5,12 @@ An arm thread executes one pick-and-place at a time; ROS callbacks only record t
 revision (waiting, bounded by `replan_wait`, while the replanner is planning something newer),
 so a step of a superseded plan never starts and a step in progress is never cut in half.
 After each step it publishes /action_done and the updated /scene.
+
+The action journal (`runtime.journal`, SQLite under `state_dir`) records an intent before each
+action and its outcome, with the world's object poses, after it; and every plan received. A
+restarted executor puts the objects back where they were, re-checks an action the crash
+interrupted against that world, publishes the restored /scene and resumes the newest plan at
+the first step not yet done.
 """
 
 from __future__ import annotations
@@ -33,7 +39,9 @@ from planner_pkg.nodes.common import (
 )
 from planner_pkg.nodes.conversions import action_done_msg, plan_from_msg, scene_to_msg
 from planner_pkg.nodes.parameters import ParamSpec, declare_parameters
+from planner_pkg.runtime.journal import ActionJournal
 from planner_pkg.runtime.sequencer import NextStep, StepSequencer
+from planner_pkg.runtime.state import StateDB, resolve_state_dir
 
 NODE_NAME = 'executor'
 
@@ -57,6 +65,9 @@ PARAMS = [
               live=True),
     ParamSpec('fake_step_time', 0.05, 'Seconds one step takes in the fake world.',
               low=0.0, high=600.0),
+    ParamSpec('state_dir', '', 'Folder of the durable state (action journal, object poses, '
+              'plans received): "" = $PLANNER_STATE_DIR, else '
+              '~/.local/share/planner_pkg/default; none = keep nothing.'),
 ]
 
 
@@ -101,6 +112,9 @@ class ExecutorNode(Node):
         self.busy = False
         self._stopping = threading.Event()
         self._arm = threading.Thread(target=self._arm_loop, name='executor-arm', daemon=True)
+        self.journal = ActionJournal(StateDB(resolve_state_dir(self.params['state_dir']),
+                                             NODE_NAME))
+        self._restore()
         self.publish_scene()
         self.get_logger().info(
             f'world ready ({self.params["sim"]}): {len(self.world.object_names)} objects, '
@@ -120,8 +134,36 @@ class ExecutorNode(Node):
         self.get_logger().info('parameters applied from the next step on: '
                                + ', '.join(f'{k}={v!r}' for k, v in changed.items()))
 
+    def _restore(self) -> None:
+        """Restore the world, close interrupted actions, resume the newest stored plan."""
+        log = self.get_logger()
+        scene = self.journal.adopt_scene(self.world.object_names, self.world.receptacle_names)
+        if scene == 'other':
+            log.warning(f'state in {self.journal.db.path} was for another scene: dropped')
+        poses = self.journal.poses()
+        if poses:
+            self.world.import_poses(poses)
+            placed = sum(1 for where in self.world.placements().values() if where)
+            log.info(f'restored the world from {self.journal.db.path}: {placed} of '
+                     f'{len(self.world.object_names)} objects placed')
+        for intent in self.journal.open_intents():
+            in_place = self.world.where(intent.step.object_name) == intent.step.receptacle
+            self.journal.close_interrupted(intent, in_place)
+            log.warning(f'plan {intent.plan_revision} step {intent.step_index} '
+                        f'({intent.step.object_name} -> {intent.step.receptacle}) was '
+                        f'interrupted by a restart: {"done" if in_place else "not done"}, '
+                        'as the world shows')
+        stored = self.journal.plans.latest()
+        if stored is not None:
+            resume = self.journal.resume(stored.plan.revision)
+            self.sequencer.restore(stored.plan, resume.index, resume.attempt)
+            log.info(f'resuming plan revision {stored.plan.revision} at step {resume.index} '
+                     f'of {len(stored.plan.steps)}')
+
     def _on_plan(self, msg: PlanMsg) -> None:
-        if self.sequencer.offer_plan(plan_from_msg(msg)):
+        plan = plan_from_msg(msg)
+        if self.sequencer.offer_plan(plan):
+            self.journal.plans.record(plan, self.world.object_names, self.world.receptacle_names)
             self.get_logger().info(f'received plan revision {msg.revision} '
                                    f'({len(msg.steps)} steps); adopted at the next boundary')
 
@@ -156,6 +198,8 @@ class ExecutorNode(Node):
     def _on_skip(self, nxt: NextStep) -> None:
         self.get_logger().info(f'plan {nxt.plan_revision} step {nxt.index}: '
                                f'{nxt.step.object_name} already in {nxt.step.receptacle}')
+        self.journal.outcome(None, nxt.plan_revision, nxt.index, nxt.attempt, nxt.step, True,
+                             'already_in_place', True)
         self._publish_done(nxt, True, 'already_in_place', 0.0, 0.0)
 
     def _arm_loop(self) -> None:
@@ -180,6 +224,7 @@ class ExecutorNode(Node):
                                f'pick_and_place({step.object_name!r}, {step.receptacle!r})'
                                f'{retry}')
         started = time.monotonic()
+        intent = self.journal.intent(nxt.plan_revision, nxt.index, nxt.attempt, step)
         try:
             result = self.world.pick_and_place(step.object_name, step.receptacle)
             success, reason = bool(result.success), str(result.reason)
@@ -197,7 +242,10 @@ class ExecutorNode(Node):
             except Exception as exc:  # noqa: BLE001 - a missing picture is not fatal
                 self.get_logger().warning(f'snapshot failed: {exc}')
         wall_time = time.monotonic() - started
-        self.sequencer.report(success)
+        advanced = self.sequencer.report(success)
+        self.journal.outcome(intent, nxt.plan_revision, nxt.index, nxt.attempt, step, success,
+                             reason, advanced, self.world.export_poses(),
+                             self.world.placements())
         if success:
             self.get_logger().info(f'plan {nxt.plan_revision} step {nxt.index} done: ok '
                                    f'({wall_time:.2f} s)')
@@ -230,6 +278,7 @@ class ExecutorNode(Node):
         try:
             self.world.close()
         finally:
+            self.journal.db.close()
             super().destroy_node()
 
 

@@ -4,6 +4,9 @@ Planning runs on a worker thread (`PlanCoordinator`), so callbacks never wait on
 On a new preference it plans the objects not yet placed and passes the placed ones as
 `placed`, so the planner adds a move step for any the new preference sends elsewhere. A newer
 preference cancels the call in flight; a burst of preferences yields one plan for the newest.
+Every published plan is stored (`runtime.plan_store`, SQLite under `state_dir`): a restarted
+replanner republishes its latest plan and numbers the next one after it, and a /plan of a
+higher revision seen from anywhere moves the numbering on (revisions only grow).
 """
 
 from __future__ import annotations
@@ -41,6 +44,8 @@ from planner_pkg.nodes.conversions import (
 )
 from planner_pkg.nodes.parameters import ParamSpec, backend_params, declare_parameters
 from planner_pkg.runtime.coordinator import PlanCoordinator, PlanRequest
+from planner_pkg.runtime.plan_store import PlanStore
+from planner_pkg.runtime.state import StateDB, resolve_state_dir
 
 NODE_NAME = 'replanner'
 
@@ -57,6 +62,9 @@ PARAMS = backend_params('Planner') + [
               '$PLANNER_EMBEDDING_MODEL, else minilm. Loaded at start-up when set.'),
     ParamSpec('llm_delay', 0.0, 'Extra seconds every planner call takes (a test aid to '
               'exercise supersession; keep 0).', low=0.0, high=600.0, live=True),
+    ParamSpec('state_dir', '', 'Folder of the durable state (the plan revisions): "" = '
+              '$PLANNER_STATE_DIR, else ~/.local/share/planner_pkg/default; none = keep '
+              'nothing.'),
 ]
 
 
@@ -117,6 +125,9 @@ class ReplannerNode(Node):
         self.revision = 0
         self.planned_preference: Optional[int] = None
         self._scene_key: Optional[tuple] = None
+        self.plans = PlanStore(StateDB(resolve_state_dir(self.params['state_dir']), NODE_NAME))
+        self._restored: Optional[tuple] = self._restore()
+        self.create_subscription(PlanMsg, TOPIC_PLAN, self._on_plan_seen, STATE_QOS)
         self.create_subscription(SceneMsg, TOPIC_SCENE, self._on_scene, STATE_QOS)
         self.create_subscription(PreferenceMsg, TOPIC_PREFERENCE, self._on_preference,
                                  STATE_QOS)
@@ -139,6 +150,29 @@ class ReplannerNode(Node):
             self.coordinator.planner = planner
         self.get_logger().info('parameters applied from the next plan on: '
                                + ', '.join(f'{k}={v!r}' for k, v in changed.items()))
+
+    def _restore(self) -> Optional[tuple]:
+        """Republish the latest stored plan; return (preference revision, scene) it covers."""
+        stored = self.plans.latest()
+        if stored is None:
+            return None
+        self.revision = stored.plan.revision
+        self.planned_preference = stored.plan.preference_revision
+        msg = plan_to_msg(stored.plan)
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self._plan_pub.publish(msg)
+        self.get_logger().info(f'restored plan revision {self.revision} (preference revision '
+                               f'{self.planned_preference}) from {self.plans.db.path}')
+        return (stored.plan.preference_revision, (tuple(sorted(stored.objects)),
+                                                  tuple(sorted(stored.receptacles))))
+
+    def _on_plan_seen(self, msg: PlanMsg) -> None:
+        """Reconcile with /plan: a higher revision published elsewhere moves numbering on."""
+        with self._lock:
+            if msg.revision > self.revision:
+                self.get_logger().warning(f'/plan carries revision {msg.revision}, above ours '
+                                          f'({self.revision}): numbering continues from it')
+                self.revision = int(msg.revision)
 
     # -- inputs --------------------------------------------------------------------------
 
@@ -178,6 +212,13 @@ class ReplannerNode(Node):
             placed = {o: r for o, r in self.placed.items() if o in self.scene.objects}
             scene = Scene.of(objects, self.scene.receptacles)
             preference = self.preference
+            covered = (preference.revision, (tuple(sorted(self.scene.objects)),
+                                             tuple(sorted(self.scene.receptacles))))
+            if self._restored is not None and covered == self._restored:
+                self.get_logger().info(f'plan revision {self.revision}, restored, already '
+                                       f'covers preference revision {preference.revision}')
+                return
+            self._restored = None
         generation = self.coordinator.request(scene, preference, placed)
         self.get_logger().info(f'plan request {generation} ({why}): {len(objects)} to place, '
                                f'{len(placed)} already placed')
@@ -192,6 +233,8 @@ class ReplannerNode(Node):
             plan.strategy = plan.strategy or self.planner.strategy
             msg = plan_to_msg(plan)
             msg.header.stamp = self.get_clock().now().to_msg()
+            self.plans.record(plan, request.scene.objects + tuple(request.placed),
+                              request.scene.receptacles)
             self._plan_pub.publish(msg)
             self.planned_preference = request.preference.revision
             self._publish_status('ready', request.preference.revision,
@@ -210,6 +253,7 @@ class ReplannerNode(Node):
     def destroy_node(self) -> None:
         """Cancel the call in flight, then destroy the node."""
         self.coordinator.close()
+        self.plans.db.close()
         super().destroy_node()
 
 

@@ -6,7 +6,9 @@ arrive from ROS callbacks at any time. The rules (issue 6):
 - at each boundary adopt the newest plan revision received; never start a step of an older one;
 - while the replanner says `planning` for something newer than the current plan, wait at the
   boundary, at most `replan_wait` seconds per planning episode, then carry on;
-- a step whose object already rests in its receptacle is reported done without moving it.
+- a step whose object already rests in its receptacle is reported done without moving it;
+- after a restart the executor hands back the plan it was running and where it stopped
+  (`restore`).
 """
 
 from __future__ import annotations
@@ -97,14 +99,31 @@ class StepSequencer:
             self._attempt = 1
             self.adopted.append(self._current.revision)
 
-    def report(self, success: bool) -> None:
-        """Tell the sequencer how the step it gave out ended (advance, or retry it)."""
+    def report(self, success: bool) -> bool:
+        """Tell the sequencer how the step it gave out ended; return True when it moved on.
+
+        A failed step is retried up to `max_retries` times, then left behind.
+        """
         with self._cond:
             if success or self._attempt > self.max_retries:
                 self._index += 1
                 self._attempt = 1
-            else:
-                self._attempt += 1
+                return True
+            self._attempt += 1
+            return False
+
+    def restore(self, plan: Plan, index: int, attempt: int = 1) -> None:
+        """Resume `plan` at step `index`, attempt `attempt` (after a restart).
+
+        The plan becomes the current and newest one: a plan received later replaces it at the
+        next boundary only if its revision is higher.
+        """
+        with self._cond:
+            self._latest = self._current = plan
+            self._index = max(0, int(index))
+            self._attempt = max(1, int(attempt))
+            self.adopted.append(plan.revision)
+            self._cond.notify_all()
 
     def next_step(self, where: Callable[[str], Optional[str]],
                   on_skip: Callable[[NextStep], None] = lambda s: None,
