@@ -40,6 +40,8 @@ replanner:
     # ('' = $PLANNER_EMBEDDING_MODEL, else minilm).
     embedding_model: ''
     llm_delay: 0.0
+    # Durable state (plan revisions): '' = $PLANNER_STATE_DIR, else ~/.local/share/planner_pkg/default.
+    state_dir: ''
 
 executor:
   ros__parameters:
@@ -54,3 +56,5 @@ executor:
     max_retries: 1
     snapshot_dir: ''
     fake_step_time: 0.05
+    # Durable state (action journal, object poses): as the replanner's; none = keep nothing.
+    state_dir: ''

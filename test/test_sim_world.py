@@ -302,3 +302,22 @@ def test_living_room_demo_every_object_to_its_category_then_toys_to_the_shelf():
             assert result.success, (name, result)
         final = dict(first, **{t: 'shelf' for t in toys})
         assert w.placements() == final
+
+
+def test_poses_exported_after_a_placement_restore_a_new_world(world):
+    assert world.pick_and_place('toy block', 'tray').success
+    poses = world.export_poses()
+    assert set(poses) == {'toy block', 'apple'}
+    with World(small_scene(), seed=0) as again:
+        assert again.where('toy block') is None
+        with pytest.raises(ValueError, match='pear'):
+            again.import_poses({'pear': poses['apple']})
+        with pytest.raises(ValueError, match='toy block'):
+            again.import_poses({'toy block': {'position': [0.0, 0.0]}})
+        again.import_poses(poses)
+        assert again.placements() == world.placements() == {'toy block': 'tray', 'apple': None}
+        moved = again.export_poses()
+        for name, pose in poses.items():
+            assert np.allclose(moved[name]['position'], pose['position'], atol=0.01), name
+        assert again.pick_and_place('apple', 'tray').success  # the restored tray still holds
+        assert again.placements() == {'toy block': 'tray', 'apple': 'tray'}
