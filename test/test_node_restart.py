@@ -1,4 +1,4 @@
-"""In-process restart of the executor node on the real PyBullet world (DIRECT mode).
+"""In-process restarts: the executor on the real PyBullet world (DIRECT mode), the replanner.
 
 The graph tests kill real processes on the fake world; this one shows the PyBullet path: the
 poses the journal stored go back into a new world, the action a "crash" interrupted (an arm
@@ -11,11 +11,13 @@ import collections
 import threading
 import time
 
+from node_fakes import KeywordPlanner
 from test_sim_world import small_scene
 
-from planner_pkg.core.types import Placement, Plan
-from planner_pkg.nodes.conversions import plan_to_msg
+from planner_pkg.core.types import Placement, Plan, Preference
+from planner_pkg.nodes.conversions import plan_to_msg, preference_to_msg, scene_to_msg
 from planner_pkg.nodes.executor import ExecutorNode
+from planner_pkg.nodes.replanner import ReplannerNode
 from planner_pkg.runtime.journal import INTERRUPTED
 from sim_bridge import World
 
@@ -75,3 +77,34 @@ def test_restarted_executor_restores_the_pybullet_world_and_resumes(context):
     outcomes = [(r['step_index'], r['success'], r['reason']) for r in rows
                 if r['kind'] == 'outcome']
     assert outcomes == [(0, 1, 'placed'), (1, 0, INTERRUPTED), (1, 1, 'placed')], rows
+
+
+def replan(node: ReplannerNode, revision: int, text: str) -> None:
+    history = ['toy -> storage box'] + ([text] if revision else [])
+    node._on_preference(preference_to_msg(Preference(text, revision=revision, history=history)))
+    assert wait_for(lambda: not node.coordinator.busy, 30)
+
+
+def test_restarted_replanner_numbers_on_and_ignores_an_older_latched_preference(context):
+    scene = scene_to_msg(['toy car', 'apple'], ['storage box', 'shelf'])
+    first = ReplannerNode(planner=KeywordPlanner(), context=context)
+    first._on_scene(scene)
+    replan(first, 0, 'toy -> storage box')
+    replan(first, 1, 'toy -> shelf')
+    assert first.revision == 2
+    first.destroy_node()
+
+    planner = KeywordPlanner()
+    second = ReplannerNode(planner=planner, context=context)
+    try:
+        assert second.revision == 2 and second.planned_preference == 1
+        second._on_scene(scene)
+        replan(second, 0, 'toy -> storage box')  # the summarizer's latched revision: stale
+        replan(second, 1, 'toy -> shelf')        # the gate's: plan 2 already covers it
+        assert planner.calls == []
+        replan(second, 2, 'apple -> shelf')
+        assert [c[1] for c in planner.calls] == [2]
+        latest = second.plans.latest().plan
+        assert (second.revision, latest.revision, latest.preference_revision) == (3, 3, 2)
+    finally:
+        second.destroy_node()

@@ -192,6 +192,11 @@ class ReplannerNode(Node):
         with self._lock:
             if self.preference is not None and msg.revision <= self.preference.revision:
                 return
+            if msg.revision < (self.planned_preference or 0):
+                # Older than what a restored plan covers (another latched /preference).
+                self.get_logger().info(f'preference revision {msg.revision} ignored: plans '
+                                       f'exist for revision {self.planned_preference}')
+                return
             self.preference = preference_from_msg(msg)
         self.get_logger().info(f'preference revision {msg.revision} ({msg.source})')
         self._replan(f'preference revision {msg.revision}')
