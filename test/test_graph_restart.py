@@ -32,14 +32,35 @@ from test_graph_loop import (  # noqa: F401 (graph is a fixture)
 REPLANNER = dict(backend='scripted', plan_timeout='20.0')
 
 
-def restart(g, name: str, **params: str) -> None:
-    """Kill -9 a node process (no clean-up of any kind), then start it again."""
+def restart(g, name: str, **params: str) -> float:
+    """Kill -9 a node process (no clean-up of any kind), start it again; return the kill time."""
     proc = g.procs.pop(name)
     proc.send_signal(signal.SIGKILL)
     assert proc.wait(timeout=20) == -signal.SIGKILL
+    killed = time.time()
     log = os.path.join(g.folder, f'{name}.log')
     os.replace(log, os.path.join(g.folder, f'{name}.before-kill.log'))
     g.start(name, **params)
+    return killed
+
+
+def stamp(msg) -> float:
+    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+
+def restored_scene(g, killed: float):
+    """Wait for the restarted executor's first /scene received; return it and its stamp.
+
+    It is the oldest stamped after the kill (samples the killed process sent may still arrive,
+    or never). A probe that matches the new publisher late gets only its newest sample (depth
+    1), which may already show steps done after the restart.
+    """
+    def after():
+        return [m for m in g.probe.log['scene'] if stamp(m) > killed]
+
+    g.spin_until(after, 60, 'the restored scene')
+    first = min(after(), key=stamp)
+    return dict(zip(first.objects, first.object_locations)), stamp(first)
 
 
 def executor_params(step_time: float) -> Dict[str, str]:
@@ -172,22 +193,21 @@ def test_executor_killed_mid_action_resumes(graph, state_dir):  # noqa: F811 (fi
         return bool(cut) and time.time() - cut[-1]['time'] < 1.0
 
     graph.spin_until(just_started, 30, 'an action in progress')
-    scenes_before = len(probe.log['scene'])
-    restart(graph, 'executor', **executor_params(1.5))
+    killed = restart(graph, 'executor', **executor_params(1.5))
     rows = journal(state_dir)
     [cut] = open_intents(rows)
     placed = {r['object_name']: r['receptacle'] for r in rows
               if r['kind'] == 'outcome' and r['success']}
-    # The restarted executor's first /scene is the world as the journal left it.
-    graph.spin_until(lambda: len(probe.log['scene']) > scenes_before, 60, 'the restored scene')
-    restored = probe.log['scene'][scenes_before]
-    restored_placed = {o: w for o, w in zip(restored.objects, restored.object_locations) if w}
-    assert restored_placed == placed, (rows, [list(m.object_locations)
-                                              for m in probe.log['scene']], scenes_before)
     assert cut['object_name'] not in placed
+    restored, when = restored_scene(graph, killed)
     graph.spin_until(lambda: all(latest_scene(probe).get(s.object_name) == s.receptacle
                                  for s in first.steps), 60, 'the plan carried out')
     rows = journal(state_dir)
+    # The restarted executor's /scene is the world as the journal left it (plus any step the
+    # new process finished before that sample).
+    since = {r['object_name']: r['receptacle'] for r in rows if r['kind'] == 'outcome'
+             and r['success'] and killed < r['time'] <= when}
+    assert {o: w for o, w in restored.items() if w} == {**placed, **since}, rows
     assert_nothing_lost(probe, [first])
     assert_nothing_repeated(probe, rows, interrupted=cut)
     # The interrupted step was re-checked (not in place: the crash lost it) and done again.
@@ -201,11 +221,8 @@ def test_executor_killed_idle_moves_nothing_more(graph, state_dir):  # noqa: F81
     first = tidy_first_plan(graph, 0.1)
     graph.spin_until(lambda: finished(probe, first), 60, 'the first plan carried out')
     before = latest_scene(probe)
-    scenes_before = len(probe.log['scene'])
-    restart(graph, 'executor', **executor_params(0.1))
-    graph.spin_until(lambda: len(probe.log['scene']) > scenes_before, 60, 'the restored scene')
-    restored = probe.log['scene'][scenes_before]
-    assert dict(zip(restored.objects, restored.object_locations)) == before
+    killed = restart(graph, 'executor', **executor_params(0.1))
+    assert restored_scene(graph, killed)[0] == before
     graph.say(REQUEST_SHELF)
     graph.spin_until(lambda: probe.log['plan'][-1].preference_revision == 1, 30, 'the replan')
     second = probe.log['plan'][-1]

@@ -75,6 +75,12 @@ def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None) -
             executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except RuntimeError:
+        # SIGINT shuts the context down under a take in progress; rclpy then raises a bare
+        # RuntimeError ("Unable to convert call argument"). Only a live context makes it a bug.
+        if node.context.ok():
+            raise
+        LOG.debug('spin ended by shutdown during a take', exc_info=True)
     finally:
         if executor is not None:
             executor.shutdown(timeout_sec=1.0)
