@@ -1,7 +1,7 @@
 """The speech and chat front end (planner_pkg.core.language), one test per mechanism.
 
 Each case is an example of a mechanism, not a sentence the code knows: the words live in
-core/language/speech.yaml and the rules use spaCy's tags. The accuracy of the whole layer is
+core/language/lexicon.yaml and the rules use spaCy's tags. The accuracy of the whole layer is
 measured on the sentence sets (test_gate_pair_sets, test_offline_spoken_chat).
 """
 
@@ -134,3 +134,109 @@ def test_restating_the_latest_accepted_request_is_a_rephrasing():
                                   'put vitamin b and c in the cabinet'])
 def test_one_letter_abbreviations_only_stand_between_words(text):
     assert normalize(text).text == text
+
+
+# ------------------------------------------------------------------ scene names
+
+
+@pytest.mark.parametrize('text, scene, expected', [
+    ('put the coats in the armoire', ('closet', 'shelf'), 'put the coats in the closet'),
+    ('books in the toy chest please', ('toy box', 'shelf'), 'books in the toy box please'),
+    ('mugs go in the kitchen cupboard', ('kitchen cabinet', 'sink'),
+     'mugs go in the kitchen cabinet'),
+])
+def test_a_receptacle_synonym_becomes_the_scene_s_name(text, scene, expected):
+    out = normalize(text, scene)
+    assert out.text == expected
+    assert out.kinds == ['scene_name']
+
+
+@pytest.mark.parametrize('text, scene', [
+    ('put the trash in the bin', ('bin', 'shelf')),            # the scene's own word
+    ('put it in the cupboard', ('cupboard', 'cabinet')),        # both are distinct receptacles
+    ('the armoire is lovely', ('closet',)),                     # no receptacle position
+    ('toss the trash in bin two', ('bin 2', 'trash can')),      # a word inside a scene name
+])
+def test_scene_names_leave_other_words_alone(text, scene):
+    assert 'scene_name' not in normalize(text, scene).kinds
+
+
+def test_an_unquoted_yaml_boolean_in_a_lexicon_is_an_error(tmp_path):
+    from planner_pkg.core.language.lexicon import lexicon_data
+
+    path = tmp_path / 'lexicon.yaml'
+    path.write_text('target_prepositions: [in, on, at]\n', encoding='utf-8')
+    with pytest.raises(ValueError, match='target_prepositions/1 is the boolean True'):
+        lexicon_data(str(path))
+
+
+# ------------------------------------------------------------------ one morphology
+
+
+@pytest.mark.parametrize('word, lemma', [
+    ('movies', 'movie'), ('gloves', 'glove'), ('tomatoes', 'tomato'), ('shelves', 'shelf'),
+    ('cookies', 'cookie'), ('children', 'child'), ('pants', 'pants'), ('glasses', 'glass'),
+    ('books', 'book'), ('news', 'news'), ('dress', 'dress'),
+])
+def test_both_readers_fold_plurals_the_same_way(word, lemma):
+    from planner_pkg.core.offline.words import singular
+    from planner_pkg.gate.text import stem
+
+    assert singular(word) == lemma
+    assert stem(word) == lemma
+
+
+@pytest.mark.parametrize('word, base', [
+    ('bigger', 'big'), ('heavier', 'heavy'), ('lighter', 'light'), ('nearest', 'near'),
+    ('dresser', 'dresser'), ('folder', 'folder'), ('counter', 'counter'),
+])
+def test_comparatives_fold_but_nouns_in_er_stay(word, base):
+    from planner_pkg.core.language.morphology import base_form
+
+    assert base_form(word) == base
+
+
+# ------------------------------------------------------------------ receptacle first
+
+
+@pytest.mark.parametrize('text, scene, expected', [
+    ('so bin one is for the cans and bin two is for the bottles', ('bin 1', 'bin 2'),
+     'so the cans -> bin 1 and the bottles -> bin 2'),
+    ('crate one gets the blocks and crate two gets the toys', ('crate 1', 'crate 2'),
+     'the blocks -> crate 1 and the toys -> crate 2'),
+    ('the desk is where the laptop lives', ('desk', 'shelf'), 'the laptop -> desk'),
+    ('the fridge is for drinks and snacks', (), 'drinks and snacks -> fridge'),
+])
+def test_a_clause_that_names_the_place_first_is_turned_round(text, scene, expected):
+    out = normalize(text, scene)
+    assert out.text == expected
+    assert 'receptacle_first' in out.kinds
+
+
+@pytest.mark.parametrize('text, scene', [
+    ('the shelf has a crack, put the books in the bin', ('shelf', 'bin')),
+    ('put the books on the shelf', ('shelf',)),
+    ('the bin is full', ('bin',)),
+])
+def test_other_sentences_about_a_receptacle_stay(text, scene):
+    assert 'receptacle_first' not in normalize(text, scene).kinds
+
+
+@pytest.mark.parametrize('text, scene, expected', [
+    ('the games not the top shelf the bottom one', ('top shelf', 'bottom shelf'),
+     'the games -> the bottom shelf'),
+    ('put the games not on the top shelf on the bottom one', ('top shelf', 'bottom shelf'),
+     'put the games on the bottom shelf'),
+])
+def test_a_correction_without_a_marker_keeps_the_later_phrase(text, scene, expected):
+    out = normalize(text, scene)
+    assert out.text == expected
+    assert 'self_repair' in out.kinds
+
+
+@pytest.mark.parametrize('text', [
+    'put the cups not the mugs in the cabinet',      # a negated object, then a place
+    'put the toys not in the box but in the bin',    # "but" marks the written form
+])
+def test_a_negation_followed_by_another_phrase_is_not_a_correction(text):
+    assert 'self_repair' not in normalize(text, ('cabinet', 'box', 'bin')).kinds

@@ -66,8 +66,10 @@ PARAMS = [
     ParamSpec('fake_step_time', 0.05, 'Seconds one step takes in the fake world.',
               low=0.0, high=600.0),
     ParamSpec('state_dir', '', 'Folder of the durable state (action journal, object poses, '
-              'plans received): "" = $PLANNER_STATE_DIR, else '
-              '~/.local/share/planner_pkg/default; none = keep nothing.'),
+              'plans received: executor.sqlite3): "" = $PLANNER_STATE_DIR, else '
+              '~/.local/share/planner_pkg/<household>; none = keep nothing.'),
+    ParamSpec('household', 'default', 'Whose state: the folder name under '
+              '~/.local/share/planner_pkg when state_dir and $PLANNER_STATE_DIR are unset.'),
 ]
 
 
@@ -112,7 +114,8 @@ class ExecutorNode(Node):
         self.busy = False
         self._stopping = threading.Event()
         self._arm = threading.Thread(target=self._arm_loop, name='executor-arm', daemon=True)
-        self.journal = ActionJournal(StateDB(resolve_state_dir(self.params['state_dir']),
+        self.journal = ActionJournal(StateDB(resolve_state_dir(self.params['state_dir'],
+                                                   self.params['household']),
                                              NODE_NAME))
         self._restore()
         self.publish_scene()

@@ -7,7 +7,7 @@ of requests (the gate, the offline planner) reads the output of `normalize`, so 
 same plain request. `Normalized.rewrites` says what was rewritten and why, for the gate's
 flags and the plan's diagnostics.
 
-The words live in `speech.yaml`; the mechanisms here use spaCy's tags and sentences
+The words live in the lexicon (`lexicon.yaml`); the mechanisms here use spaCy's tags and sentences
 (`nlp.parse`), `rapidfuzz` and `wordfreq` (`spelling`). Clean written text comes back as it
 was: a rewrite is applied only where its trigger is present.
 """
@@ -16,21 +16,21 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 import functools
-from importlib import resources
 import re
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
-import yaml
-
 from planner_pkg.core.language import spelling
+from planner_pkg.core.language.lexicon import lexicon_data
 from planner_pkg.core.language.nlp import parse
+from planner_pkg.core.language.scene_names import scene_synonyms
 
 __all__ = ['Normalized', 'normalize', 'Rewrite']
 
 _EMOTICON = re.compile(r'(?<!\w)(?:[:;=]-?[()dDpP/\\|]+|<3|\^\^)(?!\w)')
 _SYMBOL = re.compile('[\U0001F000-\U0001FAFF\u2600-\u27BF\uFE0F\u200D]')
 _TOKEN = re.compile(r"->|[A-Za-z0-9]+(?:'[A-Za-z]+)*|[^\sA-Za-z0-9]")
-_WORD_SETS = ('to_before', 'reactions', 'fillers', 'clause_openers', 'placement_verbs',
+_WORD_SETS = ('to_before', 'reactions', 'hesitations', 'clause_openers', 'placement_verbs',
+              'receiving_verbs',
               'social_words', 'receptacle_nouns', 'place_modifiers')
 
 
@@ -59,9 +59,8 @@ class Normalized:
 
 @functools.lru_cache(maxsize=1)
 def words() -> Dict[str, Any]:
-    """Return the front end's word lists (speech.yaml)."""
-    text = resources.files(__package__).joinpath('speech.yaml').read_text(encoding='utf-8')
-    data = yaml.safe_load(text)
+    """Return the front end's word lists (sections of the lexicon), as sets where looked up."""
+    data = dict(lexicon_data())
     data['marker_tokens'] = sorted((tuple(m.split()) for m in data['repair_markers']),
                                    key=len, reverse=True)
     data['filler_tokens'] = sorted((tuple(m.split()) for m in data['filler_phrases']
@@ -94,6 +93,7 @@ def _normalize(text: str, receptacles: Tuple[str, ...],
     tokens = _repetitions(tokens, out)
     tokens = _fillers(tokens, out)
     tokens = _with_parse(_join(tokens), out, receptacles)
+    tokens = _scene_names(tokens, out, receptacles)
     out.text = _tidy(_join(tokens)) if out.rewrites else text
     return out
 
@@ -188,7 +188,7 @@ def _repetitions(tokens: List[Token], out: Normalized) -> List[Token]:
 
 
 def _fillers(tokens: List[Token], out: Normalized) -> List[Token]:
-    fillers = words()['fillers']
+    fillers = words()['hesitations']
     lowers = [t[0].lower() for t in tokens]
     result: List[Token] = []
     i = 0
@@ -220,6 +220,16 @@ def _tidy(text: str) -> str:
     text = re.sub(r'^[\s,.;:!?]+', '', text)
     text = re.sub(r'[\s,;:]+([.!?])', r'\1', text)
     return re.sub(r'\s{2,}', ' ', text).strip()
+
+
+def _scene_names(tokens: List[Token], out: Normalized,
+                 receptacles: Tuple[str, ...]) -> List[Token]:
+    spans = scene_synonyms([t[0].lower() for t in tokens], receptacles)
+    for start, end, scene in reversed(spans):
+        said = ' '.join(t[0] for t in tokens[start:end])
+        out.rewrites.append(Rewrite('scene_name', said, ' '.join(scene)))
+        tokens[start:end] = [[w, ' '] for w in scene[:-1]] + [[scene[-1], tokens[end - 1][1]]]
+    return tokens
 
 
 def _with_parse(text: str, out: Normalized, receptacles: Tuple[str, ...]) -> List[Token]:
