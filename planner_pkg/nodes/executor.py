@@ -114,9 +114,8 @@ class ExecutorNode(Node):
         self.busy = False
         self._stopping = threading.Event()
         self._arm = threading.Thread(target=self._arm_loop, name='executor-arm', daemon=True)
-        self.journal = ActionJournal(StateDB(resolve_state_dir(self.params['state_dir'],
-                                                   self.params['household']),
-                                             NODE_NAME))
+        folder = resolve_state_dir(self.params['state_dir'], self.params['household'])
+        self.journal = ActionJournal(StateDB(folder, NODE_NAME))
         self._restore()
         self.publish_scene()
         self.get_logger().info(

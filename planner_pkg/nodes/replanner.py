@@ -166,8 +166,8 @@ class ReplannerNode(Node):
         self.revision = 0
         self.planned_preference: Optional[int] = None
         self._scene_key: Optional[tuple] = None
-        self.plans = PlanStore(StateDB(resolve_state_dir(self.params['state_dir'],
-                                                     self.params['household']), NODE_NAME))
+        folder = resolve_state_dir(self.params['state_dir'], self.params['household'])
+        self.plans = PlanStore(StateDB(folder, NODE_NAME))
         self._restored: Optional[tuple] = self._restore()
         self.create_subscription(PlanMsg, TOPIC_PLAN, self._on_plan_seen, STATE_QOS)
         self.create_subscription(SceneMsg, TOPIC_SCENE, self._on_scene, STATE_QOS)
