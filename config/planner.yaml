@@ -53,6 +53,10 @@ replanner:
     # ('' = $PLANNER_EMBEDDING_MODEL, else minilm).
     embedding_model: ''
     llm_delay: 0.0
+    # Plan revisions (replanner.sqlite3): '' = $PLANNER_STATE_DIR, else
+    # ~/.local/share/planner_pkg/<household>; 'none' keeps nothing.
+    state_dir: ''
+    household: default
 
 executor:
   ros__parameters:
@@ -67,3 +71,6 @@ executor:
     max_retries: 1
     snapshot_dir: ''
     fake_step_time: 0.05
+    # Action journal, object poses, plans received (executor.sqlite3): as the replanner's.
+    state_dir: ''
+    household: default
