@@ -213,12 +213,14 @@ def subordinate_asides(edit: Any, out: Normalized,
 
     "put the mail on the table before i get home", "once you finish, put the shoes on the
     rack": the clause opened by one of the lexicon's `aside_openers` (spaCy's `mark` of an
-    adverbial clause) with a verb that places nothing and no receptacle in it. A clause that
-    names a receptacle ("if the box is full, put them on the shelf") is a rule and stays.
+    adverbial clause) with a verb that places nothing and no receptacle or place preposition in
+    it. A clause that names a place ("if the box is full, put them on the shelf", "if the
+    markers are in there too") is a rule and stays.
     """
     doc = edit.doc
     openers = words()['aside_openers']
     verbs = words()['placement_verbs']
+    places = words()['target_prepositions']
     starts = {s for s, _ in mentions}
     for token in doc:
         head = token.head
@@ -226,8 +228,9 @@ def subordinate_asides(edit: Any, out: Normalized,
                 or not edit.alive[token.i] or edit.lemma[head.i] in verbs:
             continue
         start, end = head.left_edge.i, head.right_edge.i + 1
-        if start != token.i or any(start <= s < end for s in starts):
-            continue
+        if start != token.i or any(start <= s < end for s in starts) or any(
+                edit.lower[k] in places for k in range(start, end)):
+            continue   # "if the markers are in there too": it says where things are
         rest = [k for k in edit.words() if not start <= k < end]
         if not any(s in rest for s in starts) and not any(edit.lemma[k] in verbs for k in rest):
             continue   # the clause is all there is: nothing else asks

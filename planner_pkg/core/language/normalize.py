@@ -30,7 +30,7 @@ _EMOTICON = re.compile(r'(?<!\w)(?:[:;=]-?[()dDpP/\\|]+|<3|\^\^)(?!\w)')
 _SYMBOL = re.compile('[\U0001F000-\U0001FAFF\u2600-\u27BF\uFE0F\u200D]')
 _TOKEN = re.compile(r"->|[A-Za-z0-9]+(?:'[A-Za-z]+)*|[^\sA-Za-z0-9]")
 _WORD_SETS = ('to_before', 'reactions', 'hesitations', 'clause_openers', 'placement_verbs',
-              'receiving_verbs', 'aside_openers',
+              'receiving_verbs', 'aside_openers', 'target_prepositions',
               'social_words', 'receptacle_nouns', 'place_modifiers')
 
 
