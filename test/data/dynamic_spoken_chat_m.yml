@@ -25,6 +25,12 @@
 # update adds at the end of receptacles. updated_annotator_notes is read on top of
 # annotator_notes: categories it does not mention keep their original receptacle;
 # updated_placements covers every unseen object.
+# First run, 2026-12-15, before any code change for this set (main at 0e6b248), run once:
+#   python -m planner_pkg.evaluation.cli dynamic --backend embedding --seed 0 \
+#     --scenarios test/data/dynamic_spoken_chat_m.yml --no-progress --out /tmp/m_dyn
+#   conflicting 0.922, refinement 0.875, all 0.898 (open loop 0.357 / 0.510, all 0.434).
+#   By style (mean of scenario accuracies): spoken 0.828 (conflicting 0.844, refinement
+#   0.812), chat 0.969 (conflicting 1.000, refinement 0.938). The set is frozen.
 - source_index: 48
   kind: conflicting
   room: kitchen

@@ -30,6 +30,14 @@
 # No pair is copied or lightly edited from the dev file (planner_pkg/data/semantic_pairs_dev.yml)
 # or sets A-L; nothing here is derived from TidyBot.
 #
+# First run, 2026-12-15, before any code change for this set (main at 0e6b248), run once:
+#   python -m planner_pkg.evaluation.gate_eval --pairs test/data/gate_pairs/set_m.yml
+#   gate 0.812 (69/85), cosine >= 0.95 baseline 0.494; same->new 15, new->same 1.
+#   By style: spoken 0.84 (36/43), chat 0.79 (33/42).
+#   By kind: restatement 0.42, synonym 0.62, word_order 0.62, filler 0.86, paraphrase 0.88,
+#   different_receptacle 0.90, added_detail, different_object, negation, swapped_roles and
+#   unrelated 1.00. This is the honest estimate; the set is frozen (no pair or label changed
+#   after the run).
 # Format: planner_pkg.core.data.load_pairs (same: true means b only rephrases a); each pair
 # has a kind (what differs) and a style (how it is worded; see README.md).
 - a: so the earbuds go in the little basket on the desk
