@@ -23,7 +23,16 @@ semantic_gate:
     # Sentence encoder: minilm, mpnet (after `make mpnet`) or a folder
     # ('' = $PLANNER_EMBEDDING_MODEL, else minilm). The thresholds are calibrated for minilm.
     embedding_model: ''
+    # Load the models at start-up; requests that arrive meanwhile are held, then decided.
     warm_up: true
+    # Requests waiting for a decision at most; one more is answered rejected/overloaded.
+    queue_size: 200
+    # Seconds a request may wait once the gate is ready; longer: overloaded (0 = no limit).
+    max_wait: 5.0
+    # The preference history (semantic_gate.sqlite3): '' = $PLANNER_STATE_DIR, else
+    # ~/.local/share/planner_pkg/<household>; 'none' keeps nothing.
+    state_dir: ''
+    household: default
 
 replanner:
   ros__parameters:
@@ -34,12 +43,20 @@ replanner:
     scripted_file: ''
     base_url: ''
     api_key_env: OPENAI_API_KEY
-    # Seconds before a planner call is abandoned and /planner_status says failed.
+    # Seconds a whole planner call may take, HTTP retries and backoff included; then
+    # /planner_status says failed (0 = no limit).
     plan_timeout: 60.0
+    # A failed LLM backend (no key, dead server, timeout, bad reply): none = status failed,
+    # the last plan stays, the next /preference plans again; offline = plan offline instead.
+    fallback: none
     # Encoder of the embedding backend: minilm, mpnet (after `make mpnet`) or a folder
     # ('' = $PLANNER_EMBEDDING_MODEL, else minilm).
     embedding_model: ''
     llm_delay: 0.0
+    # Plan revisions (replanner.sqlite3): '' = $PLANNER_STATE_DIR, else
+    # ~/.local/share/planner_pkg/<household>; 'none' keeps nothing.
+    state_dir: ''
+    household: default
 
 executor:
   ros__parameters:
@@ -54,3 +71,6 @@ executor:
     max_retries: 1
     snapshot_dir: ''
     fake_step_time: 0.05
+    # Action journal, object poses, plans received (executor.sqlite3): as the replanner's.
+    state_dir: ''
+    household: default

@@ -194,3 +194,86 @@ def test_comparatives_fold_but_nouns_in_er_stay(word, base):
     from planner_pkg.core.language.morphology import base_form
 
     assert base_form(word) == base
+
+
+# ------------------------------------------------------------------ receptacle first
+
+
+@pytest.mark.parametrize('text, scene, expected', [
+    ('so bin one is for the cans and bin two is for the bottles', ('bin 1', 'bin 2'),
+     'so the cans -> bin 1 and the bottles -> bin 2'),
+    ('crate one gets the blocks and crate two gets the toys', ('crate 1', 'crate 2'),
+     'the blocks -> crate 1 and the toys -> crate 2'),
+    ('the desk is where the laptop lives', ('desk', 'shelf'), 'the laptop -> desk'),
+    ('the fridge is for drinks and snacks', (), 'drinks and snacks -> fridge'),
+])
+def test_a_clause_that_names_the_place_first_is_turned_round(text, scene, expected):
+    out = normalize(text, scene)
+    assert out.text == expected
+    assert 'receptacle_first' in out.kinds
+
+
+@pytest.mark.parametrize('text, scene', [
+    ('the shelf has a crack, put the books in the bin', ('shelf', 'bin')),
+    ('put the books on the shelf', ('shelf',)),
+    ('the bin is full', ('bin',)),
+])
+def test_other_sentences_about_a_receptacle_stay(text, scene):
+    assert 'receptacle_first' not in normalize(text, scene).kinds
+
+
+@pytest.mark.parametrize('text, scene, expected', [
+    ('the games not the top shelf the bottom one', ('top shelf', 'bottom shelf'),
+     'the games -> the bottom shelf'),
+    ('put the games not on the top shelf on the bottom one', ('top shelf', 'bottom shelf'),
+     'put the games on the bottom shelf'),
+])
+def test_a_correction_without_a_marker_keeps_the_later_phrase(text, scene, expected):
+    out = normalize(text, scene)
+    assert out.text == expected
+    assert 'self_repair' in out.kinds
+
+
+@pytest.mark.parametrize('text', [
+    'put the cups not the mugs in the cabinet',      # a negated object, then a place
+    'put the toys not in the box but in the bin',    # "but" marks the written form
+])
+def test_a_negation_followed_by_another_phrase_is_not_a_correction(text):
+    assert 'self_repair' not in normalize(text, ('cabinet', 'box', 'bin')).kinds
+
+
+@pytest.mark.parametrize('text, expected', [
+    ('the oats go where the snacks go', 'the oats go in the same place as the snacks'),
+    ('put the mugs where the cups belong', 'put the mugs in the same place as the cups'),
+])
+def test_where_the_y_go_is_a_reference_to_their_place(text, expected):
+    out = normalize(text, ('shelf', 'cabinet'))
+    assert out.text == expected
+    assert 'reference' in out.kinds
+
+
+@pytest.mark.parametrize('text', [
+    'put the forks in the drawer where the spoons go',   # describes the drawer named
+    'i know where the cups go',                          # no placing verb before it
+])
+def test_where_after_a_receptacle_or_another_verb_stays(text):
+    assert 'reference' not in normalize(text, ('drawer', 'cabinet')).kinds
+
+
+@pytest.mark.parametrize('text, expected', [
+    ('put the mail on the table b4 i get home', 'put the mail on the table'),
+    ('once you finish, put the shoes on the rack', 'put the shoes on the rack'),
+])
+def test_a_clause_of_time_that_places_nothing_is_an_aside(text, expected):
+    out = normalize(text, ())
+    assert out.text == expected
+    assert 'chit_chat' in out.kinds
+
+
+@pytest.mark.parametrize('text', [
+    'if the box is full put them on the shelf',       # a condition on a receptacle: a rule
+    'put the cups in the sink before the plates',     # "before" as a preposition
+    'when you get home',                               # nothing else is asked
+])
+def test_clauses_that_matter_stay(text):
+    assert 'chit_chat' not in normalize(text, ()).kinds

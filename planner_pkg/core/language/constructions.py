@@ -1,0 +1,238 @@
+"""Receptacle-first clauses: "bin two is for the bottles" -> "the bottles -> bin two".
+
+"crate one gets the blocks" and "the desk is where the laptop lives" are the same shape.
+English often names the place first and the things after a verb of receiving. The readers
+expect the things first, so the front end turns such a clause round into the plain
+"<things> -> <receptacle>" (the notes style every reader knows). A clause counts when it
+starts (after a determiner) with a receptacle mention, goes on with one of the lexicon's
+`receiving_verbs` (or "be for", or "be where ... <verb>"), and names things after it. Words
+are the lexicon's; the clause is found on spaCy's lemmas.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Optional, Sequence, Tuple
+
+from planner_pkg.core.language.normalize import Normalized, Rewrite, words
+
+__all__ = ['not_corrections', 'receptacle_subjects', 'subordinate_asides',
+           'where_references']
+
+_BREAKS = {',', ';', '.', '!', '?', 'and', 'then', 'but', 'while'}
+
+
+def receptacle_subjects(edit: Any, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:
+    """Turn every receiving clause round; record each in `out`."""
+    doc = edit.doc
+    mentions = sorted(set(mentions) | set(edit.names))
+    for start, end in mentions:
+        first = _clause_start(edit, start) if edit.alive[start] else None
+        if first is None:
+            continue
+        found = _receiving(edit, end)
+        if found is None:
+            continue
+        items_start, items_end, verb_end = found
+        stop = _clause_end(edit, items_start, mentions)
+        items = [k for k in range(items_start, stop) if edit.alive[k]]
+        items = [k for k in items if not (verb_end and k >= verb_end)]
+        if not items or any((s <= k < e) for s, e in mentions for k in items):
+            continue
+        said = doc[first:stop].text
+        place = ' '.join(edit.replace.get(k, doc[k].text) for k in range(start, end)
+                         if edit.alive[k])
+        things = ' '.join(edit.replace.get(k, doc[k].text) for k in items)
+        edit.drop(first, stop)
+        edit.alive[first] = True
+        edit.replace[first] = f'{things} -> {place}'
+        out.rewrites.append(Rewrite('receptacle_first', said, f'{things} -> {place}'))
+
+
+def _clause_start(edit: Any, start: int) -> Optional[int]:
+    """Return where the clause starts when only determiners precede `start` in it, else None."""
+    k = start - 1
+    while k >= 0 and (not edit.alive[k] or edit.doc[k].pos_ == 'DET'):
+        k -= 1
+    first = next(j for j in range(k + 1, start + 1) if edit.alive[j])
+    if k < 0 or edit.lower[k] in _BREAKS or edit.doc[k].pos_ in {'INTJ', 'ADV'} and (
+            k == 0 or edit.lower[k - 1] in _BREAKS):
+        return first
+    return None
+
+
+def _next_alive(edit: Any, k: int) -> Optional[int]:
+    while k < len(edit.doc) and not edit.alive[k]:
+        k += 1
+    return k if k < len(edit.doc) else None
+
+
+def _receiving(edit: Any, end: int) -> Optional[Tuple[int, int, int]]:
+    """Return (items start, items end, verb-after-items end) after a receptacle, or None.
+
+    "is for X", "gets X", "holds X": the items follow. "is where X go": the items stand
+    between "where" and the verb, which is dropped with them (verb_end marks it).
+    """
+    verb = _next_alive(edit, end)
+    if verb is None:
+        return None
+    lemma = edit.lemma[verb]
+    after = _next_alive(edit, verb + 1)
+    if after is None:
+        return None
+    if lemma == 'be' and edit.lower[after] == 'for':
+        first = _next_alive(edit, after + 1)
+        return (first, len(edit.doc), 0) if first is not None else None
+    if lemma in words()['receiving_verbs'] and edit.doc[verb].pos_ in {'VERB', 'AUX'}:
+        return after, len(edit.doc), 0
+    if lemma == 'be' and edit.lower[after] == 'where':
+        first = _next_alive(edit, after + 1)
+        if first is None:
+            return None
+        verbs = words()['placement_verbs']
+        last = next((k for k in range(first, len(edit.doc)) if edit.alive[k]
+                     and edit.lemma[k] in verbs), None)
+        if last is None or last == first:
+            return None
+        return first, last, last
+    return None
+
+
+def _clause_end(edit: Any, k: int, mentions: Sequence[Tuple[int, int]]) -> int:
+    """Return where the clause of items from `k` ends: a break before another clause."""
+    starts = {s for s, _ in mentions}
+    doc = edit.doc
+    while k < len(doc):
+        if doc[k].text in {',', ';', '.', '!', '?'}:
+            return k
+        if edit.lower[k] in _BREAKS - {','} and _starts_clause(edit, k + 1, starts):
+            return k
+        k += 1
+    return k
+
+
+def _starts_clause(edit: Any, k: int, starts: set) -> bool:
+    """Return True when a receptacle (after determiners) or a verb starts at `k`."""
+    while k < len(edit.doc) and (not edit.alive[k] or edit.doc[k].pos_ == 'DET'):
+        k += 1
+    return k in starts or (k < len(edit.doc) and edit.doc[k].pos_ in {'VERB', 'AUX', 'PRON'})
+
+
+
+
+# ------------------------------------------------------------------ "not X, the Y one"
+
+_PHRASE = {'DET', 'ADJ', 'NOUN', 'PROPN', 'NUM'}
+
+
+def _phrase(edit: Any, k: int) -> Tuple[int, int]:
+    """Return the [k, end) run of phrase words from `k`, with one leading preposition."""
+    doc = edit.doc
+    end = k + 1 if k < len(doc) and doc[k].pos_ == 'ADP' else k
+    end += 1 if end < len(doc) and doc[end].pos_ == 'DET' else 0
+    while end < len(doc) and edit.alive[end] and (doc[end].pos_ in _PHRASE - {'DET'}
+                                                   or edit.lower[end] in {'one', 'ones'}):
+        end += 1
+    return k, end
+
+
+def not_corrections(edit: Any, out: Normalized) -> None:
+    """Read "the cookware not the top cabinet the bottom one" as "... -> the bottom cabinet".
+
+    A spoken correction without a marker: "not" and a phrase, straight away another phrase
+    (from a determiner or a preposition) with the same head noun or "one" for it. The first
+    phrase is dropped and "one" takes its head noun; with no preposition before either
+    phrase the corrected one gets the arrow every reader takes as "goes to".
+    """
+    doc = edit.doc
+    for i in range(len(doc) - 3):
+        if not edit.alive[i] or edit.lower[i] != 'not':
+            continue
+        _, wrong_end = _phrase(edit, i + 1)
+        start, end = _phrase(edit, wrong_end)
+        if wrong_end - i < 3 or end - start < 2 or doc[start].pos_ not in {'DET', 'ADP'}:
+            continue
+        wrong_head = doc[wrong_end - 1]
+        if wrong_head.pos_ not in {'NOUN', 'PROPN'}:
+            continue
+        if edit.lower[end - 1] in {'one', 'ones'}:
+            edit.replace[end - 1] = wrong_head.text
+        elif edit.lemma[end - 1] != edit.lemma[wrong_end - 1]:
+            continue
+        dropped = edit.drop(i, wrong_end)
+        preposition = doc[i + 1].pos_ == 'ADP' or doc[start].pos_ == 'ADP' or (
+            i > 0 and doc[i - 1].pos_ == 'ADP')
+        if not preposition and i > 0 and doc[i - 1].pos_ in {'NOUN', 'PROPN'}:
+            edit.insert_before[start] = '->'
+        out.rewrites.append(Rewrite('self_repair', dropped, doc[start:end].text))
+
+
+# ------------------------------------------------------------------ "where the Y go"
+
+
+def where_references(edit: Any, out: Normalized,
+                     mentions: Sequence[Tuple[int, int]]) -> None:
+    """Read "the oats go where the snacks go" as "... go in the same place as the snacks".
+
+    A reference back by place: "where" after a placing verb or its object ("put the mugs
+    where ..."; not after a receptacle, which it would describe: "the drawer where the spoons
+    go"), then the things whose place it means
+    and a placing verb, which is dropped. Every reader knows "the same place as the Y".
+    """
+    doc = edit.doc
+    verbs = words()['placement_verbs']
+    ends = {e for _, e in mentions}
+    for k in range(1, len(doc) - 2):
+        if not edit.alive[k] or edit.lower[k] != 'where':
+            continue
+        before = max((j for j in range(k) if edit.alive[j]), default=None)
+        if before is None or before + 1 in ends:
+            continue
+        placed = edit.lemma[before] in verbs or doc[before].pos_ in {'NOUN', 'PROPN'} and any(
+            edit.alive[j] and edit.lemma[j] in verbs and doc[j].pos_ == 'VERB'
+            for j in range(before))
+        if not placed:
+            continue
+        verb = next((j for j in range(k + 2, len(doc)) if edit.alive[j]
+                     and edit.lemma[j] in verbs and doc[j].pos_ in {'VERB', 'AUX'}), None)
+        if verb is None or not any(doc[j].pos_ in {'NOUN', 'PROPN'}
+                                   for j in range(k + 1, verb)):
+            continue
+        said = doc[k:verb + 1].text
+        edit.replace[k] = 'in the same place as'
+        edit.drop(verb, verb + 1)
+        things = ' '.join(doc[j].text for j in range(k + 1, verb) if edit.alive[j])
+        out.rewrites.append(Rewrite('reference', said, f'in the same place as {things}'))
+
+
+# ------------------------------------------------------------------ "..., before i get home"
+
+
+def subordinate_asides(edit: Any, out: Normalized,
+                       mentions: Sequence[Tuple[int, int]]) -> None:
+    """Drop a subordinate clause of time or condition that places nothing.
+
+    "put the mail on the table before i get home", "once you finish, put the shoes on the
+    rack": the clause opened by one of the lexicon's `aside_openers` (spaCy's `mark` of an
+    adverbial clause) with a verb that places nothing and no receptacle in it. A clause that
+    names a receptacle ("if the box is full, put them on the shelf") is a rule and stays.
+    """
+    doc = edit.doc
+    openers = words()['aside_openers']
+    verbs = words()['placement_verbs']
+    starts = {s for s, _ in mentions}
+    for token in doc:
+        head = token.head
+        if token.pos_ != 'SCONJ' or token.lower_ not in openers or head.dep_ != 'advcl' \
+                or not edit.alive[token.i] or edit.lemma[head.i] in verbs:
+            continue
+        start, end = head.left_edge.i, head.right_edge.i + 1
+        if start != token.i or any(start <= s < end for s in starts):
+            continue
+        rest = [k for k in edit.words() if not start <= k < end]
+        if not any(s in rest for s in starts) and not any(edit.lemma[k] in verbs for k in rest):
+            continue   # the clause is all there is: nothing else asks
+        if end < len(doc) and doc[end].text == ',':
+            end += 1
+        elif start > 0 and doc[start - 1].text == ',':
+            start -= 1
+        out.rewrites.append(Rewrite('chit_chat', edit.drop(start, end)))
