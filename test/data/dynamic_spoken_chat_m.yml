@@ -31,6 +31,8 @@
 #   conflicting 0.922, refinement 0.875, all 0.898 (open loop 0.357 / 0.510, all 0.434).
 #   By style (mean of scenario accuracies): spoken 0.828 (conflicting 0.844, refinement
 #   0.812), chat 0.969 (conflicting 1.000, refinement 0.938). The set is frozen.
+# Second run at main 2f56ea5 (after the same front-end round): unchanged, conflicting
+# 0.922, refinement 0.875.
 - source_index: 48
   kind: conflicting
   room: kitchen

@@ -185,23 +185,23 @@ set_j.yml:
 # 0.634), then used to develop planner_pkg/core/language. They do not meet the goals yet:
 # `goal_met: false` lets their floors sit under the goals, which test_gate_pair_sets reports.
 set_k.yml:
-  goal_met: false  # spoken: 0.873 when set; misses are object synonyms and paraphrases
-  overall: 0.85  # 0.873 when set
-  beats_baseline_by: 0.3  # 0.423 when set
+  goal_met: false  # spoken: 0.873 when set, 0.930 after the second front-end round; misses are object synonyms and references
+  overall: 0.9  # 0.930 when raised
+  beats_baseline_by: 0.4  # 0.479 when raised
   by_kind:
     added_detail: 1.0
     different_object: 1.0
     different_receptacle: 1.0
     filler: 1.0
     negation: 1.0
-    paraphrase: 0.75
-    restatement: 0.7
+    paraphrase: 0.85  # 0.875 when raised
+    restatement: 0.8
     swapped_roles: 1.0
     synonym: 0.65  # 0.667 when set
     unrelated: 1.0
-    word_order: 0.65  # 0.667 when set
+    word_order: 1.0
   by_style:
-    spoken: 0.85  # 0.873 when set
+    spoken: 0.9  # 0.930 when raised
 set_l.yml:
   overall: 0.95  # 0.972 when set
   beats_baseline_by: 0.3  # 0.563 when set
@@ -219,3 +219,22 @@ set_l.yml:
     word_order: 1.0
   by_style:
     chat: 0.95  # 0.972 when set
+set_m.yml:
+  goal_met: false  # held-out spoken and chat: 0.812 first run, 0.824 second; misses are restatements, synonyms, word order
+  overall: 0.8  # 0.824 when set
+  beats_baseline_by: 0.3  # 0.329 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 0.9
+    filler: 0.85  # 0.857 when set
+    negation: 1.0
+    paraphrase: 0.85  # 0.875 when set
+    restatement: 0.5
+    swapped_roles: 1.0
+    synonym: 0.6  # 0.625 when set
+    unrelated: 1.0
+    word_order: 0.6  # 0.625 when set
+  by_style:
+    chat: 0.75  # 0.786 when set
+    spoken: 0.85  # 0.860 when set

@@ -38,6 +38,11 @@
 #   different_receptacle 0.90, added_detail, different_object, negation, swapped_roles and
 #   unrelated 1.00. This is the honest estimate; the set is frozen (no pair or label changed
 #   after the run).
+# Second run, after the lead's front-end round of the same session (main at 2f56ea5:
+# receptacle-first clauses, "not X the Y one", "where the Y go", scene names, time asides),
+# blind to this set until then: gate 0.824 (70/85), spoken 0.86, chat 0.79 (restatement
+# 0.50, synonym 0.62, word_order 0.62). The failures were read at that run, so from here the
+# set is a regression set, not a held-out one.
 # Format: planner_pkg.core.data.load_pairs (same: true means b only rephrases a); each pair
 # has a kind (what differs) and a style (how it is worded; see README.md).
 - a: so the earbuds go in the little basket on the desk
