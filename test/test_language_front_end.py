@@ -277,3 +277,10 @@ def test_a_clause_of_time_that_places_nothing_is_an_aside(text, expected):
 ])
 def test_clauses_that_matter_stay(text):
     assert 'chit_chat' not in normalize(text, ()).kinds
+
+
+def test_a_chat_asterisk_correction_keeps_the_corrected_words():
+    out = normalize('dumbbells on the top rack pls *bottom rack', ('top rack', 'bottom rack'))
+    assert out.text == 'dumbbells on the bottom rack'
+    assert normalize('put 2*3 boxes on the shelf', ('shelf',)).text == \
+        'put 2*3 boxes on the shelf'

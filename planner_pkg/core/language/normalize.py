@@ -88,6 +88,7 @@ def _normalize(text: str, receptacles: Tuple[str, ...],
     tokens = _tokens(cleaned)
     vocabulary = spelling.vocabulary_of(receptacles + objects, words()['receptacle_nouns']
                                         | words()['place_modifiers'])
+    tokens = _asterisk_repairs(tokens, out)
     for step in (_abbreviations, _reactions, _typos):
         tokens = step(tokens, out, vocabulary)
     tokens = _repetitions(tokens, out)
@@ -111,6 +112,23 @@ def _tokens(text: str) -> List[Token]:
 
 def _join(tokens: Sequence[Token]) -> str:
     return ''.join(t + ws for t, ws in tokens)
+
+
+def _asterisk_repairs(tokens: List[Token], out: Normalized) -> List[Token]:
+    """Read the chat correction "top rack *bottom rack" as "top rack i mean bottom rack".
+
+    A '*' after a space and glued to the word it brings is the typed way to correct what
+    came before; the self-repair step then keeps the correction. "2*3" is left alone.
+    """
+    result = []
+    for i, (word, ws) in enumerate(tokens):
+        glued = word == '*' and ws == '' and i + 1 < len(tokens) and tokens[i + 1][0].isalpha()
+        if glued and i > 0 and tokens[i - 1][1] != '':
+            out.rewrites.append(Rewrite('abbreviation', '*', 'i mean'))
+            result.append(['i mean', ' '])
+        else:
+            result.append([word, ws])
+    return result
 
 
 def _abbreviations(tokens: List[Token], out: Normalized, _vocabulary) -> List[Token]:
