@@ -29,6 +29,7 @@ semantic_gate:
     queue_size: 200
     # Seconds a request may wait once the gate is ready; longer: overloaded (0 = no limit).
     max_wait: 5.0
+    preference_wait: 10.0
     # The preference history (semantic_gate.sqlite3): '' = $PLANNER_STATE_DIR, else
     # ~/.local/share/planner_pkg/<household>; 'none' keeps nothing.
     state_dir: ''

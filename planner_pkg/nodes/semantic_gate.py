@@ -76,6 +76,10 @@ PARAMS = [
               'the first request (requests that arrive meanwhile are held, then decided).'),
     ParamSpec('queue_size', 200, 'Requests waiting for a decision at most; one more is '
               'answered rejected/overloaded at once.', low=1, high=100000),
+    ParamSpec('preference_wait', 10.0, 'Seconds the gate, once its models are loaded, waits '
+              'for a first /preference (the summary, or its restored history) before it '
+              'says ready and decides held requests; a request decided with no preference '
+              'would start a history without the summary.', low=0.0, high=600.0),
     ParamSpec('max_wait', 5.0, 'Seconds a request may wait in the queue once the gate is '
               'ready; one that waited longer is answered rejected/overloaded instead of '
               'decided late. 0 = no limit.', low=0.0, high=3600.0),
@@ -139,6 +143,9 @@ class SemanticGateNode(Node):
         self._lock = threading.RLock()          # preference, receptacles, store, publishing
         self._closing = False
         self.preference: Optional[Preference] = self.store.latest()
+        self._have_preference = threading.Event()
+        if self.preference is not None:
+            self._have_preference.set()
         self.seen_revision = -1                 # the newest revision seen on /preference
         self.receptacles: List[str] = []
         self._preference_pub = self.create_publisher(PreferenceMsg, TOPIC_PREFERENCE,
@@ -148,7 +155,7 @@ class SemanticGateNode(Node):
         self._ready_at = 0.0
         self.queue: WorkQueue[Tuple[str, float]] = WorkQueue(
             self._decide, self.params['queue_size'], name='gate',
-            prepare=self._warm_up if self.params['warm_up'] else None, on_ready=self._on_ready)
+            prepare=self._prepare, on_ready=self._on_ready)
         self._publish_status()
         self.create_subscription(PreferenceMsg, TOPIC_PREFERENCE, self._on_preference,
                                  STATE_QOS)
@@ -162,6 +169,15 @@ class SemanticGateNode(Node):
         self.queue.start()
 
     # -- readiness ----------------------------------------------------------------------
+    def _prepare(self) -> None:
+        """Load the models (with `warm_up`), then wait a while for a first preference."""
+        if self.params['warm_up']:
+            self._warm_up()
+        if not self._have_preference.wait(timeout=self.params['preference_wait']):
+            self.get_logger().warning(
+                f'no /preference within {self.params["preference_wait"]:g} s: deciding '
+                'requests against an empty history')
+
     def _warm_up(self) -> None:
         try:
             self.gate.warm_up()
@@ -199,6 +215,7 @@ class SemanticGateNode(Node):
         incoming = preference_from_msg(msg)
         with self._lock:
             self.seen_revision = max(self.seen_revision, incoming.revision)
+            self._have_preference.set()
             if incoming.source == 'summary' and incoming.revision == 0:
                 self.store.remember_summary(incoming)
             if self.preference is not None and incoming.revision <= self.preference.revision:
