@@ -7,6 +7,7 @@ placement verbs in all their forms, filler and discourse words: what `items`, `m
 
 from __future__ import annotations
 
+from planner_pkg.core.language.lexicon import lexicon_data
 from planner_pkg.gate.text import stem
 
 CLAUSE_PUNCT = frozenset(',.;:!?')
@@ -18,10 +19,9 @@ SINGLE_PREPS = frozenset({'in', 'into', 'inside', 'within', 'on', 'onto', 'upon'
                           'underneath', 'beneath', 'below', 'above', 'at', 'beside', 'behind',
                           'near', 'to', 'off', 'over', 'by', 'except'})
 NEG_PREPS = frozenset({('out', 'of'), ('away', 'from'), ('off',), ('instead', 'of'), ('except',)})
-NEG_WORDS = frozenset({'not', 'never', 'no', 'avoid', 'stop', 'nothing', 'none', 'nowhere'})
-DETERMINERS = frozenset({'the', 'a', 'an', 'my', 'your', 'our', 'their', 'his', 'her', 'its',
-                         'this', 'that', 'these', 'those', 'some', 'any', 'all', 'every', 'each',
-                         'both', 'either'})
+NEG_WORDS = frozenset(lexicon_data()['negations']) | frozenset(
+    lexicon_data()['negative_pronouns'])
+DETERMINERS = frozenset(lexicon_data()['determiners'])
 PRONOUNS = frozenset({'it', 'them', 'they', 'these', 'those', 'this', 'that', 'there', 'here',
                       'everything', 'anything', 'something'})
 RELATIVE = frozenset({'that', 'which', 'who', 'whose', 'with', 'from', 'without', 'where'})

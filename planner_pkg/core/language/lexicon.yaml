@@ -86,6 +86,16 @@ surface_receptacles: [table, shelf, counter, countertop, desk, sofa, couch, chai
 target_prepositions: [in, "on", into, onto, inside, to, at, under, within, atop, beside, near, by,
   underneath, beneath, towards, toward, over, above, upon]
 
+# Determiners and negations, as both readers take them (the gate's tokens split "don't" into
+# "do not"; the offline reader keeps it whole, hence both spellings).
+determiners: [the, a, an, my, your, our, their, his, her, its, this, that, these, those, some,
+  any, all, every, each, both, either]
+negations: [not, never, "no", avoid, stop, "don't", dont, "doesn't", doesnt, "shouldn't",
+  shouldnt, "mustn't", "can't", cannot, "aren't", "isn't", "won't"]
+# Negative pronouns: a negation to the gate ("nothing goes on the stove"), while the offline
+# reader takes a clause about nothing as no rule at all ("so nothing spills on the shelf").
+negative_pronouns: [nothing, none, nowhere]
+
 # ============================================================ objects and their kinds
 # Object and modifier synonyms: folded everywhere in category phrases.
 synonyms:

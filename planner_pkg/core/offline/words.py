@@ -22,15 +22,13 @@ DISCOURSE_BREAK = {'so', 'but', 'then', 'while', 'because', 'since', 'though', '
 TARGET_PREPS = frozenset(lexicon_data()['target_prepositions'])
 LOCATOR_PREPS = {'of', 'in', 'on', 'inside', 'over', 'at', 'under', 'above', 'below', 'beside',
                  'by', 'near', 'within', 'underneath', 'beneath', 'atop', 'upon', 'from'}
-DETERMINERS = {'the', 'a', 'an', 'my', 'your', 'our', 'their', 'his', 'her', 'its', 'this',
-               'that', 'these', 'those', 'some', 'any'}
+DETERMINERS = frozenset(lexicon_data()['determiners'])
 PRONOUNS = {'them', 'it', 'they', 'those', 'these', 'this', 'that', 'one', 'ones', 'em'}
 EXAMPLE_MARKERS = {'like', 'including', 'e', 'eg', 'e.g', 'namely', 'especially'}
 SWAP_CUES = ('swap', 'switch', 'other way around', 'the other way', 'backwards', 'reverse',
              'opposite', 'flip', 'interchange', 'trade places')
 ELSE_WORDS = {'else', 'rest', 'remaining', 'leftover', 'leftovers', 'everything', 'anything'}
-NEGATIONS = {'not', "don't", 'dont', 'never', 'no', "doesn't", 'doesnt', "shouldn't",
-             'shouldnt', "mustn't", "can't", 'cannot', "aren't", "isn't", "won't"}
+NEGATIONS = frozenset(lexicon_data()['negations'])
 EXCEPT_WORDS = {'except', 'besides', 'but'}
 # A modal ends the subject of a clause: "the fruit would spoil out there" is about fruit.
 MODALS = {'would', 'should', 'could', 'will', 'must', 'might', 'may', 'shall'}
