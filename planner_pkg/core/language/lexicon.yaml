@@ -768,3 +768,32 @@ receiving_verbs: [get, hold, take, keep, store, house, contain]
 place_modifiers: [top, bottom, middle, upper, lower, left, right, front, back, inside, under,
                   behind, beside, next, toy, storage, laundry, recycling, garbage, trash,
                   kitchen, bathroom, bedroom, shoe, coat, spice, fruit, bread, wine]
+
+# ============================================================ the offline reader's word classes
+# Closed word classes only the offline reader (planner_pkg/core/offline) uses, until one reader
+# replaces both.
+offline_reader:
+  # words that end a part of a clause like a comma
+  discourse_break: [although, because, but, since, so, then, though, while]
+  # prepositions after which a receptacle only locates another ("the tray on the desk")
+  locator_preps: [above, at, atop, below, beneath, beside, by, from, in, inside, near, of, "on",
+    over, under, underneath, upon, within]
+  # pronouns that point back at the previous category
+  pronouns: [em, it, one, ones, that, them, these, they, this, those]
+  # words that open a list of named examples ("like the box cutter")
+  example_markers: [e, "e.g", eg, especially, including, like, namely]
+  # phrases that ask to swap two groups
+  swap_cues: [swap, switch, "other way around", "the other way", backwards, reverse, opposite,
+    flip, interchange, "trade places"]
+  # scope words for "everything else" / "the rest"
+  else_words: [anything, else, everything, leftover, leftovers, remaining, rest]
+  # words that open an exclusion ("everything except food")
+  except_words: [besides, but, except]
+  # modals that end the subject of a clause ("the fruit would spoil out there")
+  modals: [could, may, might, must, shall, should, will, would]
+  # words after which a receptacle only locates the thing before ("the case, which is inside the
+  # backpack")
+  relative_words: [are, is, just, kept, lives, located, now, right, sit, sits, stand, stands, that,
+    where, which]
+  # words that stand for the previous head noun ("the metal ones")
+  ellipsis_ends: [one, ones]

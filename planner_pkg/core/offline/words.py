@@ -15,27 +15,25 @@ from planner_pkg.core.offline.vocabulary import load_vocabulary
 
 _TOKEN = re.compile(r"[a-z0-9]+(?:['’\-][a-z0-9]+)*|[,;:.!?()]")
 _ARROW = re.compile(r'\s*(?:-+>|=+>|→|⇒)\s*')
+_CLASSES = lexicon_data()['offline_reader']
 SENTENCE_END = {'.', '!', '?'}
 PART_BREAK = {',', ';', ':', '(', ')'}
-DISCOURSE_BREAK = {'so', 'but', 'then', 'while', 'because', 'since', 'though', 'although'}
+DISCOURSE_BREAK = frozenset(_CLASSES['discourse_break'])
 
 TARGET_PREPS = frozenset(lexicon_data()['target_prepositions'])
-LOCATOR_PREPS = {'of', 'in', 'on', 'inside', 'over', 'at', 'under', 'above', 'below', 'beside',
-                 'by', 'near', 'within', 'underneath', 'beneath', 'atop', 'upon', 'from'}
+LOCATOR_PREPS = frozenset(_CLASSES['locator_preps'])
 DETERMINERS = frozenset(lexicon_data()['determiners'])
-PRONOUNS = {'them', 'it', 'they', 'those', 'these', 'this', 'that', 'one', 'ones', 'em'}
-EXAMPLE_MARKERS = {'like', 'including', 'e', 'eg', 'e.g', 'namely', 'especially'}
-SWAP_CUES = ('swap', 'switch', 'other way around', 'the other way', 'backwards', 'reverse',
-             'opposite', 'flip', 'interchange', 'trade places')
-ELSE_WORDS = {'else', 'rest', 'remaining', 'leftover', 'leftovers', 'everything', 'anything'}
+PRONOUNS = frozenset(_CLASSES['pronouns'])
+EXAMPLE_MARKERS = frozenset(_CLASSES['example_markers'])
+SWAP_CUES = tuple(_CLASSES['swap_cues'])
+ELSE_WORDS = frozenset(_CLASSES['else_words'])
 NEGATIONS = frozenset(lexicon_data()['negations'])
-EXCEPT_WORDS = {'except', 'besides', 'but'}
+EXCEPT_WORDS = frozenset(_CLASSES['except_words'])
 # A modal ends the subject of a clause: "the fruit would spoil out there" is about fruit.
-MODALS = {'would', 'should', 'could', 'will', 'must', 'might', 'may', 'shall'}
+MODALS = frozenset(_CLASSES['modals'])
 # "the pencil case, which is inside the backpack": the backpack only locates the case.
-RELATIVE_WORDS = {'which', 'that', 'where', 'is', 'are', 'sits', 'sit', 'stands', 'stand',
-                  'lives', 'located', 'kept', 'just', 'right', 'now'}
-ELLIPSIS_ENDS = {'one', 'ones'}
+RELATIVE_WORDS = frozenset(_CLASSES['relative_words'])
+ELLIPSIS_ENDS = frozenset(_CLASSES['ellipsis_ends'])
 
 
 def tokenize(text: str) -> List[str]:
