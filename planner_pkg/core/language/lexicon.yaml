@@ -797,3 +797,74 @@ offline_reader:
     where, which]
   # words that stand for the previous head noun ("the metal ones")
   ellipsis_ends: [one, ones]
+
+# ============================================================ the gate reader's word classes
+# Closed word classes only the gate's reader (planner_pkg/gate) uses, until one reader replaces
+# both; planner_pkg/gate/words.py builds its sets (verb forms included) from them.
+gate_reader:
+  clause_punct: ["!", ",", ".", ":", ";", "?"]
+  clause_words: [also, and, but, meanwhile, nor, or, otherwise, plus, so, then, whereas, while,
+    with]
+  multi_preps: [[in, front, of], [out, of], [away, from], [instead, of], [next, to], [close, to]]
+  single_preps: [above, at, behind, below, beneath, beside, by, except, in, inside, into, near,
+    "off", "on", onto, over, to, under, underneath, upon, within]
+  neg_preps: [[away, from], [except], [instead, of], ["off"], [out, of]]
+  pronouns: [anything, everything, here, it, something, that, them, there, these, they, this,
+    those]
+  relative: [from, that, where, which, who, whose, with, without]
+  verbs: [are, arrange, away, back, be, been, being, belong, belonging, belongs, bring, brings,
+    can, contain, contains, could, designated, did, do, does, down, drop, drops, fold, folds, get,
+    gets, go, goes, going, gone, had, hang, hangs, has, have, holds, hung, is, keep, keeps, kept,
+    laid, lay, lays, leave, leaves, lies, like, live, lives, make, may, meant, might, move, moved,
+    moves, must, need, needed, needs, organise, organize, ought, out, pile, place, placed, places,
+    placing, pop, put, puts, putting, relocate, reserved, reside, resides, rest, rests, return,
+    sets, shall, should, shove, sit, sits, slide, sort, stack, stacks, stash, stay, stays, store,
+    stored, stores, storing, supposed, take, takes, throw, throws, tidied, tidy, toss, tosses,
+    tuck, tucks, up, want, wants, was, were, will, would]
+  base_verbs: [put, place, drop, store, set, lay, toss, throw, stack, stash, tuck, hang, move,
+    bring, take, keep, leave, stow, pile, arrange, organize, organise, return, carry, sort, tidy,
+    dump, slot, slide, pack, load, unload, deposit, belong, go, sit, stay, live, rest, park, lean,
+    prop, position, shift, transfer, insert, chuck, plop, plonk, settle, lodge, hide, gather,
+    collect, display, clear, stick, shove, fit, squeeze, relocate, reposition, hang, belong, end,
+    wind]
+  irregular_forms: [threw, thrown, took, taken, brought, kept, left, laid, hung, went, gone, sat]
+  side_words: [back, big, bottom, first, front, large, last, left, little, lower, middle, other,
+    right, second, small, third, top, upper]
+  aside_cues: [am, are, be, if, is, was, were, would]
+  leading_verbs: [bag, bin, box, drop, dump, file, hang, hook, line, park, pile, place, pop, put,
+    rack, set, shelve, slot, stack, stand, stick, store, stow]
+  discourse: [ah, alright, anyway, awesome, brilliant, cheers, cool, fine, good, great, listen,
+    look, lovely, now, oh, ok, okay, perfect, right, so, sorry, ta, well]
+  dismissive: [anyhow, whatever, whichever]
+  modal_subjects: [he, i, it, one, she, that, they, we, which, who, you]
+  everything: [anything, everything, something, whatever]
+  relations: {under: under, underneath: under, beneath: under, below: under, beside: near, near:
+    near, by: near, next: near, close: near, behind: behind, above: above}
+  front: [in, front, of]
+  not_places: [accident, brand, category, color, colour, date, day, default, hand, height, kind,
+    length, mistake, name, owner, person, room, shape, size, type, week, weight]
+  # generated verb forms that are mostly nouns or other words
+  not_verb_forms: [displays, ends, fits, god, left, places, set, sited, sites, slides, sticks,
+    winds]
+  # past participles of verbs that double as nouns: never a modifier ("the reports get filed")
+  noun_participles: [binned, dumped, filed, hooked, parked, piled, popped, racked, shelved,
+    slotted, stacked, stowed]
+  # words with no category meaning in an item (with determiners, pronouns, verbs and negations)
+  filler: [absolutely, actually, afterward, afterwards, again, ahead, all, alright, also, always,
+    anyway, anyways, anywhere, appropriate, area, as, away, basically, carefully, certainly,
+    completely, correct, correctly, definitely, designated, directly, each, else, er, erm,
+    eventually, every, everywhere, exactly, except, finally, first, for, generally, gently, guess,
+    hello, hereby, hey, hi, hmm, honestly, hopefully, i, ideally, if, immediately, instead, just,
+    kindly, later, like, literally, maybe, me, mean, mind, mostly, much, neatly, nicely, normally,
+    now, of, often, ok, okay, once, only, other, others, own, place, please, pls, plz, possibly,
+    precisely, preferably, probably, promptly, proper, properly, quickly, really, reckon,
+    remaining, rest, safely, securely, set, simply, so, somewhere, soon, spot, still, straight,
+    suppose, sure, ta, thank, thanks, that, then, think, though, thx, tidily, to, today, tomorrow,
+    tonight, too, totally, ty, typically, uh, um, umm, us, usual, usually, very, we, well, what,
+    whatever, when, whenever, where, which, who, whose, yeah, "yes", you]
+  # words that may stand in a receptacle phrase though they are filler elsewhere
+  np_words: [area, back, clear, designated, display, end, file, first, fit, other, own, pack,
+    place, proper, rest, set, sort, spot, stick, usual]
+  # placement verbs whose object follows them ("just wondering, put the mail ...")
+  object_verbs: [put, place, pop, stick, store, keep, stow, stash, hang, stack, toss, throw, chuck,
+    shove, move, bring, take, leave]
