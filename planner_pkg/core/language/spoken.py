@@ -79,7 +79,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     _clause_openers(edit, out)
     _tag_questions(edit, out)
     _numbers(edit, out, receptacles)
-    receptacle_subjects(edit, out, _receptacle_mentions(edit, receptacles))
+    receptacle_subjects(edit, out, mentions)
     where_references(edit, out, mentions)
     subordinate_asides(edit, out, mentions)
     _chit_chat(edit, out, mentions)
