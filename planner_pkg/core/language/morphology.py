@@ -12,7 +12,7 @@ plural, comparatives that are also nouns) is data in the lexicon (`irregular_plu
 from __future__ import annotations
 
 import functools
-from typing import Any, FrozenSet, Mapping, Optional, Tuple
+from typing import Any, FrozenSet, Mapping, NamedTuple, Optional, Tuple
 
 from planner_pkg.core.language.lexicon import lexicon_data
 from planner_pkg.core.language.nlp import pipeline
@@ -22,33 +22,41 @@ __all__ = ['base_form', 'noun_lemma']
 _PLURAL_ENDS = ('ss', 'us', 'is')
 
 
+class _Tables(NamedTuple):
+    """spaCy's lemmatiser tables and the lexicon's corrections to them."""
+
+    rules: Mapping[str, Any]          # part of speech -> [(suffix, replacement), ...]
+    exceptions: Mapping[str, Any]     # part of speech -> {word: [lemma, ...]}
+    nouns: FrozenSet[str]             # known noun lemmas
+    adjectives: FrozenSet[str]        # known adjective lemmas
+    irregular: Mapping[str, str]      # lexicon: plural -> singular
+    invariant: FrozenSet[str]         # lexicon: nouns that stay as they are
+    gradable: FrozenSet[str]          # lexicon: adjectives whose comparatives fold anyway
+
+
 @functools.lru_cache(maxsize=1)
-def _tables() -> Tuple[Mapping[str, Any], FrozenSet[str], FrozenSet[str], Mapping[str, Any]]:
+def _tables() -> _Tables:
     lookups = pipeline().get_pipe('lemmatizer').lookups
     index = lookups.get_table('lemma_index')
-    return (lookups.get_table('lemma_rules'), frozenset(index['noun']), frozenset(index['adj']),
-            lookups.get_table('lemma_exc'))
+    data = lexicon_data()
+    return _Tables(
+        rules=lookups.get_table('lemma_rules'), exceptions=lookups.get_table('lemma_exc'),
+        nouns=frozenset(index['noun']), adjectives=frozenset(index['adj']),
+        irregular={str(k): str(v) for k, v in (data.get('irregular_plurals') or {}).items()},
+        invariant=frozenset(str(w) for w in data.get('invariant_nouns') or ()),
+        gradable=frozenset(str(w) for w in data.get('gradable_adjectives') or ()))
 
 
 def _exception(word: str, pos: str) -> Optional[str]:
     """Return the lemma spaCy's exception table gives `word`, if it is a plain word."""
-    found = _tables()[3][pos].get(word)
+    found = _tables().exceptions[pos].get(word)
     lemma = found[0] if found else None
     return lemma if lemma and lemma != word and lemma.isalpha() else None
 
 
-@functools.lru_cache(maxsize=1)
-def _lists() -> Tuple[Mapping[str, str], FrozenSet[str], FrozenSet[str]]:
-    data = lexicon_data()
-    return ({str(k): str(v) for k, v in (data.get('irregular_plurals') or {}).items()},
-            frozenset(str(w) for w in data.get('invariant_nouns') or ()),
-            frozenset(str(w) for w in data.get('gradable_adjectives') or ()))
-
-
 def _by_rules(word: str, pos: str, index: FrozenSet[str]) -> Optional[Tuple[str, bool]]:
     """Return (the first rule form, whether it is a known word), or None when no rule fits."""
-    rules, _, _, _ = _tables()
-    forms = [word[:len(word) - len(old)] + new for old, new in rules[pos]
+    forms = [word[:len(word) - len(old)] + new for old, new in _tables().rules[pos]
              if word.endswith(old) and len(word) > len(old)]
     if not forms:
         return None
@@ -59,16 +67,16 @@ def _by_rules(word: str, pos: str, index: FrozenSet[str]) -> Optional[Tuple[str,
 @functools.lru_cache(maxsize=65536)
 def noun_lemma(word: str) -> str:
     """Return the singular of an English noun (the word itself when it is not a plural)."""
-    irregular, invariant, _ = _lists()
-    if word in irregular:
-        return irregular[word]
-    if word in invariant or len(word) <= 3 or not word.endswith('s') \
+    tables = _tables()
+    if word in tables.irregular:
+        return tables.irregular[word]
+    if word in tables.invariant or len(word) <= 3 or not word.endswith('s') \
             or word.endswith(_PLURAL_ENDS):
         return word
     exception = _exception(word, 'noun')
     if exception:
         return exception
-    found = _by_rules(word, 'noun', _tables()[1])
+    found = _by_rules(word, 'noun', tables.nouns)
     return found[0] if found else word
 
 
@@ -79,8 +87,8 @@ def base_form(word: str) -> str:
         exception = _exception(word, 'adj')
         if exception:
             return exception
-        _, nouns, adjectives, _ = _tables()
-        found = _by_rules(word, 'adj', adjectives)
-        if found and found[1] and (word not in nouns or found[0] in _lists()[2]):
+        tables = _tables()
+        found = _by_rules(word, 'adj', tables.adjectives)
+        if found and found[1] and (word not in tables.nouns or found[0] in tables.gradable):
             return found[0]   # "heavier", "lighter"; not "dresser", "folder"
     return noun_lemma(word)
