@@ -223,10 +223,10 @@ class SemanticGate:
         if not history:
             return GateResult(NEW, 'no_history', 0.0, '', cleaned, flags)
         accepted = {strip_controls(h or '') for h in preference.history or [preference.text]}
-        later_count = sum(1 for h in history if h in accepted)
+        accepted_count = sum(1 for h in history if h in accepted)
         with self._lock:
             comparisons, cosines = self._compare_all(old_parses, request, plain.text, read,
-                                                     receptacles, later_count)
+                                                     receptacles, accepted_count)
         best = int(np.argmax(cosines))
         same = [i for i, c in enumerate(comparisons) if c.same]
         if same:

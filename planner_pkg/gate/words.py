@@ -15,9 +15,9 @@ _CLASSES = lexicon_data()['gate_reader']
 
 CLAUSE_PUNCT = frozenset(_CLASSES['clause_punct'])
 CLAUSE_WORDS = frozenset(_CLASSES['clause_words'])
-MULTI_PREPS = tuple(tuple(w) if isinstance(w, list) else w for w in _CLASSES['multi_preps'])
+MULTI_PREPS = tuple(tuple(phrase) for phrase in _CLASSES['multi_preps'])
 SINGLE_PREPS = frozenset(_CLASSES['single_preps'])
-NEG_PREPS = frozenset(tuple(w) if isinstance(w, list) else w for w in _CLASSES['neg_preps'])
+NEG_PREPS = frozenset(tuple(phrase) for phrase in _CLASSES['neg_preps'])
 NEG_WORDS = frozenset(lexicon_data()['negations']) | frozenset(
     lexicon_data()['negative_pronouns'])
 DETERMINERS = frozenset(lexicon_data()['determiners'])
