@@ -5,7 +5,8 @@ from __future__ import annotations
 import contextlib
 import os
 import sys
-from typing import Dict, Iterator
+import time
+from typing import Callable, Dict, Iterator
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -47,3 +48,14 @@ def isolated_domain() -> Iterator[int]:
 
     with domain_coordinator.domain_id() as domain:
         yield domain
+
+
+def spin_until(executor, predicate: Callable[[], bool], timeout: float) -> bool:
+    """Spin `executor` in 50 ms steps until `predicate()` holds or `timeout` s pass.
+
+    Return the predicate's last value (in-process node tests wait on state, not on sleeps).
+    """
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline and not predicate():
+        executor.spin_once(timeout_sec=0.05)
+    return bool(predicate())

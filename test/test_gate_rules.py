@@ -1,11 +1,11 @@
 """The effective rules the gate publishes on /preference (parse once, carry the result)."""
 
-import time
 
 from planner_msgs.msg import Preference as PreferenceMsg
 from planner_msgs.msg import Scene as SceneMsg
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
+import rosenv
 from std_msgs.msg import String
 
 from planner_pkg.core.types import Preference, PreferenceRule
@@ -79,10 +79,7 @@ def test_the_gate_node_publishes_the_effective_rules_with_a_new_preference(conte
         executor.add_node(node)
 
     def spin_until(predicate, timeout=15.0):
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline and not predicate():
-            executor.spin_once(timeout_sec=0.05)
-        return predicate()
+        return rosenv.spin_until(executor, predicate, timeout)
 
     try:
         scene.publish(SceneMsg(objects=['teddy bear', 'novel'], receptacles=SCENE))

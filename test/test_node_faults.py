@@ -15,6 +15,7 @@ import pytest
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+import rosenv
 
 from planner_pkg.core.types import Preference as CorePreference
 from planner_pkg.nodes.common import (
@@ -76,12 +77,7 @@ def ros(context):
         return node
 
     def spin_until(predicate, timeout=30.0):
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if predicate():
-                return True
-            executor.spin_once(timeout_sec=0.05)
-        return predicate()
+        return rosenv.spin_until(executor, predicate, timeout)
 
     yield driver, start, spin_until
     for node in nodes:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import threading
-import time
 
 from node_fakes import FakeGate
 from planner_msgs.msg import GateDecision, PlannerStatus
@@ -11,6 +10,7 @@ from planner_msgs.msg import Preference as PreferenceMsg
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
+import rosenv
 from std_msgs.msg import String
 
 from planner_pkg.core.types import Preference
@@ -56,10 +56,7 @@ class Harness:
         self.executor.add_node(self.probe)
 
     def spin_until(self, predicate, timeout: float = 20.0) -> bool:
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline and not predicate():
-            self.executor.spin_once(timeout_sec=0.05)
-        return predicate()
+        return rosenv.spin_until(self.executor, predicate, timeout)
 
     def close(self) -> None:
         self.executor.shutdown()

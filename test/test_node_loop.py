@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import time
-
 from node_fakes import FakeGate, KeywordPlanner, fake_summarize
 from planner_msgs.msg import ActionDone, GateDecision, Plan, PlannerStatus, Preference
 import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
+import rosenv
 from std_msgs.msg import String
 
 from planner_pkg.core.types import Placement
@@ -74,12 +73,7 @@ def graph():
     nodes['planner'] = planner
 
     def spin_until(predicate, timeout=10.0):
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if predicate():
-                return True
-            executor.spin_once(timeout_sec=0.05)
-        return predicate()
+        return rosenv.spin_until(executor, predicate, timeout)
 
     nodes['spin_until'] = spin_until
     yield nodes
