@@ -32,10 +32,9 @@ def receptacle_subjects(edit: Any, out: Normalized, mentions: Sequence[Tuple[int
         found = _receiving(edit, end)
         if found is None:
             continue
-        items_start, items_end, verb_end = found
+        items_start, verb = found
         stop = _clause_end(edit, items_start, mentions)
-        items = [k for k in range(items_start, stop) if edit.alive[k]]
-        items = [k for k in items if not (verb_end and k >= verb_end)]
+        items = [k for k in range(items_start, min(stop, verb or stop)) if edit.alive[k]]
         if not items or any((s <= k < e) for s, e in mentions for k in items):
             continue
         said = doc[first:stop].text
@@ -66,11 +65,12 @@ def _next_alive(edit: Any, k: int) -> Optional[int]:
     return k if k < len(edit.doc) else None
 
 
-def _receiving(edit: Any, end: int) -> Optional[Tuple[int, int, int]]:
-    """Return (items start, items end, verb-after-items end) after a receptacle, or None.
+def _receiving(edit: Any, end: int) -> Optional[Tuple[int, Optional[int]]]:
+    """Return (where the items start, the verb after them or None) after a receptacle.
 
-    "is for X", "gets X", "holds X": the items follow. "is where X go": the items stand
-    between "where" and the verb, which is dropped with them (verb_end marks it).
+    "is for X", "gets X", "holds X": the items follow (no verb after them). "is where X go":
+    the items stand between "where" and the verb, which is dropped with them. None when the
+    receptacle is not followed by a verb of receiving.
     """
     verb = _next_alive(edit, end)
     if verb is None:
@@ -81,9 +81,9 @@ def _receiving(edit: Any, end: int) -> Optional[Tuple[int, int, int]]:
         return None
     if lemma == 'be' and edit.lower[after] == 'for':
         first = _next_alive(edit, after + 1)
-        return (first, len(edit.doc), 0) if first is not None else None
+        return (first, None) if first is not None else None
     if lemma in words()['receiving_verbs'] and edit.doc[verb].pos_ in {'VERB', 'AUX'}:
-        return after, len(edit.doc), 0
+        return after, None
     if lemma == 'be' and edit.lower[after] == 'where':
         first = _next_alive(edit, after + 1)
         if first is None:
@@ -93,7 +93,7 @@ def _receiving(edit: Any, end: int) -> Optional[Tuple[int, int, int]]:
                      and edit.lemma[k] in verbs), None)
         if last is None or last == first:
             return None
-        return first, last, last
+        return first, last
     return None
 
 
