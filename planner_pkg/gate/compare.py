@@ -238,11 +238,7 @@ def compare(old: Request, new: Request, sim: Similarity, th: Thresholds, lexicon
     """Compare parsed requests; None when either has no assignment (compare whole texts)."""
     if not old.parsed or not new.parsed:
         return None
-    if scene:
-        anchors = [(receptacle_stems(r.split()), r) for r in scene]
-    else:
-        anchors = [(receptacle_stems(a.receptacle), a.receptacle_text) for a in old.assignments]
-    matcher = ReceptacleMatcher(anchors, lexicon, sim, th.receptacle, bool(scene))
+    matcher = _matcher([old], sim, th, lexicon, scene)
     texts: Dict[Key, str] = {}
     old_groups, new_groups = _groups(old, matcher, texts), _groups(new, matcher, texts)
     old_only = set(old_groups) - set(new_groups)
@@ -308,15 +304,19 @@ def overridden(request: Request, later: Sequence[Request], sim: Similarity, th: 
             for (my_place, my_negated), my_items in mine.items():
                 clash = (place != my_place and not negated and not my_negated) or (
                     place == my_place and negated != my_negated)
-                if clash and any(item_match(x, y, sim, th, lexicon)[0] and
-                                 _same_key_or_close(x, y) for x in my_items for y in items):
+                if clash and any(_same_item(x, y, sim, th, lexicon)
+                                 for x in my_items for y in items):
                     return True
     return False
 
 
-def _same_key_or_close(a: Item, b: Item) -> bool:
-    """Return True unless one item only adds a modifier to the other ("books", "old books")."""
-    return a.key == b.key or not (a.mods < b.mods or b.mods < a.mods)
+def _same_item(a: Item, b: Item, sim: Similarity, th: Thresholds, lexicon: Lexicon) -> bool:
+    """Return True when two items are one category and neither narrows the other.
+
+    Narrowing is adding a modifier ("books", "old books"), whatever the head nouns.
+    """
+    narrower = a.mods < b.mods or b.mods < a.mods
+    return item_match(a, b, sim, th, lexicon)[0] and (a.key == b.key or not narrower)
 
 
 def holds(request: Request, accepted: Sequence[Request], sim: Similarity, th: Thresholds,
@@ -348,8 +348,7 @@ def _latest_word_on(item: Item, history: Sequence[Dict[Tuple[Key, bool], List[It
     """Return (index, places) of the latest text naming `item` (None: no text names it)."""
     for index in range(len(history) - 1, -1, -1):
         keys = [key for key, items in history[index].items()
-                if any(item_match(item, other, sim, th, lexicon)[0]
-                       and _same_key_or_close(item, other) for other in items)]
+                if any(_same_item(item, other, sim, th, lexicon) for other in items)]
         if keys:
             return index, keys
     return None
