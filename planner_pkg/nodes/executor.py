@@ -38,10 +38,10 @@ from planner_pkg.nodes.common import (
     run_node,
 )
 from planner_pkg.nodes.conversions import action_done_msg, plan_from_msg, scene_to_msg
-from planner_pkg.nodes.parameters import ParamSpec, declare_parameters
+from planner_pkg.nodes.parameters import ParamSpec, declare_parameters, state_folder, state_params
 from planner_pkg.runtime.journal import ActionJournal
 from planner_pkg.runtime.sequencer import NextStep, StepSequencer
-from planner_pkg.runtime.state import StateDB, resolve_state_dir
+from planner_pkg.runtime.state import StateDB
 
 NODE_NAME = 'executor'
 
@@ -65,12 +65,7 @@ PARAMS = [
               live=True),
     ParamSpec('fake_step_time', 0.05, 'Seconds one step takes in the fake world.',
               low=0.0, high=600.0),
-    ParamSpec('state_dir', '', 'Folder of the durable state (action journal, object poses, '
-              'plans received: executor.sqlite3): "" = $PLANNER_STATE_DIR, else '
-              '~/.local/share/planner_pkg/<household>; none = keep nothing.'),
-    ParamSpec('household', 'default', 'Whose state: the folder name under '
-              '~/.local/share/planner_pkg when state_dir and $PLANNER_STATE_DIR are unset.'),
-]
+] + state_params('action journal, object poses, plans received: executor.sqlite3')
 
 
 def make_world(values: Dict[str, Any]) -> World:
@@ -114,7 +109,7 @@ class ExecutorNode(Node):
         self.busy = False
         self._stopping = threading.Event()
         self._arm = threading.Thread(target=self._arm_loop, name='executor-arm', daemon=True)
-        folder = resolve_state_dir(self.params['state_dir'], self.params['household'])
+        folder = state_folder(self.params)
         self.journal = ActionJournal(StateDB(folder, NODE_NAME))
         self._restore()
         self.publish_scene()

@@ -24,6 +24,7 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 
 from planner_pkg.core.backends import BACKENDS, backend_names, settings
+from planner_pkg.runtime.state import resolve_state_dir
 
 __all__ = ['backend_params', 'declare_parameters', 'param_value', 'ParamSpec']
 
@@ -138,3 +139,19 @@ def backend_params(what: str) -> List[ParamSpec]:
                                'default.', choices=setting.choices + ('',)
                                if setting.choices else ()))
     return specs
+
+
+def state_params(kept: str) -> List[ParamSpec]:
+    """Return the durable-state parameters of a node that keeps `kept` (its own file)."""
+    return [
+        ParamSpec('state_dir', '', f'Folder of the durable state ({kept}): "" = '
+                  '$PLANNER_STATE_DIR, else ~/.local/share/planner_pkg/<household>; none = '
+                  'keep nothing (in memory).'),
+        ParamSpec('household', 'default', 'Whose state: the folder name under '
+                  '~/.local/share/planner_pkg when state_dir and $PLANNER_STATE_DIR are unset.'),
+    ]
+
+
+def state_folder(values: Dict[str, Any]) -> str:
+    """Return the state folder the `state_params` values name (or `none`)."""
+    return resolve_state_dir(values['state_dir'], values['household'])

@@ -55,10 +55,16 @@ from planner_pkg.nodes.conversions import (
     preference_from_msg,
     status_msg,
 )
-from planner_pkg.nodes.parameters import ParamSpec, backend_params, declare_parameters
+from planner_pkg.nodes.parameters import (
+    ParamSpec,
+    backend_params,
+    declare_parameters,
+    state_folder,
+    state_params,
+)
 from planner_pkg.runtime.coordinator import PlanCoordinator, PlanRequest
 from planner_pkg.runtime.plan_store import PlanStore
-from planner_pkg.runtime.state import StateDB, resolve_state_dir
+from planner_pkg.runtime.state import StateDB
 
 NODE_NAME = 'replanner'
 FALLBACKS = ('none', 'offline')
@@ -81,12 +87,7 @@ PARAMS = backend_params('Planner') + [
               '(status ready, the detail names the failure).', choices=FALLBACKS, live=True),
     ParamSpec('llm_delay', 0.0, 'Extra seconds every planner call takes (a test aid to '
               'exercise supersession; keep 0).', low=0.0, high=600.0, live=True),
-    ParamSpec('state_dir', '', 'Folder of the durable state (the plan revisions, '
-              'replanner.sqlite3): "" = $PLANNER_STATE_DIR, else '
-              '~/.local/share/planner_pkg/<household>; none = keep nothing.'),
-    ParamSpec('household', 'default', 'Whose state: the folder name under '
-              '~/.local/share/planner_pkg when state_dir and $PLANNER_STATE_DIR are unset.'),
-]
+] + state_params('the plan revisions: replanner.sqlite3')
 
 
 class DelayedPlanner:
@@ -166,7 +167,7 @@ class ReplannerNode(Node):
         self.revision = 0
         self.planned_preference: Optional[int] = None
         self._scene_key: Optional[tuple] = None
-        folder = resolve_state_dir(self.params['state_dir'], self.params['household'])
+        folder = state_folder(self.params)
         self.plans = PlanStore(StateDB(folder, NODE_NAME))
         self._restored: Optional[tuple] = self._restore()
         self.create_subscription(PlanMsg, TOPIC_PLAN, self._on_plan_seen, STATE_QOS)

@@ -57,9 +57,8 @@ from planner_pkg.nodes.conversions import (
     preference_to_msg,
     status_msg,
 )
-from planner_pkg.nodes.parameters import ParamSpec, declare_parameters
+from planner_pkg.nodes.parameters import ParamSpec, declare_parameters, state_folder, state_params
 from planner_pkg.runtime.preference_store import PreferenceStore
-from planner_pkg.runtime.state import resolve_state_dir
 from planner_pkg.runtime.work_queue import WorkQueue
 
 NODE_NAME = 'semantic_gate'
@@ -83,12 +82,7 @@ PARAMS = [
     ParamSpec('max_wait', 5.0, 'Seconds a request may wait in the queue once the gate is '
               'ready; one that waited longer is answered rejected/overloaded instead of '
               'decided late. 0 = no limit.', low=0.0, high=3600.0),
-    ParamSpec('state_dir', '', 'Where the preference history is kept (semantic_gate.sqlite3); '
-              '"" = $PLANNER_STATE_DIR, else ~/.local/share/planner_pkg/<household>; '
-              '"none" = keep nothing (in memory).'),
-    ParamSpec('household', 'default', 'Whose profile: the folder name under '
-              '~/.local/share/planner_pkg when state_dir and $PLANNER_STATE_DIR are unset.'),
-]
+] + state_params('the preference history: semantic_gate.sqlite3')
 
 NEW, REJECTED, OVERLOADED = 'new', 'rejected', 'overloaded'
 
@@ -138,7 +132,7 @@ class SemanticGateNode(Node):
         super().__init__(NODE_NAME, **node_kwargs)
         self.params = declare_parameters(self, PARAMS)
         self.store = store if store is not None else PreferenceStore.open(
-            resolve_state_dir(self.params['state_dir'], self.params['household']))
+            state_folder(self.params))
         self.gate = gate if gate is not None else build_gate(self.params, self.get_logger())
         self._lock = threading.RLock()          # preference, receptacles, store, publishing
         self._closing = False
