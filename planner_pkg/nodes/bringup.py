@@ -15,7 +15,13 @@ import rclpy
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 
-from planner_pkg.nodes.common import EXIT_BAD_START, default_params_file, wants_help
+from planner_pkg.nodes.common import (
+    EXIT_BAD_START,
+    default_params_file,
+    init_ros,
+    stop_requested,
+    wants_help,
+)
 from planner_pkg.nodes.log_bridge import bridge_logging, quiet_libraries
 
 NODE_ORDER = ('executor', 'replanner', 'semantic_gate', 'summarizer')
@@ -77,7 +83,7 @@ def main(args=None) -> None:
                   'one process (MultiThreadedExecutor), configured by config/planner.yaml'):
         return
     quiet_libraries()
-    rclpy.init(args=graph_args(args))
+    init_ros(graph_args(args))
     bridge_logging({'': rclpy.logging.get_logger('bringup')})
     nodes: Dict[str, Node] = {}
     executor = MultiThreadedExecutor(num_threads=4)
@@ -94,6 +100,9 @@ def main(args=None) -> None:
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except RuntimeError:
+        if not stop_requested():  # a take interrupted by the shutdown is a clean stop
+            raise
     finally:
         executor.shutdown(timeout_sec=1.0)
         destroy_nodes(nodes)

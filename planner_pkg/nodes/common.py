@@ -8,6 +8,7 @@ still receives the current state.
 from __future__ import annotations
 
 import logging
+import signal
 import sys
 from typing import Callable, Optional, Sequence
 
@@ -73,6 +74,34 @@ def default_params_file() -> str:
 # Running
 
 
+_STOP_SIGNALS: list = []
+
+
+def _note_stop_signal(signum, frame) -> None:
+    """Record a Ctrl-C or SIGTERM; rclpy's own handler shuts the context down.
+
+    The first signal only records: Python's default handler would raise KeyboardInterrupt
+    wherever the main thread happens to be, and inside rclpy's message conversion that
+    surfaces as a RuntimeError and exit status 1 instead of a clean stop. A second signal
+    raises KeyboardInterrupt, so a stop that hangs can still be interrupted.
+    """
+    _STOP_SIGNALS.append(signum)
+    if len(_STOP_SIGNALS) > 1:
+        raise KeyboardInterrupt
+
+
+def init_ros(args: Optional[Sequence[str]]) -> None:
+    """rclpy.init(args) with Ctrl-C and SIGTERM turned into a clean external shutdown."""
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, _note_stop_signal)
+    rclpy.init(args=args)
+
+
+def stop_requested() -> bool:
+    """Return True once Ctrl-C or SIGTERM has been received."""
+    return bool(_STOP_SIGNALS)
+
+
 def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None) -> None:
     """Spin `node` until Ctrl-C or an external shutdown, then clean up the portable way."""
     try:
@@ -84,9 +113,9 @@ def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None) -
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except RuntimeError:
-        # Ctrl-C shuts the context down from the signal handler; a message being taken at
-        # that moment fails with a RuntimeError instead of ExternalShutdownException.
-        if node.context.ok():
+        # rclpy shuts the context down from its signal thread; a message being taken at that
+        # moment can fail with a RuntimeError instead of ExternalShutdownException.
+        if node.context.ok() and not stop_requested():
             raise
     finally:
         if executor is not None:
@@ -105,7 +134,7 @@ def run_node(factory: Callable[[], Node], args: Optional[Sequence[str]], node_na
     if wants_help(args, node_name, summary, specs):
         return
     quiet_libraries()
-    rclpy.init(args=args)
+    init_ros(args)
     bridge_logging({'': rclpy.logging.get_logger(node_name)})
     try:
         node = factory()

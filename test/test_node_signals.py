@@ -1,0 +1,121 @@
+"""Stopping a node: Ctrl-C or SIGTERM while it is busy taking messages ends with status 0.
+
+A ROS user stops nodes with Ctrl-C and launch escalates to SIGTERM; a supervisor reads a
+non-zero status as a crash. Each child here is flooded with messages, so the signal lands
+while rclpy is taking one, the moment at which a stop used to fail with a RuntimeError.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+from planner_msgs.msg import PlacementStep, Plan
+import pytest
+import rclpy
+from rosenv import child_env, isolated_domain
+
+from planner_pkg.nodes.common import event_qos
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROUNDS = 10
+
+
+def start_sink(domain: int) -> subprocess.Popen:
+    child = subprocess.Popen([sys.executable, os.path.join(HERE, 'signal_node.py')],
+                             env=child_env(domain), stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True)
+    line = child.stdout.readline()
+    assert line.strip() == 'up', f'sink did not start: {line!r} {child.stderr.read()}'
+    return child
+
+
+def flood(domain: int, stop: threading.Event) -> None:
+    """Publish as fast as this process can until `stop`, once the sink is matched."""
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=domain)
+    node = rclpy.create_node('signal_flooder', context=context)
+    try:
+        pub = node.create_publisher(Plan, '/signal_flood', event_qos(1000))
+        msg = Plan(steps=[PlacementStep(object_name=f'object {i}', receptacle='shelf')
+                          for i in range(300)])
+        while not stop.is_set():
+            pub.publish(msg)
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown(context=context)
+
+
+def matched(domain: int, timeout: float = 30.0) -> bool:
+    """Wait until the sink's subscription is visible on `domain`."""
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=domain)
+    node = rclpy.create_node('signal_probe', context=context)
+    try:
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if node.count_subscribers('/signal_flood'):
+                return True
+            time.sleep(0.05)  # discovery: polled, bounded by the deadline
+        return False
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown(context=context)
+
+
+@pytest.mark.parametrize('signum', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
+def test_a_busy_node_stops_cleanly_on_a_signal(signum):
+    rng = random.Random(signum)
+    with isolated_domain() as domain:
+        codes = []
+        for _ in range(ROUNDS):
+            child = start_sink(domain)
+            stop = threading.Event()
+            assert matched(domain), 'the sink never appeared on the graph'
+            publisher = threading.Thread(target=flood, args=(domain, stop), daemon=True)
+            publisher.start()
+            try:
+                time.sleep(rng.uniform(0.3, 0.8))  # let the flood reach the sink, at random
+                child.send_signal(signum)
+                code = child.wait(timeout=20)
+            finally:
+                stop.set()
+                publisher.join(timeout=10)
+                if child.poll() is None:
+                    child.kill()
+            codes.append((code, child.stderr.read()[-2000:]))
+        failed = [(code, err) for code, err in codes if code != 0]
+        assert not failed, f'{len(failed)} of {ROUNDS} stops failed: {failed[:2]}'
+
+
+def test_a_second_ctrl_c_interrupts_a_stop():
+    """The first Ctrl-C asks for a clean stop; the second may not be swallowed."""
+    script = (
+        'import signal, sys, time\n'
+        'from planner_pkg.nodes import common\n'
+        'common.init_ros(sys.argv)\n'
+        'print("up", flush=True)\n'
+        'try:\n'
+        '    while True:\n'
+        '        time.sleep(0.05)\n'
+        'except KeyboardInterrupt:\n'
+        '    print("interrupted", common.stop_requested(), flush=True)\n')
+    with isolated_domain() as domain:
+        child = subprocess.Popen([sys.executable, '-c', script], env=child_env(domain),
+                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            assert child.stdout.readline().strip() == 'up'
+            child.send_signal(signal.SIGINT)
+            time.sleep(0.5)  # the first signal must not interrupt: give it time to
+            assert child.poll() is None, 'the first Ctrl-C raised instead of asking to stop'
+            child.send_signal(signal.SIGINT)
+            out, err = child.communicate(timeout=20)
+        finally:
+            if child.poll() is None:
+                child.kill()
+    assert out.strip() == 'interrupted True', (out, err)
