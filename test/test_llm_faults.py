@@ -136,14 +136,16 @@ def test_a_cancel_during_the_backoff_ends_the_wait_and_the_retries():
 
 # ------------------------------------------------------------------------ against a server
 def test_a_hanging_server_is_given_up_at_the_deadline_not_after_three_timeouts(server):
-    server.default = (200, 'hang', '', 0.0)
     llm = openai(server.url, timeout=60.0, retries=3, backoff=1.0)
+    server.reply(chat_reply('warm'))  # the SDK loads lazily: not on the 2 s deadline's time
+    assert llm.generate('x') == 'warm'
+    server.default = (200, 'hang', '', 0.0)
     started = time.monotonic()
     with deadline_scope(Deadline.after(2.0)):
         with pytest.raises(LLMTimeoutError, match='did not answer before the 2 s plan_timeout'):
             llm.generate('x')
     assert time.monotonic() - started < GENEROUS
-    assert len(server.requests) == 1  # the try used the whole deadline: none after it
+    assert len(server.requests) == 2  # the try used the whole deadline: none after it
 
 
 def test_a_cancelled_call_makes_no_further_tries(server):

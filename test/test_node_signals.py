@@ -92,30 +92,3 @@ def test_a_busy_node_stops_cleanly_on_a_signal(signum):
         failed = [(code, err) for code, err in codes if code != 0]
         assert not failed, f'{len(failed)} of {ROUNDS} stops failed: {failed[:2]}'
 
-
-def test_a_second_ctrl_c_interrupts_a_stop():
-    """The first Ctrl-C asks for a clean stop; the second may not be swallowed."""
-    script = (
-        'import signal, sys, time\n'
-        'from planner_pkg.nodes import common\n'
-        'common.init_ros(sys.argv)\n'
-        'print("up", flush=True)\n'
-        'try:\n'
-        '    while True:\n'
-        '        time.sleep(0.05)\n'
-        'except KeyboardInterrupt:\n'
-        '    print("interrupted", common.stop_requested(), flush=True)\n')
-    with isolated_domain() as domain:
-        child = subprocess.Popen([sys.executable, '-c', script], env=child_env(domain),
-                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        try:
-            assert child.stdout.readline().strip() == 'up'
-            child.send_signal(signal.SIGINT)
-            time.sleep(0.5)  # the first signal must not interrupt: give it time to
-            assert child.poll() is None, 'the first Ctrl-C raised instead of asking to stop'
-            child.send_signal(signal.SIGINT)
-            out, err = child.communicate(timeout=20)
-        finally:
-            if child.poll() is None:
-                child.kill()
-    assert out.strip() == 'interrupted True', (out, err)

@@ -18,8 +18,7 @@ from rclpy.node import Node
 from planner_pkg.nodes.common import (
     EXIT_BAD_START,
     default_params_file,
-    init_ros,
-    stop_requested,
+    stopped_by_signal,
     wants_help,
 )
 from planner_pkg.nodes.log_bridge import bridge_logging, quiet_libraries
@@ -83,7 +82,7 @@ def main(args=None) -> None:
                   'one process (MultiThreadedExecutor), configured by config/planner.yaml'):
         return
     quiet_libraries()
-    init_ros(graph_args(args))
+    rclpy.init(args=graph_args(args))
     bridge_logging({'': rclpy.logging.get_logger('bringup')})
     nodes: Dict[str, Node] = {}
     executor = MultiThreadedExecutor(num_threads=4)
@@ -101,7 +100,7 @@ def main(args=None) -> None:
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except RuntimeError:
-        if not stop_requested():  # a take interrupted by the shutdown is a clean stop
+        if not stopped_by_signal(executor.context):  # a take interrupted by Ctrl-C is clean
             raise
     finally:
         executor.shutdown(timeout_sec=1.0)

@@ -8,8 +8,8 @@ still receives the current state.
 from __future__ import annotations
 
 import logging
-import signal
 import sys
+import time
 from typing import Callable, Optional, Sequence
 
 import rclpy
@@ -74,32 +74,17 @@ def default_params_file() -> str:
 # Running
 
 
-_STOP_SIGNALS: list = []
+def stopped_by_signal(context: rclpy.context.Context, grace: float = 2.0) -> bool:
+    """Return True when the context goes down within `grace` s (a Ctrl-C is under way).
 
-
-def _note_stop_signal(signum, frame) -> None:
-    """Record a Ctrl-C or SIGTERM; rclpy's own handler shuts the context down.
-
-    The first signal only records: Python's default handler would raise KeyboardInterrupt
-    wherever the main thread happens to be, and inside rclpy's message conversion that
-    surfaces as a RuntimeError and exit status 1 instead of a clean stop. A second signal
-    raises KeyboardInterrupt, so a stop that hangs can still be interrupted.
+    rclpy shuts contexts down from its own signal thread, shortly after Python raised
+    KeyboardInterrupt wherever the main thread was; inside rclpy's message conversion that
+    KeyboardInterrupt surfaces as a RuntimeError while the context may still look alive.
     """
-    _STOP_SIGNALS.append(signum)
-    if len(_STOP_SIGNALS) > 1:
-        raise KeyboardInterrupt
-
-
-def init_ros(args: Optional[Sequence[str]]) -> None:
-    """rclpy.init(args) with Ctrl-C and SIGTERM turned into a clean external shutdown."""
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, _note_stop_signal)
-    rclpy.init(args=args)
-
-
-def stop_requested() -> bool:
-    """Return True once Ctrl-C or SIGTERM has been received."""
-    return bool(_STOP_SIGNALS)
+    deadline = time.monotonic() + grace
+    while context.ok() and time.monotonic() < deadline:
+        time.sleep(0.01)  # waiting on rclpy's signal thread; there is nothing to wait on
+    return not context.ok()
 
 
 def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None) -> None:
@@ -113,9 +98,9 @@ def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None) -
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except RuntimeError:
-        # rclpy shuts the context down from its signal thread; a message being taken at that
-        # moment can fail with a RuntimeError instead of ExternalShutdownException.
-        if node.context.ok() and not stop_requested():
+        # A message being taken when Ctrl-C arrives can fail with a RuntimeError instead of
+        # KeyboardInterrupt: a clean stop if the context goes down, a real error otherwise.
+        if not stopped_by_signal(node.context):
             raise
     finally:
         if executor is not None:
@@ -134,7 +119,7 @@ def run_node(factory: Callable[[], Node], args: Optional[Sequence[str]], node_na
     if wants_help(args, node_name, summary, specs):
         return
     quiet_libraries()
-    init_ros(args)
+    rclpy.init(args=args)
     bridge_logging({'': rclpy.logging.get_logger(node_name)})
     try:
         node = factory()
