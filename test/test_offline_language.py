@@ -51,6 +51,21 @@ def test_pronouns_ones_and_named_examples_are_resolved():
     assert not mentions_object('duplo', 'Lego brick')
 
 
+def test_a_leading_attribute_covers_bare_conjuncts_and_ones_takes_the_whole_antecedent():
+    reading = read_preference('The heavy boots and sandals go on the rack and the light ones '
+                              'go in the basket.', ['rack', 'basket'])
+    assert [(r.parts, r.receptacle) for r in reading.rules] == [
+        (['heavy boots', 'heavy sandals'], 'rack'), (['light boots', 'light sandals'], 'basket')]
+    # "ones" right after its noun, in the same clause, is that noun.
+    assert read_preference('put the candles in the drawer and the mugs the chipped ones in '
+                           'the bin', ['drawer', 'bin']).rules[1].category == 'chipped mugs'
+    # A conjunct with its own words keeps them; a bare attribute still shares the noun.
+    assert read_preference('Old magazines and paperback novels go on the shelf.',
+                           ['shelf']).rules[0].parts == ['old magazines', 'paperback novels']
+    assert read_preference('Large and heavy items go on the floor.',
+                           ['floor']).rules[0].parts == ['large items', 'heavy items']
+
+
 def test_negations_else_and_exclusions_are_flags():
     scene = ['bowl', 'drawer', 'shelf', 'bottom shelf']
     assert rules_of("Don't put the toys in the drawer.", scene) == [

@@ -14,7 +14,7 @@ No model is needed here: this is a small, general reader of English tidying requ
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, FrozenSet, List, Optional, Sequence, Tuple
 
 from planner_pkg.core.offline.mentions import find_mentions, skip_back
 from planner_pkg.core.offline.vocabulary import load_vocabulary
@@ -123,7 +123,7 @@ def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rul
                     False, list(previous.examples), source)
         rule.negative = _negated(segment)
         return rule
-    words = _subject(chosen)
+    words = _apposition(_subject(chosen))
     negative = _negated(flags_text)
     outside, at = _not_kind(words)
     if outside:
@@ -137,9 +137,8 @@ def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rul
         return Rule(category, receptacle, parts, kind, negative, examples, source)
     kind, content = _other_or_else(content)
     if 'ones' in content or 'one' in content:
-        noun = _head_noun(previous)
-        content = [noun if w in ('ones', 'one') else w for w in content if noun or w not in
-                   ('ones', 'one')]
+        noun = _antecedent(previous)
+        content = [x for w in content for x in (noun if w in ('ones', 'one') else [w])]
     content = [w for w in content if w not in PRONOUNS]
     if not content and kind == 'plain':
         return None
@@ -279,6 +278,38 @@ def _head_noun(rule: Optional[Rule]) -> str:
     return rule.category.split()[-1]
 
 
+def _apposition(words: List[str]) -> List[str]:
+    """Fold "the red potatoes the little ones" into "the little red potatoes".
+
+    "ones" opening a second noun phrase right after a first one is that first noun.
+    """
+    k = next((i for i, w in enumerate(words) if w in ('ones', 'one')), None)
+    if k is None:
+        return words
+    d = next((i for i in range(k - 1, -1, -1) if words[i] in DETERMINERS), None)
+    if not d or not content_words(words[d - 1:d]):
+        return words
+    first = next(i for i in range(d) if content_words(words[i:i + 1]))
+    return words[:first] + words[d + 1:k] + words[first:d] + words[k + 1:]
+
+
+def _antecedent(rule: Optional[Rule]) -> List[str]:
+    """Return what "ones" stands for after `rule`: its parts without their leading attributes.
+
+    "the small pots and pans go right and the big ones left": the big pots and pans.
+    """
+    if rule is None or not rule.category:
+        return []
+    adjectives = load_vocabulary().attribute_words
+    heads: List[str] = []
+    for part in rule.parts or [rule.category]:
+        words = part.split()
+        head = ' '.join(words[len(_leading_attributes(words, adjectives)):])
+        if head and head not in heads:
+            heads.append(head)
+    return ' and '.join(heads).split() or rule.category.split()[-1:]
+
+
 def _category_parts(content: Sequence[str]) -> List[str]:
     """Split "books and magazines" into its categories; share a noun: "large and heavy items"."""
     groups: List[List[str]] = [[]]
@@ -293,12 +324,23 @@ def _category_parts(content: Sequence[str]) -> List[str]:
         return [' '.join(content)] if content else []
     adjectives = load_vocabulary().attribute_words
     noun = groups[-1][-1]
+    lead = _leading_attributes(groups[0], adjectives)
     parts = []
-    for group in groups:
-        if all(w in adjectives for w in group):
+    for k, group in enumerate(groups):
+        if k < len(groups) - 1 and all(w in adjectives for w in group):
             group = group + [noun]
+        elif k and len(group) == 1:
+            group = lead + group   # "small pots and pans": small pans too
         parts.append(' '.join(group))
     return parts
+
+
+def _leading_attributes(group: Sequence[str], adjectives: FrozenSet[str]) -> List[str]:
+    """Return the attribute words that open `group` before its noun ("small" of "small pots")."""
+    k = 0
+    while k < len(group) - 1 and group[k] in adjectives:
+        k += 1
+    return list(group[:k])
 
 
 def _is_example_list(part: Sequence[str]) -> bool:
