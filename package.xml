@@ -12,10 +12,12 @@
   <buildtool_depend>ament_python</buildtool_depend>
 
   <depend>planner_msgs</depend>
-  <!-- ROS: the nodes (rclpy, messages, parameter descriptors), config lookup, the launch file -->
+  <!-- ROS: the nodes (rclpy, messages, parameter descriptors, diagnostics), config lookup,
+       the launch file -->
   <exec_depend>rclpy</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>std_srvs</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>ament_index_python</exec_depend>
   <exec_depend>launch</exec_depend>

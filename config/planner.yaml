@@ -1,7 +1,9 @@
 # Parameters of the planner_pkg nodes, keyed by node name (loaded by bringup, planner-demo and
 # launch/household.launch.py). Every parameter is declared in its node with a typed default and
-# a description: `ros2 run planner_pkg <node> --help` lists them.
-summarizer:
+# a description: `ros2 run planner_pkg <node> --help` lists them. The keys are `/**/<node>` so
+# the file applies in any namespace (`-r __ns:=/robot1`, the launch file's `namespace`); a file
+# of your own keyed by the bare node name reaches the nodes in the root namespace only.
+/**/summarizer:
   ros__parameters:
     # Example placements: a path or a name under config/examples/.
     examples_file: living_room
@@ -14,7 +16,7 @@ summarizer:
     base_url: ''
     api_key_env: OPENAI_API_KEY
 
-semantic_gate:
+/**/semantic_gate:
   ros__parameters:
     # Gate configuration YAML ('' = the calibrated defaults of planner_pkg.gate).
     config_file: ''
@@ -35,7 +37,7 @@ semantic_gate:
     state_dir: ''
     household: default
 
-replanner:
+/**/replanner:
   ros__parameters:
     backend: auto
     strategy: few_shot
@@ -59,7 +61,7 @@ replanner:
     state_dir: ''
     household: default
 
-executor:
+/**/executor:
   ros__parameters:
     # pybullet (sim_bridge.World) or fake (in-memory, tests only).
     sim: pybullet

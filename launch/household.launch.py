@@ -2,86 +2,98 @@
 
 Arguments (`ros2 launch planner_pkg household.launch.py --show-args` lists them):
   params_file      parameter file keyed by node name (default: the installed planner.yaml)
+  namespace        namespace of all four nodes and so of every topic and service, e.g.
+                   /robot1 (default: '' = the root namespace)
+  use_sim_time     follow /clock instead of the wall clock (default: the params file's, false)
   backend          planner and summary backend: auto, embedding, gemini, openai, local,
-                   scripted, replay (default: auto = gemini when a key is set, else embedding)
-  strategy         prompting strategy of an LLM backend (default: few_shot)
-  scene_file       scene under config/scenes/ or a path (default: living_room)
-  examples_file    example placements under config/examples/ or a path (default: living_room)
-  sim              pybullet or fake (default: pybullet)
-  gui              open the PyBullet GUI (default: false)
-  replan_wait      longest wait in seconds at an action boundary while replanning (default: 10)
-  snapshot_dir     folder for a PNG after every step, '' for none (default: '')
+                   scripted, replay (default: the params file's; planner.yaml: auto)
+  strategy         prompting strategy of an LLM backend (planner.yaml: few_shot)
+  scene_file       scene under config/scenes/ or a path (planner.yaml: living_room)
+  examples_file    example placements under config/examples/ or a path (planner.yaml:
+                   living_room)
+  sim              pybullet or fake (planner.yaml: pybullet)
+  gui              open the PyBullet GUI (planner.yaml: false)
+  replan_wait      longest wait in seconds at an action boundary while replanning
+                   (planner.yaml: 10)
+  snapshot_dir     folder for a PNG after every step (planner.yaml: '' = none)
   log_level        ROS log level of every node (default: info)
 
+Precedence: the params file wins. A parameter argument (use_sim_time, backend ... snapshot_dir)
+left at its empty default sets nothing, so the node takes the value of params_file (or its own
+default); only an argument given on the command line, e.g. `backend:=scripted`, overrides the
+file, and then for every node that has that parameter.
+
 Then talk to it: `ros2 topic pub --once /user_feedback std_msgs/msg/String
-"{data: 'put the toys on the shelf'}"`, or `ros2 run planner_pkg say "put the toys on the shelf"`.
+"{data: 'put the toys on the shelf'}"`, or `ros2 run planner_pkg say "put the toys on the shelf"`
+(with a namespace: `/robot1/user_feedback`, `say --namespace /robot1 "..."`).
 """
 
 import os
 
 from ament_index_python.packages import get_package_share_directory
-from launch.actions import DeclareLaunchArgument
+from launch.actions import DeclareLaunchArgument, OpaqueFunction
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
 from launch_ros.parameter_descriptions import ParameterValue
 
 from launch import LaunchDescription
 
+NODES = ('executor', 'replanner', 'semantic_gate', 'summarizer')
+# Parameter arguments: name -> (type, the nodes that take it, description). Empty = not given.
+PARAMETER_ARGUMENTS = {
+    'use_sim_time': (bool, NODES, 'Follow /clock instead of the wall clock (true/false).'),
+    'backend': (str, ('replanner', 'summarizer'), 'Planner and summary backend: auto, '
+                'embedding, gemini, openai, local, scripted, replay.'),
+    'strategy': (str, ('replanner',), 'Prompting strategy: few_shot, self_consistency, cot, '
+                 'iterative_cot, least_to_most.'),
+    'scene_file': (str, ('executor',), 'Scene under config/scenes/ or a path.'),
+    'examples_file': (str, ('summarizer',), 'Example placements under config/examples/ or a '
+                      'path.'),
+    'sim': (str, ('executor',), 'World of the executor: pybullet or fake.'),
+    'gui': (bool, ('executor',), 'Open the PyBullet GUI (true/false).'),
+    'replan_wait': (float, ('executor',), 'Longest wait (s) at an action boundary while the '
+                    'replanner plans.'),
+    'snapshot_dir': (str, ('executor',), 'Folder for a PNG after every step.'),
+}
+NOT_GIVEN = ''
+
 
 def generate_launch_description():
-    """Return the four nodes of the tidying graph with their documented arguments."""
+    """Return the launch arguments and the four nodes of the tidying graph."""
     share = get_package_share_directory('planner_pkg')
     arguments = [
         DeclareLaunchArgument('params_file',
                               default_value=os.path.join(share, 'config', 'planner.yaml'),
-                              description='Parameter file keyed by node name.'),
-        DeclareLaunchArgument('backend', default_value='auto',
-                              description='Planner and summary backend: auto, embedding, '
-                              'gemini, openai, local, scripted, replay.'),
-        DeclareLaunchArgument('strategy', default_value='few_shot',
-                              description='Prompting strategy: few_shot, self_consistency, '
-                              'cot, iterative_cot, least_to_most.'),
-        DeclareLaunchArgument('scene_file', default_value='living_room',
-                              description='Scene under config/scenes/ or a path.'),
-        DeclareLaunchArgument('examples_file', default_value='living_room',
-                              description='Example placements under config/examples/ or a path.'),
-        DeclareLaunchArgument('sim', default_value='pybullet',
-                              description='World of the executor: pybullet or fake.'),
-        DeclareLaunchArgument('gui', default_value='false',
-                              description='Open the PyBullet GUI.'),
-        DeclareLaunchArgument('replan_wait', default_value='10.0',
-                              description='Longest wait (s) at an action boundary while the '
-                              'replanner plans.'),
-        DeclareLaunchArgument('snapshot_dir', default_value='',
-                              description="Folder for a PNG after every step ('' = none)."),
+                              description='Parameter file keyed by node name (/**/<node> '
+                              'reaches the nodes in any namespace).'),
+        DeclareLaunchArgument('namespace', default_value='',
+                              description="Namespace of every node, e.g. /robot1 ('' = root)."),
         DeclareLaunchArgument('log_level', default_value='info',
                               description='ROS log level of every node.'),
     ]
-    params_file = LaunchConfiguration('params_file')
+    arguments += [
+        DeclareLaunchArgument(name, default_value=NOT_GIVEN,
+                              description=f'{text} Empty (the default): the params file decides.')
+        for name, (_, _, text) in PARAMETER_ARGUMENTS.items()]
+    return LaunchDescription(arguments + [OpaqueFunction(function=launch_nodes)])
+
+
+def launch_nodes(context):
+    """Return the four nodes; only the parameter arguments given explicitly override the file.
+
+    Runs when the launch arguments are known, so an argument left empty is left out and
+    `params_file` keeps its value for that key.
+    """
+    given = {name for name in PARAMETER_ARGUMENTS
+             if context.launch_configurations.get(name, NOT_GIVEN) != NOT_GIVEN}
     log_args = ['--ros-args', '--log-level', LaunchConfiguration('log_level')]
-
-    def node(executable, overrides):
-        return Node(package='planner_pkg', executable=executable, name=executable,
-                    output='screen', emulate_tty=True, arguments=log_args,
-                    parameters=[params_file, overrides])
-
-    backend = ParameterValue(LaunchConfiguration('backend'), value_type=str)
-    return LaunchDescription(arguments + [
-        node('executor', {
-            'scene_file': ParameterValue(LaunchConfiguration('scene_file'), value_type=str),
-            'sim': ParameterValue(LaunchConfiguration('sim'), value_type=str),
-            'gui': ParameterValue(LaunchConfiguration('gui'), value_type=bool),
-            'replan_wait': ParameterValue(LaunchConfiguration('replan_wait'), value_type=float),
-            'snapshot_dir': ParameterValue(LaunchConfiguration('snapshot_dir'), value_type=str),
-        }),
-        node('replanner', {
-            'backend': backend,
-            'strategy': ParameterValue(LaunchConfiguration('strategy'), value_type=str),
-        }),
-        node('semantic_gate', {}),
-        node('summarizer', {
-            'backend': backend,
-            'examples_file': ParameterValue(LaunchConfiguration('examples_file'),
-                                            value_type=str),
-        }),
-    ])
+    nodes = []
+    for executable in NODES:
+        overrides = {name: ParameterValue(LaunchConfiguration(name), value_type=kind)
+                     for name, (kind, receivers, _) in PARAMETER_ARGUMENTS.items()
+                     if name in given and executable in receivers}
+        parameters = [LaunchConfiguration('params_file')] + ([overrides] if overrides else [])
+        nodes.append(Node(package='planner_pkg', executable=executable, name=executable,
+                          namespace=LaunchConfiguration('namespace'), output='screen',
+                          emulate_tty=True, arguments=log_args, parameters=parameters))
+    return nodes

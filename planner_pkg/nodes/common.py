@@ -24,16 +24,20 @@ from planner_pkg.nodes.parameters import ParamSpec
 LOG = logging.getLogger(__name__)
 EXIT_BAD_START = 2
 
-TOPIC_FEEDBACK = '/user_feedback'
-TOPIC_SCENE = '/scene'
-TOPIC_PREFERENCE = '/preference'
-TOPIC_GATE = '/gate_decision'
-TOPIC_PLAN = '/plan'
-TOPIC_ACTION_DONE = '/action_done'
-TOPIC_STATUS = '/planner_status'
-TOPIC_GATE_STATUS = '/gate_status'
-SERVICE_RESET = '/reset_preference'
-SERVICE_HISTORY = '/preference_history'
+# Every name is relative, so `--ros-args -r __ns:=/robot1` moves a whole node (or, given to
+# bringup or planner-demo, the whole graph) and two robots can share one ROS_DOMAIN_ID. A node
+# in the root namespace still sees /scene, /plan, ... as before.
+TOPIC_FEEDBACK = 'user_feedback'
+TOPIC_SCENE = 'scene'
+TOPIC_PREFERENCE = 'preference'
+TOPIC_GATE = 'gate_decision'
+TOPIC_PLAN = 'plan'
+TOPIC_ACTION_DONE = 'action_done'
+TOPIC_STATUS = 'planner_status'
+TOPIC_GATE_STATUS = 'gate_status'
+TOPIC_DIAGNOSTICS = 'diagnostics'
+SERVICE_RESET = 'reset_preference'
+SERVICE_HISTORY = 'preference_history'
 
 
 def event_qos(depth: int = 10) -> QoSProfile:

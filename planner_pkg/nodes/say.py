@@ -82,14 +82,15 @@ class SayNode(Node):
         if self.spin_until(self.gate_ready, timeout):
             return None
         if self.gate_status is None:
-            return (f'no semantic_gate is listening on {TOPIC_FEEDBACK} after {timeout:g} s '
-                    '(nothing on /gate_status); is the graph running (bringup, or '
-                    'planner-demo --interactive) on this ROS_DOMAIN_ID?')
+            return (f'no semantic_gate is listening on {self.publisher.topic_name} after '
+                    f'{timeout:g} s (nothing on {self.resolve_topic_name(TOPIC_GATE_STATUS)}); '
+                    'is the graph running (bringup, or planner-demo --interactive) on this '
+                    'ROS_DOMAIN_ID and in this namespace?')
         if self.gate_status.state != 'ready':
             return (f'the semantic_gate is still {self.gate_status.state} after {timeout:g} s '
                     f'({self.gate_status.detail}); try a longer --timeout')
-        return (f'the semantic_gate is ready but {TOPIC_FEEDBACK} or {TOPIC_GATE} did not '
-                f'connect within {timeout:g} s')
+        return (f'the semantic_gate is ready but {self.publisher.topic_name} or '
+                f'{self.decision_sub.topic_name} did not connect within {timeout:g} s')
 
     def call(self, service: str, timeout: float) -> Optional[Trigger.Response]:
         """Call one of the gate's Trigger services; None when it does not answer in time."""
@@ -146,6 +147,9 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
     parser.add_argument('--forget', action='store_true',
                         help='go back to the example summary (recorded in the history; the '
                         'robot replans) and exit')
+    parser.add_argument('--namespace', default='',
+                        help='namespace of the graph to talk to, e.g. /robot1 (default: the '
+                        'root; `--ros-args -r __ns:=/robot1` does the same and wins)')
     options = parser.parse_args(list(argv))
     wanted = [options.text is not None, options.history, options.forget]
     if sum(wanted) != 1:
@@ -225,8 +229,9 @@ def run_service(node: SayNode, options: argparse.Namespace, out=sys.stdout) -> i
     service = SERVICE_HISTORY if options.history else SERVICE_RESET
     response = node.call(service, options.timeout)
     if response is None:
-        print(f'say: no semantic_gate answered {service} within {options.timeout:g} s; is the '
-              'graph running on this ROS_DOMAIN_ID?', file=sys.stderr)
+        print(f'say: no semantic_gate answered {node.resolve_service_name(service)} within '
+              f'{options.timeout:g} s; is the graph running on this ROS_DOMAIN_ID and in this '
+              'namespace?', file=sys.stderr)
         return EXIT_NO_GATE
     if options.history:
         for line in format_history(json.loads(response.message)):
@@ -276,7 +281,7 @@ def main(args=None) -> None:
     argv = remove_ros_args(args if args is not None else sys.argv)
     options = parse_args(argv[1:] if args is None else argv)
     rclpy.init(args=args)
-    node = SayNode()
+    node = SayNode(**({'namespace': options.namespace} if options.namespace else {}))
     code = EXIT_NO_GATE
     try:
         code = run(node, options)
