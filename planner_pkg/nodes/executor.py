@@ -38,6 +38,8 @@ from planner_pkg.nodes.common import (
     run_node,
 )
 from planner_pkg.nodes.conversions import action_done_msg, plan_from_msg, scene_to_msg
+from planner_pkg.nodes.diagnostics import Diagnostics
+from planner_pkg.nodes.health import executor_parts
 from planner_pkg.nodes.parameters import ParamSpec, declare_parameters, state_folder, state_params
 from planner_pkg.runtime.journal import ActionJournal
 from planner_pkg.runtime.sequencer import NextStep, StepSequencer
@@ -113,6 +115,7 @@ class ExecutorNode(Node):
         self.journal = ActionJournal(StateDB(folder, NODE_NAME))
         self._restore()
         self.publish_scene()
+        self.diagnostics = Diagnostics(self, executor_parts(self))
         self.get_logger().info(
             f'world ready ({self.params["sim"]}): {len(self.world.object_names)} objects, '
             f'receptacles {", ".join(self.world.receptacle_names)}')

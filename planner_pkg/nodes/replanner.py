@@ -55,6 +55,8 @@ from planner_pkg.nodes.conversions import (
     preference_from_msg,
     status_msg,
 )
+from planner_pkg.nodes.diagnostics import Diagnostics
+from planner_pkg.nodes.health import replanner_parts
 from planner_pkg.nodes.parameters import (
     ParamSpec,
     backend_params,
@@ -176,6 +178,7 @@ class ReplannerNode(Node):
                                  STATE_QOS)
         self.create_subscription(ActionDone, TOPIC_ACTION_DONE, self._on_done, ACTION_DONE_QOS)
         self._announce_planner()
+        self.diagnostics = Diagnostics(self, replanner_parts(self))
 
     def _announce_planner(self) -> None:
         """Say whether the planner can work: `idle`, or `failed` naming why it cannot."""
@@ -315,6 +318,7 @@ class ReplannerNode(Node):
             self.plans.record(plan, request.scene.objects + tuple(request.placed),
                               request.scene.receptacles)
             self._plan_pub.publish(msg)
+            self.last_plan_seconds = plan.diagnostics.seconds
             self.planned_preference = request.preference.revision
             self._plan_steps = {s.object_name: s.receptacle for s in plan.steps}
             fallback = [r.detail for r in plan.diagnostics.repairs if r.kind == 'fallback']
@@ -343,7 +347,7 @@ class ReplannerNode(Node):
 
     def _publish_status(self, state: str, preference_revision: int, detail: str) -> None:
         with self._lock:
-            self._state = state
+            self._state, self.status_detail = state, detail
             msg = status_msg(state, self.revision, preference_revision, detail)
             msg.header.stamp = self.get_clock().now().to_msg()
             if self.context.ok():

@@ -57,6 +57,8 @@ from planner_pkg.nodes.conversions import (
     preference_to_msg,
     status_msg,
 )
+from planner_pkg.nodes.diagnostics import Diagnostics
+from planner_pkg.nodes.health import gate_parts
 from planner_pkg.nodes.parameters import ParamSpec, declare_parameters, state_folder, state_params
 from planner_pkg.runtime.preference_store import PreferenceStore
 from planner_pkg.runtime.work_queue import WorkQueue
@@ -151,6 +153,8 @@ class SemanticGateNode(Node):
             self._decide, self.params['queue_size'], name='gate',
             prepare=self._prepare, on_ready=self._on_ready)
         self._publish_status()
+        self.overloaded = 0
+        self.diagnostics = Diagnostics(self, gate_parts(self))
         self.create_subscription(PreferenceMsg, TOPIC_PREFERENCE, self._on_preference,
                                  STATE_QOS)
         self.create_subscription(SceneMsg, TOPIC_SCENE, self._on_scene, STATE_QOS)
@@ -232,6 +236,7 @@ class SemanticGateNode(Node):
 
     def _shed(self, text: str, why: str) -> None:
         """Answer `text` rejected/overloaded without deciding it."""
+        self.overloaded += 1
         self._answer(Verdict(REJECTED, OVERLOADED, strip_controls(text)[:500]))
         self.get_logger().warning(f'{why}: requests are rejected as overloaded',
                                   throttle_duration_sec=5.0)

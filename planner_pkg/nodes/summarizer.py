@@ -22,6 +22,8 @@ from planner_pkg.core.resources import config_path
 from planner_pkg.core.types import Placement, Preference
 from planner_pkg.nodes.common import STATE_QOS, TOPIC_PREFERENCE, TOPIC_SCENE, run_node
 from planner_pkg.nodes.conversions import preference_to_msg
+from planner_pkg.nodes.diagnostics import Diagnostics
+from planner_pkg.nodes.health import summarizer_parts
 from planner_pkg.nodes.parameters import ParamSpec, backend_params, declare_parameters
 
 NODE_NAME = 'summarizer'
@@ -81,6 +83,8 @@ class SummarizerNode(Node):
         self._started = False
         self.seen_revision: Optional[int] = None
         self.published: Optional[Preference] = None
+        self.last_error = ''
+        self.diagnostics = Diagnostics(self, summarizer_parts(self))
         self._pub = self.create_publisher(PreferenceMsg, TOPIC_PREFERENCE, STATE_QOS)
         self.create_subscription(PreferenceMsg, TOPIC_PREFERENCE, self._on_preference,
                                  STATE_QOS)
@@ -110,6 +114,7 @@ class SummarizerNode(Node):
             text = self.summarize(self.examples, receptacles)
         except Exception as exc:  # noqa: BLE001 - report any backend failure clearly
             self.get_logger().error(f'summary failed: {exc}')
+            self.last_error = str(exc)
             return
         if self.seen_revision is not None and self.seen_revision > 0:
             self.get_logger().info(f'preference revision {self.seen_revision} already '
