@@ -75,8 +75,8 @@ def name_list(names) -> str:
 class Probe(Node):
     """The test node: records every topic of the graph, publishes /user_feedback."""
 
-    def __init__(self, context, name: str = 'probe') -> None:
-        super().__init__(name, context=context)
+    def __init__(self, context, name: str = 'probe', **node_kwargs) -> None:
+        super().__init__(name, context=context, **node_kwargs)
         self.log: Dict[str, List] = {k: [] for k in
                                      ('plan', 'done', 'gate', 'pref', 'status', 'scene')}
         subs = [(Plan, TOPIC_PLAN, 'plan', STATE_QOS),
