@@ -104,7 +104,7 @@ def test_the_graph_tidies_with_sim_time_and_no_clock_and_every_part_says_ok(ros)
     for part in parts:
         assert listener.latest[part].hardware_id == '/'
     world_values = listener.values('executor: world')
-    assert (world_values['world'], world_values['steps_failed']) == ('FakeWorld', '0')
+    assert (world_values['world'], world_values['steps_failed']) == ('fake', '0')
     assert 'real_time_factor' not in world_values  # the fake world has no simulated time
     planner = listener.values('replanner: planner')
     assert (planner['backend'], planner['strategy']) == ('fake', 'keyword')
@@ -202,3 +202,19 @@ def test_diagnostics_period_zero_publishes_nothing(ros):
         Parameter('diagnostics_period', value=0.0)]))
     spin_until(lambda: bool(listener.latest), 2.0)
     assert listener.latest == {}
+
+
+def test_the_pybullet_executor_reports_the_simulators_real_time_factor(ros):
+    listener, add, spin_until, context = ros
+    add(ExecutorNode(context=context, parameter_overrides=[
+        FAST, Parameter('objects', value=['banana']),
+        Parameter('receptacles', value=['coffee table'])]))
+    add(ReplannerNode(planner=KeywordPlanner(), context=context, parameter_overrides=[FAST]))
+    add(SummarizerNode(summarize=fake_summarize, examples=EXAMPLES, context=context,
+                       parameter_overrides=[FAST]))
+    assert spin_until(lambda: listener.latest.get('executor: world') is not None
+                      and listener.values('executor: world')['steps_done'] == '1', 120), \
+        listener.latest.get('executor: world')
+    values = listener.values('executor: world')
+    assert values['world'] == 'pybullet' and listener.level('executor: world') == 'OK'
+    assert float(values['real_time_factor']) > 0

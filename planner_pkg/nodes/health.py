@@ -27,6 +27,7 @@ from planner_pkg.nodes.common import ACTION_DONE_QOS, TOPIC_ACTION_DONE
 from planner_pkg.nodes.diagnostics import ERROR, OK, WARN, Part, Report
 
 QUEUE_WARN_SHARE = 0.8
+WORLD_KINDS = {'World': 'pybullet', 'FakeWorld': 'fake'}  # by class: a world may be given
 
 
 def summarizer_parts(node: Any) -> Dict[str, Part]:
@@ -100,12 +101,12 @@ def executor_parts(node: Any) -> Dict[str, Part]:
     node.create_subscription(ActionDone, TOPIC_ACTION_DONE, on_done, ACTION_DONE_QOS)
 
     def world() -> Report:
-        kind = type(node.world).__name__  # the sim parameter names it unless one was given
+        kind = WORLD_KINDS.get(type(node.world).__name__, type(node.world).__name__)
         values = {'world': kind, 'steps_done': counts['done'], 'steps_failed': counts['failed'],
                   'busy': bool(getattr(node, 'busy', False))}
         if counts['wall'] > 0 and hasattr(node.world, 'sim_time'):
             values['real_time_factor'] = counts['sim'] / counts['wall']
         if counts['last']:
             return Report(WARN, f'the last step failed: {counts["last"]}', values)
-        return Report(OK, f'{kind}: {counts["done"]} steps done', values)
+        return Report(OK, f'{kind} world: {counts["done"]} steps done', values)
     return {'world': world}
