@@ -4,7 +4,8 @@ Eight node processes (executor with the fake world, replanner and summarizer wit
 scripted backend, semantic gate), each moved by the standard `-r __ns:=/robotN` as a launch
 file's `namespace` does, with its own state folder. A request to /robot1 replans /robot1;
 /robot2 keeps its preference, its plan and its world, and nothing appears in the root
-namespace. Each robot's diagnostics arrive on its own topic, with its namespace as hardware_id.
+namespace. The request is sent by `say --namespace /robot1`, as a user would. Each robot's
+diagnostics arrive on its own topic, with its namespace as hardware_id.
 """
 
 from __future__ import annotations
@@ -16,7 +17,6 @@ from typing import Dict, List
 
 from diagnostic_msgs.msg import DiagnosticArray
 import rosenv
-from std_msgs.msg import String
 from test_graph_loop import (
     OBJECTS,
     RECEPTACLES,
@@ -27,6 +27,7 @@ from test_graph_loop import (
     name_list,
     scripted_file,
 )
+from test_graph_say import say
 
 from planner_pkg.nodes.common import TOPIC_DIAGNOSTICS, event_qos
 
@@ -113,9 +114,10 @@ def test_two_namespaced_graphs_in_one_domain_do_not_cross_talk(tmp_path):
         for probe in (one, two):
             graph.spin_until(lambda p=probe: tidied(p, 'storage box'), 120,
                              f'{probe.get_namespace()} to tidy the toys into the storage box')
-        graph.spin_until(lambda: one.feedback.get_subscription_count() > 0, 30,
-                         'the /robot1 gate')
-        one.feedback.publish(String(data=REQUEST_SHELF))
+        # `say --namespace` is the client: it must find the /robot1 gate and its plan.
+        said = say(graph.domain, '--namespace', '/robot1', REQUEST_SHELF)
+        assert said.returncode == 0, said.stdout + said.stderr
+        assert 'gate: new' in said.stdout and 'for preference revision 1' in said.stdout
         graph.spin_until(lambda: one.log['plan'] and one.log['plan'][-1].preference_revision
                          == 1 and tidied(one, 'shelf'), 60, '/robot1 to replan and tidy')
         assert [d.decision for d in one.log['gate']] == ['new']

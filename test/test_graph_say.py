@@ -54,3 +54,8 @@ def test_say_history_and_forget_without_a_gate_exit_2():
             assert 'no semantic_gate answered' in alone.stderr
     both = say(0, '--history', 'put the toys on the shelf', timeout=60)
     assert both.returncode == 2 and 'give one request text' in both.stderr
+
+
+def test_say_refuses_a_namespace_that_is_not_one():
+    bad = say(0, '--namespace', 'robot 1', 'put the toys on the shelf', timeout=60)
+    assert bad.returncode == 2 and 'is not a ROS namespace' in bad.stderr, bad.stderr

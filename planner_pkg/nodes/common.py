@@ -120,7 +120,9 @@ def run_node(factory: Callable[[], Node], args: Optional[Sequence[str]], node_na
     A node that cannot start (a bad parameter value, a missing file or key) prints one line
     naming the problem and exits with status 2; no traceback.
     """
-    if wants_help(args, node_name, summary, specs):
+    from planner_pkg.nodes.diagnostics import PARAMS as DIAGNOSTICS_PARAMS
+
+    if wants_help(args, node_name, summary, list(specs) + DIAGNOSTICS_PARAMS):
         return
     quiet_libraries()
     rclpy.init(args=args)

@@ -22,9 +22,11 @@ from typing import Any, List, Optional, Sequence
 from planner_msgs.msg import GateDecision, PlannerStatus
 from planner_msgs.msg import Plan as PlanMsg
 import rclpy
+from rclpy.exceptions import InvalidNamespaceException
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.utilities import remove_ros_args
+from rclpy.validate_namespace import validate_namespace
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
@@ -154,7 +156,18 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
     wanted = [options.text is not None, options.history, options.forget]
     if sum(wanted) != 1:
         parser.error('give one request text, or --history, or --forget')
+    if options.namespace and not is_namespace('/' + options.namespace.lstrip('/')):
+        parser.error(f'--namespace {options.namespace!r} is not a ROS namespace (letters, '
+                     "digits, '_' and '/', e.g. /robot1)")
     return options
+
+
+def is_namespace(namespace: str) -> bool:
+    """Return True when `namespace` is a valid absolute ROS namespace."""
+    try:
+        return bool(validate_namespace(namespace))
+    except InvalidNamespaceException:
+        return False
 
 
 def _normal(text: str) -> str:
