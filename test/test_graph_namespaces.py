@@ -15,7 +15,7 @@ import subprocess
 import sys
 from typing import Dict, List
 
-from diagnostic_msgs.msg import DiagnosticArray
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 import rosenv
 from test_graph_loop import (
     OBJECTS,
@@ -103,6 +103,12 @@ def tidied(probe: Probe, toys_to: str) -> bool:
             and all(scene[toy] == toys_to for toy in TOYS))
 
 
+def gate_ready(probe: RobotProbe) -> bool:
+    """Return True once the robot's gate reports its models loaded (level OK)."""
+    latest = [s for a in probe.diagnostics for s in a.status if s.name == 'semantic_gate: models']
+    return bool(latest) and latest[-1].level == DiagnosticStatus.OK
+
+
 def test_two_namespaced_graphs_in_one_domain_do_not_cross_talk(tmp_path):
     graph = TwoRobots(str(tmp_path))
     codes = {}
@@ -114,8 +120,10 @@ def test_two_namespaced_graphs_in_one_domain_do_not_cross_talk(tmp_path):
         for probe in (one, two):
             graph.spin_until(lambda p=probe: tidied(p, 'storage box'), 120,
                              f'{probe.get_namespace()} to tidy the toys into the storage box')
-        # `say --namespace` is the client: it must find the /robot1 gate and its plan.
-        said = say(graph.domain, '--namespace', '/robot1', REQUEST_SHELF)
+        # Two gates load their models at once on a loaded machine: wait for /robot1's to say
+        # so on its diagnostics, then `say --namespace` must find that gate and its plan.
+        graph.spin_until(lambda: gate_ready(one), 180, 'the /robot1 gate models')
+        said = say(graph.domain, '--namespace', '/robot1', '--timeout', '120', REQUEST_SHELF)
         assert said.returncode == 0, said.stdout + said.stderr
         assert 'gate: new' in said.stdout and 'for preference revision 1' in said.stdout
         graph.spin_until(lambda: one.log['plan'] and one.log['plan'][-1].preference_revision
