@@ -147,7 +147,11 @@ class Graph:
             try:
                 codes[name] = proc.wait(timeout=20)
             except subprocess.TimeoutExpired:
-                proc.kill()
+                proc.send_signal(signal.SIGUSR1)  # its threads' stacks go to its log
+                try:
+                    proc.wait(timeout=3)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
                 codes[name] = 'hung'
         self.executor.shutdown()
         self.probe.destroy_node()

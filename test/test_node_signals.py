@@ -92,3 +92,27 @@ def test_a_busy_node_stops_cleanly_on_a_signal(signum):
         failed = [(code, err) for code, err in codes if code != 0]
         assert not failed, f'{len(failed)} of {ROUNDS} stops failed: {failed[:2]}'
 
+
+
+def test_sigusr1_prints_every_threads_stack_and_the_node_keeps_running(tmp_path):
+    """How a stuck node is diagnosed: `kill -USR1 <pid>` (the graph tests do it on a hang)."""
+    err = tmp_path / 'sink.err'
+    with isolated_domain() as domain, open(err, 'w', encoding='utf-8') as stream:
+        child = subprocess.Popen([sys.executable, os.path.join(HERE, 'signal_node.py')],
+                                 env=child_env(domain), stdout=subprocess.PIPE, stderr=stream,
+                                 text=True)
+        try:
+            assert child.stdout.readline().strip() == 'up'
+            child.send_signal(signal.SIGUSR1)
+            deadline = time.monotonic() + 20
+            while 'most recent call first' not in err.read_text() and time.monotonic() < deadline:
+                time.sleep(0.05)  # polling the child's stderr file, bounded
+            assert child.poll() is None, 'SIGUSR1 stopped the node'
+            child.send_signal(signal.SIGINT)
+            code = child.wait(timeout=20)
+        finally:
+            if child.poll() is None:
+                child.kill()
+    dump = err.read_text()
+    assert 'most recent call first' in dump and 'spin_node' in dump, dump
+    assert code == 0

@@ -7,7 +7,9 @@ still receives the current state.
 
 from __future__ import annotations
 
+import faulthandler
 import logging
+import signal
 import sys
 import time
 from typing import Callable, Optional, Sequence
@@ -91,14 +93,20 @@ def stopped_by_signal(context: rclpy.context.Context, grace: float = 2.0) -> boo
     return not context.ok()
 
 
+# The longest a node's main thread waits inside rclpy before it looks at Python's signal
+# flags again: Ctrl-C then stops a node even when rclpy's own C signal handler did not wake
+# its wait (a node with no timers and no traffic used to hang on SIGINT under load).
+SPIN_WAKE = 0.25
+
+
 def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None) -> None:
     """Spin `node` until Ctrl-C or an external shutdown, then clean up the portable way."""
+    if executor is None:
+        executor = rclpy.executors.SingleThreadedExecutor(context=node.context)
     try:
-        if executor is None:
-            rclpy.spin(node)
-        else:
-            executor.add_node(node)
-            executor.spin()
+        executor.add_node(node)
+        while node.context.ok():
+            executor.spin_once(timeout_sec=SPIN_WAKE)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except RuntimeError:
@@ -107,8 +115,7 @@ def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None) -
         if not stopped_by_signal(node.context):
             raise
     finally:
-        if executor is not None:
-            executor.shutdown(timeout_sec=1.0)
+        executor.shutdown(timeout_sec=1.0)
         node.destroy_node()
         rclpy.try_shutdown()
 
@@ -125,6 +132,8 @@ def run_node(factory: Callable[[], Node], args: Optional[Sequence[str]], node_na
     if wants_help(args, node_name, summary, list(specs) + DIAGNOSTICS_PARAMS):
         return
     quiet_libraries()
+    # `kill -USR1 <pid>` prints every thread's stack to stderr: how a stuck node is diagnosed.
+    faulthandler.register(signal.SIGUSR1, all_threads=True)
     rclpy.init(args=args)
     bridge_logging({'': rclpy.logging.get_logger(node_name)})
     try:
