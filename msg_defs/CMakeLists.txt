@@ -15,6 +15,8 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Plan.msg"
   "msg/ActionDone.msg"
   "msg/PlannerStatus.msg"
+  "srv/SubmitRequest.srv"
+  "srv/GetPlan.srv"
   DEPENDENCIES std_msgs builtin_interfaces
 )
 

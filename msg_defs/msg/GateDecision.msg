@@ -17,5 +17,8 @@ float32 similarity
 string matched
 # Preference revision published because of this request (0 when none was).
 uint32 preference_revision
+# Unique id the gate gave this request (topic or submit_request service); two identical
+# texts get different ids, in the order the gate answered them.
+string request_id
 # Extra flags, e.g. "instruction_like".
 string[] flags
