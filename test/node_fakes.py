@@ -78,6 +78,16 @@ class FakeGate:
         return FakeResult('new', 'new_assignment', 0.3, '', clean)
 
 
+class HeldGate(FakeGate):
+    """A fake gate whose model load lasts until the test releases it."""
+
+    def __init__(self) -> None:
+        self.loaded = threading.Event()
+
+    def warm_up(self) -> None:
+        self.loaded.wait(30)
+
+
 def fake_summarize(examples, receptacles) -> str:
     """Summarise examples as 'object -> receptacle' clauses."""
     return ', '.join(f'{p.object_name} -> {p.receptacle}' for p in examples)

@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import threading
-
-from node_fakes import FakeGate
+from node_fakes import FakeGate, HeldGate
 from planner_msgs.msg import GateDecision, PlannerStatus
 from planner_msgs.msg import Preference as PreferenceMsg
 import rclpy
@@ -25,16 +23,6 @@ from planner_pkg.nodes.common import (
 )
 from planner_pkg.nodes.conversions import preference_to_msg
 from planner_pkg.nodes.semantic_gate import SemanticGateNode
-
-
-class SlowLoadingGate(FakeGate):
-    """A fake gate whose model load lasts until the test releases it."""
-
-    def __init__(self) -> None:
-        self.loaded = threading.Event()
-
-    def warm_up(self) -> None:
-        self.loaded.wait(30)
 
 
 class Harness:
@@ -65,7 +53,7 @@ class Harness:
 
 
 def test_requests_while_loading_are_held_and_overflow_is_answered_overloaded(context):
-    gate = SlowLoadingGate()
+    gate = HeldGate()
     h = Harness(context, gate, queue_size=2)
     try:
         assert h.spin_until(lambda: h.status and h.feedback.get_subscription_count() > 0)

@@ -22,6 +22,7 @@ from planner_pkg.nodes.common import (
     stop_requested,
     wants_help,
 )
+from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import bridge_logging, quiet_libraries
 
 NODE_ORDER = ('executor', 'replanner', 'semantic_gate', 'summarizer')
@@ -86,7 +87,7 @@ def main(args=None) -> None:
     init_ros(graph_args(args))
     bridge_logging({'': rclpy.logging.get_logger('bringup')})
     nodes: Dict[str, Node] = {}
-    executor = MultiThreadedExecutor(num_threads=4)
+    executor = MultiThreadedExecutor(num_threads=4 + SERVICE_THREADS)
     try:
         try:
             nodes = build_nodes()

@@ -34,6 +34,8 @@ TOPIC_STATUS = '/planner_status'
 TOPIC_GATE_STATUS = '/gate_status'
 SERVICE_RESET = '/reset_preference'
 SERVICE_HISTORY = '/preference_history'
+SERVICE_SUBMIT = 'submit_request'
+SERVICE_GET_PLAN = 'get_plan'
 
 
 def event_qos(depth: int = 10) -> QoSProfile:
@@ -125,8 +127,11 @@ def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None) -
 
 
 def run_node(factory: Callable[[], Node], args: Optional[Sequence[str]], node_name: str,
-             summary: str, specs: Sequence[ParamSpec] = ()) -> None:
+             summary: str, specs: Sequence[ParamSpec] = (),
+             executor: Optional[Callable[[Node], rclpy.executors.Executor]] = None) -> None:
     """Be a node's console script: `--help`, or init, build with `factory`, spin, shut down.
+
+    `executor` builds the executor for the node (default: rclpy.spin's single thread).
 
     A node that cannot start (a bad parameter value, a missing file or key) prints one line
     naming the problem and exits with status 2; no traceback.
@@ -144,7 +149,7 @@ def run_node(factory: Callable[[], Node], args: Optional[Sequence[str]], node_na
         rclpy.try_shutdown()
         sys.exit(EXIT_BAD_START)
     bridge_logging({'': node.get_logger()})
-    spin_node(node)
+    spin_node(node, executor(node) if executor is not None else None)
 
 
 def wants_help(args: Optional[Sequence[str]], node_name: str, summary: str,

@@ -13,6 +13,7 @@ fails (dead server, timeout, bad reply) is one sentence on /planner_status (`fai
 plan stays, and the next /preference or /scene plans again (with the offline planner when
 `fallback` is `offline`). /planner_status is `idle` when there is nothing to plan: before the
 first /scene and /preference, and once /scene shows every step of the newest plan carried out.
+The `get_plan` service answers the latest plan and status (`planner_pkg.nodes.plan_service`).
 """
 
 from __future__ import annotations
@@ -62,6 +63,7 @@ from planner_pkg.nodes.parameters import (
     state_folder,
     state_params,
 )
+from planner_pkg.nodes.plan_service import PlanService
 from planner_pkg.runtime.coordinator import PlanCoordinator, PlanRequest
 from planner_pkg.runtime.plan_store import PlanStore
 from planner_pkg.runtime.state import StateDB
@@ -158,6 +160,7 @@ class ReplannerNode(Node):
         self.planner = planner
         self._plan_pub = self.create_publisher(PlanMsg, TOPIC_PLAN, STATE_QOS)
         self._status_pub = self.create_publisher(PlannerStatus, TOPIC_STATUS, STATE_QOS)
+        self.plan_service = PlanService(self)
         self.coordinator = PlanCoordinator(self.planner, self._publish_plan,
                                            self._publish_status,
                                            timeout=self.params['plan_timeout'])
@@ -232,6 +235,7 @@ class ReplannerNode(Node):
         msg = plan_to_msg(stored.plan)
         msg.header.stamp = self.get_clock().now().to_msg()
         self._plan_pub.publish(msg)
+        self.plan_service.published_plan(msg)
         self.get_logger().info(f'restored plan revision {self.revision} (preference revision '
                                f'{self.planned_preference}) from {self.plans.db.path}')
         return (stored.plan.preference_revision, (tuple(sorted(stored.objects)),
@@ -315,6 +319,7 @@ class ReplannerNode(Node):
             self.plans.record(plan, request.scene.objects + tuple(request.placed),
                               request.scene.receptacles)
             self._plan_pub.publish(msg)
+            self.plan_service.published_plan(msg)
             self.planned_preference = request.preference.revision
             self._plan_steps = {s.object_name: s.receptacle for s in plan.steps}
             fallback = [r.detail for r in plan.diagnostics.repairs if r.kind == 'fallback']
@@ -346,6 +351,7 @@ class ReplannerNode(Node):
             self._state = state
             msg = status_msg(state, self.revision, preference_revision, detail)
             msg.header.stamp = self.get_clock().now().to_msg()
+            self.plan_service.published_status(msg)
             if self.context.ok():
                 self._status_pub.publish(msg)
 

@@ -1,13 +1,17 @@
-"""`say "text"`: publish one /user_feedback, print the gate's decision and the new plan's diff.
+"""`say "text"`: submit one request to the gate, print its verdict and the new plan's diff.
 
-The stand-in for `ros2 topic pub --once /user_feedback std_msgs/msg/String "{data: ...}"`
-where ros2cli is absent. It publishes only once the semantic gate says `ready` on the
-latched /gate_status and both topics are matched, so a request is never sent into
-discovery. `say --history` prints the gate's recorded preference history, `say --forget`
-goes back to the example summary (both services of the gate). Exit codes: 0 the request was
-taken (new plan printed, or a rephrasing; history printed; preference reset), 1 the gate
-rejected it (reason printed) or refused the reset, 2 no gate answered within --timeout,
-3 the gate accepted it but no plan for it arrived within --plan-timeout.
+The stand-in for `ros2 service call submit_request planner_msgs/srv/SubmitRequest` where
+ros2cli is absent. It calls the semantic gate's `submit_request` service, so the answer is the
+one to this request (by request id), never another request with the same text; the gate waits
+for the plan of a new request and says whether it was planned, failed or timed out. Before the
+call it reads the current plan from the replanner's `get_plan` (for the diff). Every wait is
+on a service or an answer, bounded by --timeout / --plan-timeout, and says what it waited for.
+`say --history` prints the gate's recorded preference history, `say --forget` goes back to
+the example summary (both services of the gate). Exit codes: 0 the request was taken (new
+plan printed, or a rephrasing; history printed; preference reset), 1 the gate rejected it
+(reason printed) or refused the reset, 2 no gate answered within --timeout, 3 the gate
+accepted it but no plan for it arrived within --plan-timeout, 4 the planner failed on it
+(its detail printed).
 """
 
 from __future__ import annotations
@@ -19,101 +23,77 @@ import sys
 import time
 from typing import Any, List, Optional, Sequence
 
-from planner_msgs.msg import GateDecision, PlannerStatus
 from planner_msgs.msg import Plan as PlanMsg
+from planner_msgs.msg import PlannerStatus
+from planner_msgs.srv import GetPlan, SubmitRequest
 import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.utilities import remove_ros_args
-from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 from planner_pkg.nodes.common import (
-    FEEDBACK_QOS,
-    GATE_QOS,
+    SERVICE_GET_PLAN,
     SERVICE_HISTORY,
     SERVICE_RESET,
+    SERVICE_SUBMIT,
     STATE_QOS,
-    TOPIC_FEEDBACK,
-    TOPIC_GATE,
     TOPIC_GATE_STATUS,
-    TOPIC_PLAN,
-    TOPIC_STATUS,
 )
 from planner_pkg.nodes.conversions import steps_of
 from planner_pkg.runtime.plan_diff import diff_plans, format_diff, format_steps
 
 NODE_NAME = 'say'
 
-EXIT_OK, EXIT_REJECTED, EXIT_NO_GATE, EXIT_NO_PLAN = 0, 1, 2, 3
+EXIT_OK, EXIT_REJECTED, EXIT_NO_GATE, EXIT_NO_PLAN, EXIT_PLAN_FAILED = 0, 1, 2, 3, 4
+# Seconds an answer may take on top of the waits the gate was asked for (transport).
+ANSWER_GRACE = 5.0
 
 
 class SayNode(Node):
-    """Publish one request and collect the answers."""
+    """Call the gate's and the replanner's services; keep /gate_status to explain a silence."""
 
     def __init__(self, **node_kwargs: Any) -> None:
         super().__init__(NODE_NAME, **node_kwargs)
-        self.decisions: List[GateDecision] = []
-        self.plans: List[PlanMsg] = []
-        self.status: Optional[PlannerStatus] = None
         self.gate_status: Optional[PlannerStatus] = None
-        self.publisher = self.create_publisher(String, TOPIC_FEEDBACK, FEEDBACK_QOS)
-        self.decision_sub = self.create_subscription(GateDecision, TOPIC_GATE,
-                                                     self.decisions.append, GATE_QOS)
-        self.create_subscription(PlanMsg, TOPIC_PLAN, self.plans.append, STATE_QOS)
-        self.create_subscription(PlannerStatus, TOPIC_STATUS, self._on_status, STATE_QOS)
+        self.submit = self.create_client(SubmitRequest, SERVICE_SUBMIT)
+        self.get_plan = self.create_client(GetPlan, SERVICE_GET_PLAN)
         self.create_subscription(PlannerStatus, TOPIC_GATE_STATUS, self._on_gate_status,
                                  STATE_QOS)
-
-    def _on_status(self, msg: PlannerStatus) -> None:
-        self.status = msg
 
     def _on_gate_status(self, msg: PlannerStatus) -> None:
         self.gate_status = msg
 
-    def gate_ready(self) -> bool:
-        """Return True when the gate said `ready` and both request topics are matched."""
-        return (self.gate_status is not None and self.gate_status.state == 'ready'
-                and self.publisher.get_subscription_count() > 0
-                and self.decision_sub.get_publisher_count() > 0)
-
-    def wait_for_gate(self, timeout: float) -> Optional[str]:
-        """Wait until the gate is ready; return None, or why it is not (one sentence)."""
-        if self.spin_until(self.gate_ready, timeout):
-            return None
+    def no_gate(self, timeout: float) -> str:
+        """Say why no gate answered within `timeout` (one sentence)."""
         if self.gate_status is None:
-            return (f'no semantic_gate is listening on {TOPIC_FEEDBACK} after {timeout:g} s '
-                    '(nothing on /gate_status); is the graph running (bringup, or '
-                    'planner-demo --interactive) on this ROS_DOMAIN_ID?')
+            return (f'no semantic_gate is listening ({SERVICE_SUBMIT} not available and '
+                    f'nothing on /gate_status after {timeout:g} s); is the graph running '
+                    '(bringup, or planner-demo --interactive) on this ROS_DOMAIN_ID?')
         if self.gate_status.state != 'ready':
             return (f'the semantic_gate is still {self.gate_status.state} after {timeout:g} s '
                     f'({self.gate_status.detail}); try a longer --timeout')
-        return (f'the semantic_gate is ready but {TOPIC_FEEDBACK} or {TOPIC_GATE} did not '
-                f'connect within {timeout:g} s')
+        return f'the semantic_gate is ready but did not answer {SERVICE_SUBMIT} in {timeout:g} s'
 
-    def call(self, service: str, timeout: float) -> Optional[Trigger.Response]:
-        """Call one of the gate's Trigger services; None when it does not answer in time."""
-        client = self.create_client(Trigger, service)
+    def call_client(self, client, request, timeout: float) -> Optional[Any]:
+        """Wait (bounded) for `client`'s service, call it; None when it does not answer."""
         deadline = time.monotonic() + timeout
-        if not client.wait_for_service(timeout_sec=timeout):
+        if not self.spin_until(client.service_is_ready, timeout):
             return None
-        future = client.call_async(Trigger.Request())
-        if not self.spin_until(future.done, max(0.0, deadline - time.monotonic()) + 5.0):
+        future = client.call_async(request)
+        if not self.spin_until(future.done, max(0.0, deadline - time.monotonic())):
+            client.remove_pending_request(future)
             return None
         return future.result()
 
-    def current_plan(self, timeout: float) -> Optional[PlanMsg]:
-        """Return the plan the robot follows now (None when the replanner has published none).
+    def call(self, service: str, timeout: float) -> Optional[Trigger.Response]:
+        """Call one of the gate's Trigger services; None when it does not answer in time."""
+        return self.call_client(self.create_client(Trigger, service), Trigger.Request(),
+                                timeout + ANSWER_GRACE)
 
-        The replanner's latched /planner_status names its last plan revision, so this waits
-        for that plan's latched copy instead of guessing from discovery how long it takes.
-        """
-        self.spin_until(lambda: self.status is not None, timeout)
-        wanted = self.status.revision if self.status is not None else 0
-        if wanted > 0:
-            self.spin_until(lambda: bool(self.plans) and self.plans[-1].revision >= wanted,
-                            timeout)
-        return self.plans[-1] if self.plans else None
+    def current_plan(self, timeout: float) -> Optional[GetPlan.Response]:
+        """Return the replanner's get_plan answer (None when no replanner answered)."""
+        return self.call_client(self.get_plan, GetPlan.Request(), timeout)
 
     def spin_until(self, predicate, timeout: float) -> bool:
         """Spin this node until `predicate()` holds or `timeout` seconds pass."""
@@ -129,9 +109,10 @@ class SayNode(Node):
 def parse_args(argv: Sequence[str]) -> argparse.Namespace:
     """Parse the command line (ROS arguments already removed)."""
     parser = argparse.ArgumentParser(
-        prog='say', description='Send one request to the tidying robot on /user_feedback and '
-        'print the semantic gate decision and, if it is new, the new plan as a diff. '
-        'Exit codes: 0 taken, 1 rejected, 2 no gate answered, 3 no plan arrived.')
+        prog='say', description="Send one request to the tidying robot (the gate's "
+        'submit_request service) and print the semantic gate decision and, if it is new, the '
+        'new plan as a diff. Exit codes: 0 taken, 1 rejected, 2 no gate answered, 3 no plan '
+        'arrived, 4 planning failed.')
     parser.add_argument('text', nargs='?', default=None,
                         help='the request, e.g. "put the toys on the shelf"')
     parser.add_argument('--timeout', type=float, default=30.0,
@@ -153,45 +134,12 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
     return options
 
 
-def _normal(text: str) -> str:
-    return ' '.join(''.join(ch for ch in text if ch.isprintable() or ch.isspace()).split())
-
-
-def _matches(decision: GateDecision, text: str) -> bool:
-    return _normal(decision.text) == _normal(text)
-
-
-def _await_decision(node: SayNode, text: str, seen: int,
-                    timeout: float) -> Optional[GateDecision]:
-    """Return the gate's decision on `text` (the first new one if the gate rewrote it)."""
-    def answer() -> Optional[GateDecision]:
-        return next((d for d in node.decisions[seen:] if _matches(d, text)), None)
-
-    if node.spin_until(lambda: answer() is not None, timeout):
-        return answer()
-    # the gate rewrote the text (e.g. cut an oversized one): take its first answer
-    return node.decisions[seen] if len(node.decisions) > seen else None
-
-
-def _print_decision(decision: GateDecision, out) -> None:
-    similarity = f', similarity {decision.similarity:.2f}' if decision.similarity else ''
-    matched = f', matched "{decision.matched}"' if decision.matched else ''
-    flags = f' [flags: {", ".join(decision.flags)}]' if decision.flags else ''
-    print(f'gate: {decision.decision} ({decision.reason}{similarity}{matched}){flags}',
-          file=out)
-
-
-def _await_plan(node: SayNode, wanted: int, previous: Optional[PlanMsg],
-                timeout: float) -> Optional[PlanMsg]:
-    """Return the first plan newer than `previous` for preference revision `wanted`."""
-    def new_plan() -> Optional[PlanMsg]:
-        for plan in reversed(node.plans):
-            if plan.preference_revision >= wanted and (
-                    previous is None or plan.revision > previous.revision):
-                return plan
-        return None
-
-    return new_plan() if node.spin_until(lambda: new_plan() is not None, timeout) else None
+def _print_decision(answer: SubmitRequest.Response, out) -> None:
+    similarity = f', similarity {answer.similarity:.2f}' if answer.similarity else ''
+    matched = f', matched "{answer.matched}"' if answer.matched else ''
+    flags = f' [flags: {", ".join(answer.flags)}]' if answer.flags else ''
+    print(f'gate: {answer.decision} ({answer.reason}{similarity}{matched}){flags} '
+          f'[request {answer.request_id}]', file=out)
 
 
 def _print_plan(plan: PlanMsg, previous: Optional[PlanMsg], latency: float, out) -> None:
@@ -236,39 +184,63 @@ def run_service(node: SayNode, options: argparse.Namespace, out=sys.stdout) -> i
     return EXIT_OK if response.success else EXIT_REJECTED
 
 
+def _report_plan(node: SayNode, answer: SubmitRequest.Response,
+                 previous: Optional[PlanMsg], started: float, timeout: float, out) -> int:
+    """Print what became of the plan of a new request; return the exit code."""
+    wanted = answer.preference_revision
+    if answer.plan_state == 'failed':
+        print(f'say: the gate accepted the request (preference revision {wanted}) but '
+              f'planning failed: {answer.plan_detail}', file=sys.stderr)
+        return EXIT_PLAN_FAILED
+    if answer.plan_state != 'planned':
+        print(f'say: the gate accepted the request (preference revision {wanted}) but no '
+              f'plan arrived: {answer.plan_detail}', file=sys.stderr)
+        return EXIT_NO_PLAN
+    latency = time.monotonic() - started
+    current = node.current_plan(timeout)
+    if current is None or not current.has_plan or current.plan.revision < answer.plan_revision:
+        print(f'plan revision {answer.plan_revision} for preference revision {wanted} '
+              f"({latency:.2f} s); the replanner's {SERVICE_GET_PLAN} did not give it within "
+              f'{timeout:g} s, so its steps are not shown', file=out)
+        return EXIT_OK
+    _print_plan(current.plan, previous, latency, out)
+    return EXIT_OK
+
+
 def run(node: SayNode, options: argparse.Namespace, out=sys.stdout) -> int:
-    """Publish the request, wait for the answers, print them; return the exit code."""
+    """Submit the request, print the verdict and the plan; return the exit code."""
     if options.history or options.forget:
         return run_service(node, options, out)
-    problem = node.wait_for_gate(options.timeout)
-    if problem is not None:
-        print(f'say: {problem}', file=sys.stderr)
-        return EXIT_NO_GATE
-    previous = None if options.no_plan else node.current_plan(options.timeout)
-    seen = len(node.decisions)
-    node.publisher.publish(String(data=options.text))
     started = time.monotonic()
-    decision = _await_decision(node, options.text, seen, options.timeout)
-    if decision is None:
-        print(f'say: no gate decision within {options.timeout:g} s (the semantic_gate node '
-              'did not answer)', file=sys.stderr)
+    if not node.spin_until(node.submit.service_is_ready, options.timeout):
+        print(f'say: {node.no_gate(options.timeout)}', file=sys.stderr)
         return EXIT_NO_GATE
-    _print_decision(decision, out)
-    if decision.decision == 'rejected':
-        print(f'rejected: {decision.reason}; the robot keeps its current plan', file=out)
+    previous = None
+    if not options.no_plan:
+        left = max(0.0, options.timeout - (time.monotonic() - started))
+        before = node.current_plan(left)
+        if before is None:
+            print(f'say: no replanner answered {SERVICE_GET_PLAN} within {left:.1f} s; the '
+                  'plan diff is not shown', file=sys.stderr)
+        previous = before.plan if before is not None and before.has_plan else None
+    request = SubmitRequest.Request(text=options.text, skip_plan=bool(options.no_plan),
+                                    plan_timeout=float(options.plan_timeout))
+    started = time.monotonic()
+    wait = options.timeout + (0.0 if options.no_plan else options.plan_timeout)
+    answer = node.call_client(node.submit, request, wait + ANSWER_GRACE)
+    if answer is None:
+        print(f'say: no answer from {SERVICE_SUBMIT} within {wait + ANSWER_GRACE:g} s: '
+              f'{node.no_gate(options.timeout)}', file=sys.stderr)
+        return EXIT_NO_GATE
+    _print_decision(answer, out)
+    if answer.decision == 'rejected':
+        print(f'rejected: {answer.reason}; the robot keeps its current plan', file=out)
         return EXIT_REJECTED
-    if decision.decision != 'new' or options.no_plan:
-        if decision.decision == 'rephrase':
+    if answer.decision != 'new' or options.no_plan:
+        if answer.decision == 'rephrase':
             print('no replan: the request says what the robot already follows', file=out)
         return EXIT_OK
-    wanted = decision.preference_revision
-    plan = _await_plan(node, wanted, previous, options.plan_timeout)
-    if plan is None:
-        print(f'say: the gate accepted the request (preference revision {wanted}) but no '
-              f'plan arrived within {options.plan_timeout:g} s', file=sys.stderr)
-        return EXIT_NO_PLAN
-    _print_plan(plan, previous, time.monotonic() - started, out)
-    return EXIT_OK
+    return _report_plan(node, answer, previous, started, options.timeout, out)
 
 
 def main(args=None) -> None:

@@ -5,7 +5,11 @@ the executor thread into a bounded queue (`queue_size`) that one worker thread d
 order, so a burst never waits behind a decision; when the queue is full the request is
 answered at once `rejected`/`overloaded`. Requests that arrive while the models load are
 held and decided once the gate is ready; the latched /gate_status says `starting`, then
-`ready` (what `say` waits for).
+`ready`.
+
+Every answered request has a unique id on its /gate_decision; the `submit_request` service
+(`planner_pkg.nodes.gate_requests`) takes a request through the same queue and answers the
+caller with its own verdict and id and, for a new request, the plan it produced.
 
 Only a `new` request makes the next /preference revision (the merged history: old rules hold
 where the new request is silent), with the effective rules read from it
@@ -24,11 +28,12 @@ import json
 import os
 import threading
 import time
-from typing import Any, List, Optional, Tuple
+from typing import Any, List, Optional
 
 from planner_msgs.msg import GateDecision, PlannerStatus
 from planner_msgs.msg import Preference as PreferenceMsg
 from planner_msgs.msg import Scene as SceneMsg
+from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
@@ -57,6 +62,7 @@ from planner_pkg.nodes.conversions import (
     preference_to_msg,
     status_msg,
 )
+from planner_pkg.nodes.gate_requests import SERVICE_PARAMS, Pending, RequestDesk
 from planner_pkg.nodes.parameters import ParamSpec, declare_parameters, state_folder, state_params
 from planner_pkg.runtime.preference_store import PreferenceStore
 from planner_pkg.runtime.work_queue import WorkQueue
@@ -82,7 +88,7 @@ PARAMS = [
     ParamSpec('max_wait', 5.0, 'Seconds a request may wait in the queue once the gate is '
               'ready; one that waited longer is answered rejected/overloaded instead of '
               'decided late. 0 = no limit.', low=0.0, high=3600.0),
-] + state_params('the preference history: semantic_gate.sqlite3')
+] + SERVICE_PARAMS + state_params('the preference history: semantic_gate.sqlite3')
 
 NEW, REJECTED, OVERLOADED = 'new', 'rejected', 'overloaded'
 
@@ -147,7 +153,7 @@ class SemanticGateNode(Node):
         self._decision_pub = self.create_publisher(GateDecision, TOPIC_GATE, GATE_QOS)
         self._status_pub = self.create_publisher(PlannerStatus, TOPIC_GATE_STATUS, STATE_QOS)
         self._ready_at = 0.0
-        self.queue: WorkQueue[Tuple[str, float]] = WorkQueue(
+        self.queue: WorkQueue[Pending] = WorkQueue(
             self._decide, self.params['queue_size'], name='gate',
             prepare=self._prepare, on_ready=self._on_ready)
         self._publish_status()
@@ -155,6 +161,7 @@ class SemanticGateNode(Node):
                                  STATE_QOS)
         self.create_subscription(SceneMsg, TOPIC_SCENE, self._on_scene, STATE_QOS)
         self.create_subscription(String, TOPIC_FEEDBACK, self._on_feedback, FEEDBACK_QOS)
+        self.desk = RequestDesk(self, self.params, self._take, self._shed)
         self.create_service(Trigger, SERVICE_RESET, self._on_reset)
         self.create_service(Trigger, SERVICE_HISTORY, self._on_history)
         restored = self.preference.revision if self.preference is not None else 'none'
@@ -225,24 +232,31 @@ class SemanticGateNode(Node):
             self.receptacles = list(msg.receptacles)
 
     def _on_feedback(self, msg: String) -> None:
-        """Queue the request for the worker; answer `overloaded` at once when it is full."""
-        if self.queue.submit((msg.data, time.monotonic())):
-            return
-        self._shed(msg.data, f'gate queue full ({self.queue.capacity} waiting)')
+        """Give the request an id and take it."""
+        self._take(self.desk.pending(msg.data))
 
-    def _shed(self, text: str, why: str) -> None:
-        """Answer `text` rejected/overloaded without deciding it."""
-        self._answer(Verdict(REJECTED, OVERLOADED, strip_controls(text)[:500]))
+    def _take(self, item: Pending) -> None:
+        """Queue the request for the worker; answer `overloaded` at once when it is full."""
+        if not self.queue.submit(item):
+            self._shed(item, f'gate queue full ({self.queue.capacity} waiting)')
+
+    def _shed(self, item: Pending, why: str) -> None:
+        """Answer the request rejected/overloaded without deciding it."""
+        self._answer(Verdict(REJECTED, OVERLOADED, strip_controls(item.text)[:500]), 0,
+                     item.request_id)
         self.get_logger().warning(f'{why}: requests are rejected as overloaded',
                                   throttle_duration_sec=5.0)
 
     # -- decisions ----------------------------------------------------------------------
-    def _decide(self, item: Tuple[str, float]) -> None:
+    def _decide(self, item: Pending) -> None:
         """Decide one request against the current preference; commit and answer it."""
-        text, arrived = item
-        waited = time.monotonic() - max(arrived, self._ready_at)
+        text = item.text
+        waited = time.monotonic() - max(item.arrived, self._ready_at)
+        if self.desk.abandoned(item.request_id):
+            self._shed(item, 'a submit_request caller stopped waiting')
+            return
         if 0 < self.params['max_wait'] < waited:
-            self._shed(text, f'a request waited {waited:.1f} s (max_wait '
+            self._shed(item, f'a request waited {waited:.1f} s (max_wait '
                        f'{self.params["max_wait"]:g} s)')
             return
         with self._lock:
@@ -256,7 +270,7 @@ class SemanticGateNode(Node):
                 result = Verdict(REJECTED, 'internal_error',
                                  text[:500] if isinstance(text, str) else '')
                 revision = 0
-            self._answer(result, revision)
+            self._answer(result, revision, item.request_id)
         detail = f' -> preference revision {revision}' if revision else ''
         matched = f', matched {result.matched!r}' if result.matched else ''
         self.get_logger().info(f'{result.decision} ({result.reason}, similarity '
@@ -282,10 +296,12 @@ class SemanticGateNode(Node):
         self._publish(self._preference_pub, preference_to_msg(nxt))
         self._publish_status()
 
-    def _answer(self, result: Any, revision: int = 0) -> None:
+    def _answer(self, result: Any, revision: int, request_id: str) -> None:
         decision = gate_decision_msg(result, revision)
+        decision.request_id = request_id
         decision.header.stamp = self.get_clock().now().to_msg()
         self._publish(self._decision_pub, decision)
+        self.desk.resolve(request_id, decision)
 
     # -- services -----------------------------------------------------------------------
     def _on_reset(self, request: Trigger.Request, response: Trigger.Response
@@ -324,8 +340,10 @@ class SemanticGateNode(Node):
 
     def destroy_node(self) -> None:
         """Stop the worker; answer what it never reached (`shutting_down`); close the store."""
-        for text, _arrived in self.queue.stop(timeout=5.0):
-            self._answer(Verdict(REJECTED, 'shutting_down', strip_controls(text)[:500]))
+        for item in self.queue.stop(timeout=5.0):
+            self._answer(Verdict(REJECTED, 'shutting_down', strip_controls(item.text)[:500]), 0,
+                         item.request_id)
+        self.desk.close()
         with self._lock:
             self._closing = True
             self.store.db.close()
@@ -335,7 +353,8 @@ class SemanticGateNode(Node):
 def main(args=None) -> None:
     """Run the semantic gate node until Ctrl-C."""
     run_node(SemanticGateNode, args, NODE_NAME,
-             'gate /user_feedback into /gate_decision and /preference', PARAMS)
+             'gate /user_feedback into /gate_decision and /preference', PARAMS,
+             executor=lambda node: MultiThreadedExecutor(num_threads=node.desk.threads))
 
 
 if __name__ == '__main__':

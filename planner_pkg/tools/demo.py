@@ -51,6 +51,7 @@ from planner_pkg.nodes.common import (
     TOPIC_STATUS,
 )
 from planner_pkg.nodes.conversions import steps_of
+from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import quiet_libraries
 from planner_pkg.runtime.plan_diff import (
     acceptable,
@@ -359,7 +360,7 @@ def main(args=None) -> None:
     quiet_libraries()
     rclpy.init(args=ros_args)
     timeline = Timeline()
-    executor = MultiThreadedExecutor(num_threads=4)
+    executor = MultiThreadedExecutor(num_threads=4 + SERVICE_THREADS)
     nodes: Dict[str, Node] = {}
     code = 1
     spinner: Optional[threading.Thread] = None

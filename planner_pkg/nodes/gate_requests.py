@@ -1,0 +1,178 @@
+"""The semantic gate's `submit_request` service: the answer to one's own request, by id.
+
+Every request the gate answers, from /user_feedback or from this service, gets a unique id
+(`planner_pkg.runtime.request_ids`) that its /gate_decision carries. A service call goes
+through the gate's own intake (the same bounded queue, the same decision path and the same
+refusals: overloaded, shutting_down, internal_error, held while the models load); the call
+waits for its decision on a ticket the gate's answer resolves. For a `new` request it then
+waits, bounded, for the /plan of the preference revision it made, or for a `failed`
+/planner_status for it (`planner_pkg.runtime.plan_watch`).
+
+The service callbacks block, so they run in their own reentrant callback group and the gate
+spins on a MultiThreadedExecutor with `service_concurrency` + 2 threads; at most
+`service_concurrency` calls are in progress at once, and one more is answered
+`rejected`/`overloaded` at once, so the subscriptions always have threads left.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+import threading
+import time
+from typing import Callable, Dict, NamedTuple, Optional
+
+from planner_msgs.msg import GateDecision, PlannerStatus
+from planner_msgs.msg import Plan as PlanMsg
+from planner_msgs.srv import SubmitRequest
+from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.node import Node
+
+from planner_pkg.nodes.common import SERVICE_SUBMIT, STATE_QOS, TOPIC_PLAN, TOPIC_STATUS
+from planner_pkg.nodes.parameters import ParamSpec
+from planner_pkg.runtime.plan_watch import NONE, PlanOutcome, PlanWatch
+from planner_pkg.runtime.request_ids import RequestIds
+
+__all__ = ['Pending', 'RequestDesk', 'SERVICE_PARAMS', 'SERVICE_THREADS']
+
+# Threads one-process graphs (bringup, planner-demo) add to their executor for the gate's
+# calls in progress: the default of service_concurrency.
+SERVICE_THREADS = 8
+
+SERVICE_PARAMS = [
+    ParamSpec('plan_wait', 90.0, 'Seconds a submit_request call for a new request waits at '
+              'most for its plan (or a failed /planner_status) before it answers plan_state '
+              'timeout; a call may ask for less.', low=0.0, high=3600.0),
+    ParamSpec('decision_wait', 120.0, 'Seconds a submit_request call waits at most for its '
+              'decision (model load included); then it is answered rejected/overloaded and '
+              'shed when the worker reaches it.', low=1.0, high=3600.0),
+    ParamSpec('service_concurrency', SERVICE_THREADS, 'submit_request calls in progress at '
+              'most; one more is answered rejected/overloaded at once. In one process '
+              '(bringup, planner-demo) keep it at most its default: the shared executor has '
+              'that many threads for it.', low=1, high=256),
+]
+
+
+class Pending(NamedTuple):
+    """A request waiting for its decision: text, arrival (monotonic s), its id."""
+
+    text: str
+    arrived: float
+    request_id: str
+
+
+@dataclass
+class _Ticket:
+    done: threading.Event = field(default_factory=threading.Event)
+    decision: Optional[GateDecision] = None
+    abandoned: bool = False
+
+
+class RequestDesk:
+    """Ids for every request; the submit_request service; what became of /plan requests."""
+
+    def __init__(self, node: Node, params: dict, take: Callable[[Pending], None],
+                 shed: Callable[[Pending, str], None]) -> None:
+        self._node = node
+        self._params = params
+        self._take = take
+        self._shed = shed
+        self.ids = RequestIds()
+        self.watch = PlanWatch()
+        self._lock = threading.Lock()
+        self._tickets: Dict[str, _Ticket] = {}
+        self._slots = threading.BoundedSemaphore(int(params['service_concurrency']))
+        self.threads = int(params['service_concurrency']) + 2
+        node.create_subscription(PlanMsg, TOPIC_PLAN, self._on_plan, STATE_QOS)
+        node.create_subscription(PlannerStatus, TOPIC_STATUS, self._on_status, STATE_QOS)
+        node.create_service(SubmitRequest, SERVICE_SUBMIT, self._on_submit,
+                            callback_group=ReentrantCallbackGroup())
+
+    def pending(self, text: str) -> Pending:
+        """Return `text` as a request with a fresh id, arriving now."""
+        return Pending(text, time.monotonic(), self.ids.next())
+
+    def resolve(self, request_id: str, decision: GateDecision) -> None:
+        """Hand the gate's answer to the call waiting for it (if one is)."""
+        with self._lock:
+            ticket = self._tickets.get(request_id)
+            if ticket is not None:
+                if ticket.abandoned:
+                    del self._tickets[request_id]
+                ticket.decision = decision
+                ticket.done.set()
+
+    def abandoned(self, request_id: str) -> bool:
+        """Return True when the call behind `request_id` stopped waiting (shed it)."""
+        with self._lock:
+            ticket = self._tickets.get(request_id)
+            return ticket is not None and ticket.abandoned
+
+    def close(self) -> None:
+        """Wake the calls waiting for a plan (shutdown)."""
+        self.watch.close()
+
+    def _on_plan(self, msg: PlanMsg) -> None:
+        self.watch.saw_plan(msg.revision, msg.preference_revision)
+
+    def _on_status(self, msg: PlannerStatus) -> None:
+        self.watch.saw_status(msg.state, msg.preference_revision, msg.detail)
+
+    # -- the service ------------------------------------------------------------------------
+    def _on_submit(self, request: SubmitRequest.Request, response: SubmitRequest.Response
+                   ) -> SubmitRequest.Response:
+        """Take the request like a /user_feedback one, wait for its decision, then its plan."""
+        item = self.pending(request.text)
+        with self._lock:
+            self._tickets[item.request_id] = ticket = _Ticket()
+        try:
+            decision = self._decision(item, ticket)
+        finally:
+            with self._lock:
+                if not ticket.abandoned:
+                    self._tickets.pop(item.request_id, None)
+        _fill(response, decision, item.request_id)
+        outcome = PlanOutcome(NONE)
+        if decision.decision == 'new' and not request.skip_plan:
+            limit = float(self._params['plan_wait'])
+            wait = min(limit, request.plan_timeout) if request.plan_timeout > 0 else limit
+            outcome = self.watch.wait(decision.preference_revision, wait)
+        response.plan_state = outcome.state
+        response.plan_revision = outcome.plan_revision
+        response.plan_detail = outcome.detail
+        return response
+
+    def _decision(self, item: Pending, ticket: _Ticket) -> GateDecision:
+        """Queue `item` (or shed it when too many calls are in progress); await its answer."""
+        if not self._slots.acquire(blocking=False):
+            self._shed(item, f'{self._params["service_concurrency"]} submit_request calls '
+                       'in progress')
+            return ticket.decision or _overloaded(item)
+        try:
+            self._take(item)
+            wait = float(self._params['decision_wait'])
+            if ticket.done.wait(wait):
+                return ticket.decision or _overloaded(item)
+            with self._lock:
+                if ticket.decision is not None:
+                    return ticket.decision
+                ticket.abandoned = True      # the worker sheds it when it gets there
+            self._node.get_logger().warning(f'request {item.request_id} not decided within '
+                                            f'decision_wait {wait:g} s: answered overloaded')
+            return _overloaded(item)
+        finally:
+            self._slots.release()
+
+
+def _overloaded(item: Pending) -> GateDecision:
+    return GateDecision(text=item.text[:500], decision='rejected', reason='overloaded',
+                        request_id=item.request_id)
+
+
+def _fill(response: SubmitRequest.Response, decision: GateDecision, request_id: str) -> None:
+    response.request_id = request_id
+    response.decision = decision.decision
+    response.reason = decision.reason
+    response.similarity = decision.similarity
+    response.matched = decision.matched
+    response.preference_revision = decision.preference_revision
+    response.flags = list(decision.flags)
