@@ -30,6 +30,11 @@ semantic_gate:
     # Seconds a request may wait once the gate is ready; longer: overloaded (0 = no limit).
     max_wait: 5.0
     preference_wait: 10.0
+    # submit_request: seconds a new request's call waits for its plan (or a failed status),
+    # seconds it waits for its decision, and calls in progress at most (one more: overloaded).
+    plan_wait: 90.0
+    decision_wait: 120.0
+    service_concurrency: 8
     # The preference history (semantic_gate.sqlite3): '' = $PLANNER_STATE_DIR, else
     # ~/.local/share/planner_pkg/<household>; 'none' keeps nothing.
     state_dir: ''

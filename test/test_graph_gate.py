@@ -16,12 +16,18 @@ from typing import Dict, List
 
 from planner_msgs.msg import PlannerStatus
 from planner_msgs.msg import Preference as PreferenceMsg
+from planner_msgs.srv import SubmitRequest
 import rosenv
 from std_msgs.msg import String
 from test_graph_loop import SUMMARY, graph  # noqa: F401 (fixture)
 
 from planner_pkg.core.types import Preference
-from planner_pkg.nodes.common import STATE_QOS, TOPIC_GATE_STATUS, TOPIC_PREFERENCE
+from planner_pkg.nodes.common import (
+    SERVICE_SUBMIT,
+    STATE_QOS,
+    TOPIC_GATE_STATUS,
+    TOPIC_PREFERENCE,
+)
 from planner_pkg.nodes.conversions import preference_to_msg
 
 U1 = 'Actually, the toys go on the shelf.'
@@ -111,6 +117,36 @@ def test_a_flood_gets_exactly_one_answer_per_request_and_sheds_with_a_reason(gra
     assert decided >= 40, reasons
     assert all(d.decision == 'rejected' for d in graph.probe.log['gate']
                if d.reason == 'overloaded')
+
+
+def test_submit_request_in_a_flood_is_answered_overloaded_not_left_hanging(graph):  # noqa: F811
+    count, rate = 400, 200.0
+    start_gate(graph, rate_limit='0', queue_size='5')
+    wait_ready(graph)
+    client = graph.probe.create_client(SubmitRequest, SERVICE_SUBMIT)
+    graph.spin_until(lambda: graph.probe.feedback.get_subscription_count() > 0
+                     and client.service_is_ready(), 30, 'the gate to subscribe and serve')
+    calls = []
+    started = time.monotonic()
+    for i in range(count):
+        graph.probe.feedback.publish(String(data=f'Please put toy number {i} on the shelf.'))
+        if i % 40 == 20:
+            calls.append(client.call_async(SubmitRequest.Request(
+                text=f'Put book number {i} in the storage box.', skip_plan=True)))
+        due = started + (i + 1) / rate
+        graph.spin_until(lambda: time.monotonic() >= due, 5, 'the pace')  # noqa: B023
+    graph.spin_until(lambda: all(c.done() for c in calls), 60, 'every submit_request answer')
+    answers = [c.result() for c in calls]
+    assert len({a.request_id for a in answers}) == len(calls) and all(a.request_id
+                                                                      for a in answers)
+    reasons = collections.Counter(a.reason for a in answers)
+    assert reasons['overloaded'] > 0, f'a 5-deep queue in a {rate:g}/s flood: {reasons}'
+    assert all(a.decision == 'rejected' for a in answers if a.reason == 'overloaded')
+    ids = {a.request_id for a in answers}
+    graph.spin_until(lambda: ids <= {d.request_id for d in graph.probe.log['gate']}, 60,
+                     'the service answers on /gate_decision too')
+    topic = {d.request_id: (d.decision, d.reason) for d in graph.probe.log['gate']}
+    assert all(topic[a.request_id] == (a.decision, a.reason) for a in answers)
 
 
 def test_requests_sent_as_soon_as_the_gate_subscribes_are_all_answered(graph):  # noqa: F811
