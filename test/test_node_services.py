@@ -17,7 +17,7 @@ from planner_msgs.msg import Scene as SceneMsg
 from planner_msgs.srv import GetPlan, SubmitRequest
 import pytest
 import rclpy
-from rclpy.executors import MultiThreadedExecutor
+from rclpy.executors import MultiThreadedExecutor, SingleThreadedExecutor
 from rclpy.parameter import Parameter
 
 from planner_pkg.nodes.common import (
@@ -46,7 +46,7 @@ class FailingPlanner(KeywordPlanner):
 class Services:
     """Gate + replanner + probe on one MultiThreadedExecutor spun in a thread."""
 
-    def __init__(self, context, gate, planner=None, **gate_params) -> None:
+    def __init__(self, context, gate, planner=None, probe_apart=False, **gate_params) -> None:
         params = {'preference_wait': 0.0, **gate_params}
         self.gate = SemanticGateNode(gate=gate, context=context, parameter_overrides=[
             Parameter(k, value=v) for k, v in params.items()])
@@ -62,10 +62,17 @@ class Services:
         self.get_plan = self.probe.create_client(GetPlan, SERVICE_GET_PLAN)
         self.executor = MultiThreadedExecutor(num_threads=self.gate.desk.threads + 2,
                                               context=context)
-        for node in self.nodes + [self.probe]:
+        # apart: the probe spins on its own thread, so it hears the gate's last answers while
+        # the gate's executor is being shut down
+        self.probe_executor = SingleThreadedExecutor(context=context) if probe_apart else None
+        for node in self.nodes + ([] if probe_apart else [self.probe]):
             self.executor.add_node(node)
-        self.thread = threading.Thread(target=self.executor.spin, daemon=True)
-        self.thread.start()
+        self.threads = [threading.Thread(target=self.executor.spin, daemon=True)]
+        if self.probe_executor is not None:
+            self.probe_executor.add_node(self.probe)
+            self.threads.append(threading.Thread(target=self.probe_executor.spin, daemon=True))
+        for thread in self.threads:
+            thread.start()
 
     def call_async(self, client, request):
         assert client.wait_for_service(timeout_sec=20.0), f'{client.srv_name} not available'
@@ -79,9 +86,19 @@ class Services:
         assert done.wait(timeout), f'{client.srv_name} did not answer within {timeout} s'
         return future.result()
 
+    def stop_gate(self) -> None:
+        """Stop the gate the way `spin_node` does: executor first, then the node."""
+        self.executor.shutdown(timeout_sec=1.0)
+        for node in reversed(self.nodes):
+            node.destroy_node()
+        self.nodes = []
+
     def close(self) -> None:
         self.executor.shutdown(timeout_sec=2.0)
-        self.thread.join(5.0)
+        if self.probe_executor is not None:
+            self.probe_executor.shutdown(timeout_sec=2.0)
+        for thread in self.threads:
+            thread.join(5.0)
         self.probe.destroy_node()
         for node in reversed(self.nodes):
             node.destroy_node()
@@ -91,8 +108,8 @@ class Services:
 def services_factory(context):
     made: List[Services] = []
 
-    def make(gate, planner=None, **params) -> Services:
-        made.append(Services(context, gate, planner, **params))
+    def make(gate, planner=None, probe_apart=False, **params) -> Services:
+        made.append(Services(context, gate, planner, probe_apart, **params))
         return made[-1]
 
     yield make
@@ -159,6 +176,16 @@ def test_calls_beyond_a_limit_are_answered_overloaded_at_once_and_the_first_held
     gate.loaded.set()
     assert held_done.wait(30)
     assert (held.result().decision, held.result().reason) == ('new', 'new_assignment')
+
+
+def test_a_call_held_while_the_gate_stops_is_answered_shutting_down(services_factory):
+    s = services_factory(HeldGate(), probe_apart=True)
+    held, held_done = s.call_async(s.submit, SubmitRequest.Request(text='toy -> shelf'))
+    assert _until(lambda: s.gate.queue.pending() == 1, 20)
+    s.stop_gate()
+    assert held_done.wait(20), 'the held call was never answered'
+    assert (held.result().decision, held.result().reason) == ('rejected', 'shutting_down')
+    assert held.result().plan_state == 'none'
 
 
 def _until(predicate, timeout: float) -> bool:

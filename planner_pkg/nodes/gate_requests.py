@@ -80,7 +80,8 @@ class RequestDesk:
         self.watch = PlanWatch()
         self._lock = threading.Lock()
         self._tickets: Dict[str, _Ticket] = {}
-        self._slots = threading.BoundedSemaphore(int(params['service_concurrency']))
+        self._calls = 0                          # submit_request calls in progress
+        self._calls_done = threading.Condition()
         self.threads = int(params['service_concurrency']) + 2
         node.create_subscription(PlanMsg, TOPIC_PLAN, self._on_plan, STATE_QOS)
         node.create_subscription(PlannerStatus, TOPIC_STATUS, self._on_status, STATE_QOS)
@@ -107,9 +108,11 @@ class RequestDesk:
             ticket = self._tickets.get(request_id)
             return ticket is not None and ticket.abandoned
 
-    def close(self) -> None:
-        """Wake the calls waiting for a plan (shutdown)."""
+    def close(self, timeout: float = 2.0) -> None:
+        """Wake the calls waiting for a plan (shutdown); give them `timeout` s to answer."""
         self.watch.close()
+        with self._calls_done:
+            self._calls_done.wait_for(lambda: self._calls == 0, timeout)
 
     def _on_plan(self, msg: PlanMsg) -> None:
         self.watch.saw_plan(msg.revision, msg.preference_revision)
@@ -124,30 +127,33 @@ class RequestDesk:
         item = self.pending(request.text)
         with self._lock:
             self._tickets[item.request_id] = ticket = _Ticket()
-        try:
-            decision = self._decision(item, ticket)
-        finally:
-            with self._lock:
-                if not ticket.abandoned:
-                    self._tickets.pop(item.request_id, None)
-        _fill(response, decision, item.request_id)
+        with self._calls_done:
+            admitted = self._calls < int(self._params['service_concurrency'])
+            self._calls += 1 if admitted else 0
         outcome = PlanOutcome(NONE)
-        if decision.decision == 'new' and not request.skip_plan:
-            limit = float(self._params['plan_wait'])
-            wait = min(limit, request.plan_timeout) if request.plan_timeout > 0 else limit
-            outcome = self.watch.wait(decision.preference_revision, wait)
+        try:
+            decision = self._decision(item, ticket, admitted)
+            if admitted and decision.decision == 'new' and not request.skip_plan:
+                limit = float(self._params['plan_wait'])
+                wait = min(limit, request.plan_timeout) if request.plan_timeout > 0 else limit
+                outcome = self.watch.wait(decision.preference_revision, wait)
+        finally:
+            with self._calls_done:
+                self._calls -= 1 if admitted else 0
+                self._calls_done.notify_all()
+        _fill(response, decision, item.request_id)
         response.plan_state = outcome.state
         response.plan_revision = outcome.plan_revision
         response.plan_detail = outcome.detail
         return response
 
-    def _decision(self, item: Pending, ticket: _Ticket) -> GateDecision:
-        """Queue `item` (or shed it when too many calls are in progress); await its answer."""
-        if not self._slots.acquire(blocking=False):
-            self._shed(item, f'{self._params["service_concurrency"]} submit_request calls '
-                       'in progress')
-            return ticket.decision or _overloaded(item)
+    def _decision(self, item: Pending, ticket: _Ticket, admitted: bool) -> GateDecision:
+        """Queue `item` (shed it when not `admitted`: too many calls); await its answer."""
         try:
+            if not admitted:
+                self._shed(item, f'{self._params["service_concurrency"]} submit_request '
+                           'calls in progress')
+                return ticket.decision or _overloaded(item)
             self._take(item)
             wait = float(self._params['decision_wait'])
             if ticket.done.wait(wait):
@@ -160,7 +166,9 @@ class RequestDesk:
                                             f'decision_wait {wait:g} s: answered overloaded')
             return _overloaded(item)
         finally:
-            self._slots.release()
+            with self._lock:
+                if not ticket.abandoned:
+                    self._tickets.pop(item.request_id, None)
 
 
 def _overloaded(item: Pending) -> GateDecision:
