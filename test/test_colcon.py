@@ -28,5 +28,7 @@ def test_colcon_build_yields_ros2_run_layout(tmp_path):
     assert executor.is_file() and os.access(executor, os.X_OK)
     assert (install / 'planner_pkg' / 'share' / 'planner_pkg' / 'launch').is_dir()
     assert (install / 'planner_msgs' / 'share' / 'planner_msgs' / 'msg' / 'Plan.msg').is_file()
+    assert (install / 'planner_msgs' / 'share' / 'planner_msgs' / 'srv'
+            / 'SubmitRequest.srv').is_file()
     assert (install / 'planner_pkg' / 'share' / 'ament_index' / 'resource_index' / 'packages'
             / 'planner_pkg').is_file()

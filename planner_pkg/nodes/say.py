@@ -116,10 +116,11 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
     parser.add_argument('text', nargs='?', default=None,
                         help='the request, e.g. "put the toys on the shelf"')
     parser.add_argument('--timeout', type=float, default=30.0,
-                        help='seconds to wait for the semantic_gate to be ready and answer '
-                        '(default 30)')
-    parser.add_argument('--plan-timeout', type=float, default=60.0,
-                        help='seconds to wait for the plan of an accepted request (default 60)')
+                        help="seconds to wait for the semantic_gate's submit_request service "
+                        'and its decision (default 30)')
+    parser.add_argument('--plan-timeout', type=float, default=90.0,
+                        help='seconds the gate waits for the plan of an accepted request '
+                        '(default 90, its plan_wait; a failed planner ends the wait at once)')
     parser.add_argument('--no-plan', action='store_true',
                         help='print the gate decision only, do not wait for the plan')
     parser.add_argument('--history', action='store_true',
