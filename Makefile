@@ -1,10 +1,12 @@
 # The two commands of the README, plus the stages they are made of.
-# Every target sets up .venv first (scripts/setup.sh is idempotent and quick when nothing changed).
+# Every target sets up its venv first (scripts/setup.sh is idempotent and quick when nothing
+# changed). `make test` is what CI runs: three legs (scripts/test_legs.sh), each also alone.
 
 VENV ?= .venv
 PY := $(VENV)/bin/python
+export VENV
 
-.PHONY: setup demo test lint bench mpnet clean
+.PHONY: setup demo test test-jazzy test-kilted test-py310 lint bench mpnet clean
 
 setup:
 	bash scripts/setup.sh
@@ -12,8 +14,14 @@ setup:
 demo: setup
 	$(VENV)/bin/planner-demo
 
-test: setup
-	$(PY) -m pytest -q -p no:cacheprovider test
+# jazzy: every test on .venv (Python 3.11, ROS 2 Jazzy); kilted: the planner_msgs build, the
+# message and graph tests on .venv-kilted (ROS 2 Kilted); py310: the tests not marked `ros` on
+# .venv-py310 (Python 3.10, no ROS). Every leg runs; the summary names the ones that failed.
+test:
+	bash scripts/test_legs.sh jazzy kilted py310
+
+test-jazzy test-kilted test-py310:
+	bash scripts/test_legs.sh $(@:test-%=%)
 
 lint: setup
 	$(VENV)/bin/ruff check .

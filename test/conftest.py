@@ -1,12 +1,20 @@
-"""Test-wide setup: every test process gets its own ROS domain, on localhost only."""
+"""Test-wide setup: every test process gets its own ROS domain, on localhost only.
 
+Tests of modules that need ROS 2 are marked `ros` (ros_needs.py), so the ROS-free leg of CI
+(Python 3.10, no ROS wheels) runs `-m "not ros"`; every other leg runs every test.
+"""
+
+import importlib.util
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import pytest  # noqa: E402
+import ros_needs  # noqa: E402
 import rosenv  # noqa: E402
+
+HAVE_ROS = importlib.util.find_spec('rclpy') is not None
 
 os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
 os.environ.pop('ROS_LOCALHOST_ONLY', None)
@@ -15,8 +23,36 @@ if 'AMENT_PREFIX_PATH' not in os.environ:
 os.environ.setdefault('HF_HUB_OFFLINE', '1')
 os.environ.setdefault('MPLBACKEND', 'Agg')
 
-_DOMAIN = rosenv.isolated_domain()
-os.environ['ROS_DOMAIN_ID'] = str(_DOMAIN.__enter__())
+if HAVE_ROS:  # the ROS-free leg has neither rclpy nor domain_coordinator, nor needs a domain
+    _DOMAIN = rosenv.isolated_domain()
+    os.environ['ROS_DOMAIN_ID'] = str(_DOMAIN.__enter__())
+
+
+_LEFT_OUT = []
+
+
+def pytest_ignore_collect(collection_path, config):
+    """Under `-m "not ros"` (the ROS-free leg), do not import the modules that need ROS."""
+    path = str(collection_path)
+    if (config.getoption('markexpr') == 'not ros' and path.endswith('.py')
+            and os.path.basename(path).startswith('test_') and ros_needs.needs_ros(path)):
+        _LEFT_OUT.append(os.path.basename(path))
+        return True
+    return None
+
+
+def pytest_collection_modifyitems(items):
+    """Mark `ros` every test whose module needs ROS 2 (see ros_needs.needs_ros)."""
+    for item in items:
+        if ros_needs.needs_ros(str(item.path)):
+            item.add_marker(pytest.mark.ros)
+
+
+def pytest_terminal_summary(terminalreporter):
+    """Say which test modules the ROS-free leg left to the ROS legs."""
+    if _LEFT_OUT:
+        terminalreporter.write_line(f'not ros: {len(_LEFT_OUT)} test modules need ROS 2 and '
+                                    f'run in the ROS legs: {", ".join(sorted(_LEFT_OUT))}')
 
 
 @pytest.fixture(autouse=True)
