@@ -1,14 +1,17 @@
-"""Benchmark the node graph across processes (scripted LLM, in-memory world).
+"""Benchmark the node graph (scripted LLM, in-memory world) in both ways it runs.
 
-    python -m planner_pkg.tools.bench_graph [--requests 100] [--demo] [--out DIR]
+    python -m planner_pkg.tools.bench_graph [--requests 100] [--demo] [--mode both] [--out DIR]
 
-1. Feedback -> new /plan latency: the real executor, replanner, semantic_gate and summarizer
-   run as separate processes on an isolated domain; a probe sends `--requests` distinct new
-   requests one at a time and times publish -> the /plan for that preference revision.
-2. /action_done -> next action start: from the executor's own /action_done stamps
-   (start of a step = its stamp minus its wall_time), over the consecutive steps of the first
-   plan, before any request arrives (a replan makes the executor wait at the boundary on
-   purpose, which is not overhead).
+Each mode runs the real executor, replanner, semantic_gate and summarizer on an isolated
+domain, configured by one params file: `processes` starts each node as its own process (as
+`ros2 run` or the launch file does), `one_process` starts them all in one `bringup` process (as
+`planner-demo` does). A probe process measures, in each mode:
+1. Feedback -> new /plan latency: it sends `--requests` distinct new requests one at a time and
+   times publish -> the /plan for that preference revision.
+2. The step-to-step gap (/action_done -> next action start): from the executor's own
+   /action_done stamps (start of a step = its stamp minus its wall_time), over the consecutive
+   steps of the first plan, before any request arrives (a replan makes the executor wait at the
+   boundary on purpose, which is not overhead).
 3. With --demo: peak resident memory (max RSS) and wall time of `planner-demo --no-snapshots`,
    the whole graph in one process on the real PyBullet world.
 """
@@ -65,30 +68,41 @@ def _scripted(folder: str) -> str:
     return path
 
 
-def _graph_specs(folder: str) -> Dict[str, List[str]]:
-    """Return each node's parameters for the benchmark graph (fake world, scripted LLM)."""
+def _params_file(folder: str) -> str:
+    """Write the benchmark graph's parameters (fake world, scripted LLM); return the path."""
     scripted = _scripted(folder)
-    names = '[' + ', '.join(OBJECTS) + ']'
-    return {
-        'executor': ['sim:=fake', f'objects:={names}',
-                     f'receptacles:=[{", ".join(RECEPTACLES)}]', 'fake_step_time:=0.05'],
-        'replanner': ['backend:=scripted', f'scripted_file:={scripted}'],
-        'semantic_gate': ['rate_limit:=0'],
-        'summarizer': ['backend:=scripted', f'scripted_file:={scripted}',
-                       'examples:=[toy -> storage box, novel -> shelf]'],
+    params = {
+        'executor': {'sim': 'fake', 'objects': OBJECTS, 'receptacles': RECEPTACLES,
+                     'fake_step_time': 0.05},
+        'replanner': {'backend': 'scripted', 'scripted_file': scripted},
+        'semantic_gate': {'rate_limit': 0},
+        'summarizer': {'backend': 'scripted', 'scripted_file': scripted,
+                       'examples': ['toy -> storage box', 'novel -> shelf']},
     }
+    path = os.path.join(folder, 'params.yaml')
+    with open(path, 'w', encoding='utf-8') as out:
+        yaml.safe_dump({name: {'ros__parameters': values} for name, values in params.items()},
+                       out)
+    return path
 
 
-def _start_graph(folder: str, domain: int) -> List[subprocess.Popen]:
-    """Start every node as its own process on `domain`, logging into `folder`."""
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+MODES = {'processes': ('executor', 'replanner', 'semantic_gate', 'summarizer'),
+         'one_process': ('bringup',)}
+
+
+def _start_graph(folder: str, domain: int, mode: str) -> List[subprocess.Popen]:
+    """Start the graph on `domain` as `mode` says, logging into `folder`."""
+    # Each run starts from no durable state (never the user's, never the other mode's).
+    state = tempfile.mkdtemp(prefix=f'state_{mode}_', dir=folder)
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
+               PLANNER_STATE_DIR=state)
     env.pop('ROS_LOCALHOST_ONLY', None)
+    params = _params_file(folder)
     procs = []
-    for name, params in _graph_specs(folder).items():
-        cmd = [sys.executable, '-m', f'planner_pkg.nodes.{name}', '--ros-args']
-        for p in params:
-            cmd += ['-p', p]
-        log = open(os.path.join(folder, f'{name}.log'), 'w', encoding='utf-8')
+    for name in MODES[mode]:
+        cmd = [sys.executable, '-m', f'planner_pkg.nodes.{name}', '--ros-args',
+               '--params-file', params]
+        log = open(os.path.join(folder, f'{mode}_{name}.log'), 'w', encoding='utf-8')
         procs.append(subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT))
     return procs
 
@@ -97,7 +111,7 @@ class _Probe:
     """A node of the benchmark's own: sends requests, records plans, decisions and steps."""
 
     def __init__(self, domain: int) -> None:
-        from planner_msgs.msg import ActionDone, GateDecision, Plan
+        from planner_msgs.msg import ActionDone, GateDecision, Plan, PlannerStatus
         import rclpy
         from rclpy.executors import SingleThreadedExecutor
         from std_msgs.msg import String
@@ -120,6 +134,10 @@ class _Probe:
                                       common.GATE_QOS)
         self.node.create_subscription(ActionDone, common.TOPIC_ACTION_DONE, self.done.append,
                                       common.ACTION_DONE_QOS)
+        self.gate_state = ''
+        self.node.create_subscription(PlannerStatus, common.TOPIC_GATE_STATUS,
+                                      lambda m: setattr(self, 'gate_state', m.state),
+                                      common.STATE_QOS)
         self.pub = self.node.create_publisher(String, common.TOPIC_FEEDBACK,
                                               common.FEEDBACK_QOS)
         self.message = String
@@ -171,12 +189,22 @@ def _boundary_gaps(steady: List) -> List[float]:
             and nxt.step_index == prev.step_index + 1]
 
 
-def bench_latency(n: int, folder: str) -> Dict[str, float]:
-    """Run the graph as processes and measure feedback -> plan and boundary overhead."""
+def _wait_or_kill(proc: subprocess.Popen, timeout: float):
+    """Return the exit code of `proc`, or 'hung' (and kill it) after `timeout` seconds."""
+    try:
+        return proc.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+        return 'hung'
+
+
+def bench_latency(n: int, folder: str, mode: str = 'processes') -> Dict[str, float]:
+    """Run the graph as `mode` says; measure feedback -> plan and the step-to-step gap."""
     import domain_coordinator
 
     with domain_coordinator.domain_id() as domain:
-        procs = _start_graph(folder, domain)
+        procs = _start_graph(folder, domain, mode)
         probe = _Probe(domain)
         try:
             if not probe.spin_until(lambda: probe.plans
@@ -186,15 +214,17 @@ def bench_latency(n: int, folder: str) -> Dict[str, float]:
             if not probe.spin_until(lambda: any(d.step_index == last for d in probe.done), 120):
                 raise RuntimeError('the first plan did not finish within 120 s')
             steady = list(probe.done)
+            if not probe.spin_until(lambda: probe.gate_state == 'ready', 120):
+                raise RuntimeError('the semantic gate was not ready within 120 s')
             latencies = [ms for ms in map(probe.plan_latency, requests(n)) if ms is not None]
             probe.spin_until(lambda: False, 1.0)
         finally:
             for proc in procs:
                 proc.send_signal(signal.SIGINT)
-            codes = [proc.wait(timeout=20) for proc in procs]
+            codes = [_wait_or_kill(proc, 20) for proc in procs]
             probe.close()
     gaps = _boundary_gaps(steady)
-    return {'requests': n, 'new_decisions': len(latencies),
+    return {'mode': mode, 'requests': n, 'new_decisions': len(latencies),
             'plan_latency_ms_p50': round(percentile(latencies, 50), 2),
             'plan_latency_ms_p95': round(percentile(latencies, 95), 2),
             'plan_latency_ms_max': round(max(latencies), 2) if latencies else float('nan'),
@@ -205,6 +235,7 @@ def bench_latency(n: int, folder: str) -> Dict[str, float]:
             'plan_latency_ms_each': [round(x, 1) for x in latencies],
             'boundary_overhead_ms_p50': round(percentile(gaps, 50), 3),
             'boundary_overhead_ms_p95': round(percentile(gaps, 95), 3),
+            'boundary_overhead_ms_max': round(max(gaps), 3) if gaps else float('nan'),
             'boundary_pairs': len(gaps), 'exit_codes': codes}
 
 
@@ -226,18 +257,36 @@ def main(argv=None) -> None:
     parser = argparse.ArgumentParser(prog='bench_graph', description=__doc__.split('\n')[0])
     parser.add_argument('--requests', type=int, default=100)
     parser.add_argument('--demo', action='store_true', help='also measure planner-demo')
+    parser.add_argument('--mode', choices=('both',) + tuple(MODES), default='both',
+                        help='separate processes, one process, or both (default)')
     parser.add_argument('--out', default='', help='folder for results.json and the logs')
     options = parser.parse_args(argv)
     folder = options.out or tempfile.mkdtemp(prefix='bench_graph_')
     os.makedirs(folder, exist_ok=True)
-    results = {}
+    results: Dict = {'loadavg': _loadavg()}
     if options.demo:
         results.update(bench_demo(folder))  # first: RUSAGE_CHILDREN keeps the maximum
-    results.update(bench_latency(options.requests, folder))
+    modes = tuple(MODES) if options.mode == 'both' else (options.mode,)
+    for mode in modes:
+        results[mode] = bench_latency(options.requests, folder, mode)
+    results['loadavg_after'] = _loadavg()
     with open(os.path.join(folder, 'results.json'), 'w', encoding='utf-8') as out:
         json.dump(results, out, indent=2)
     print(json.dumps(results, indent=2))
-    print(f'logs and results.json in {folder}')
+    for mode in modes:
+        r = results[mode]
+        print(f'{mode:>11}: step-to-step gap p50 {r["boundary_overhead_ms_p50"]:.1f} ms, '
+              f'p95 {r["boundary_overhead_ms_p95"]:.1f} ms, '
+              f'max {r["boundary_overhead_ms_max"]:.1f} ms ({r["boundary_pairs"]} pairs); '
+              'feedback -> plan p50 '
+              f'{r["plan_latency_ms_p50"]:.0f} ms, p95 {r["plan_latency_ms_p95"]:.0f} ms')
+    print(f'load average {results["loadavg"]} -> {results["loadavg_after"]}; '
+          f'logs and results.json in {folder}')
+
+
+def _loadavg() -> str:
+    with open('/proc/loadavg', encoding='utf-8') as stream:
+        return ' '.join(stream.read().split()[:3])
 
 
 if __name__ == '__main__':
