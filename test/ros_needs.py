@@ -5,7 +5,7 @@ The Python 3.10 CI leg (`make test-py310`) runs only the ROS-free tests, selecte
 decision follows the module's imports, and those of the project's own modules it imports
 (test helpers, planner_pkg, sim_bridge), through every level. A test that needs ROS some other
 way (a function-local import in a helper, a child process) fails loudly in that leg, never
-silently; mark its module `pytestmark = pytest.mark.ros` then.
+silently; its module then says `pytestmark = pytest.mark.ros`, which counts too.
 """
 
 from __future__ import annotations
@@ -88,14 +88,31 @@ def _imports(path: str, at_import: bool) -> FrozenSet[str]:
     return frozenset(names)
 
 
+def _marked_ros(path: str) -> bool:
+    """Return True when the module assigns a `pytestmark` that names the `ros` mark."""
+    with open(path, encoding='utf-8') as stream:
+        tree = ast.parse(stream.read(), path)
+    for node in tree.body:
+        if (isinstance(node, ast.Assign)
+                and any(isinstance(t, ast.Name) and t.id == 'pytestmark' for t in node.targets)):
+            value = node.value
+            marks = value.elts if isinstance(value, (ast.List, ast.Tuple)) else [value]
+            if any(isinstance(m, ast.Attribute) and m.attr == 'ros' for m in marks):
+                return True
+    return False
+
+
 @functools.lru_cache(maxsize=None)
 def needs_ros(path: str) -> bool:
     """Return True when the test module at `path` needs ROS 2.
 
-    Every import of the test module counts (its tests' own function-local ones too); of the
-    project modules it reaches, what runs at their import. Optional imports (guarded by
-    `except ImportError`) do not count.
+    A module that says so (`pytestmark = pytest.mark.ros`) does. Otherwise every import of
+    the test module counts (its tests' own function-local ones too); of the project modules it
+    reaches, what runs at their import. Optional imports (guarded by `except ImportError`) do
+    not count.
     """
+    if _marked_ros(path):
+        return True
     seen, todo = set(), [(os.path.abspath(path), False)]
     while todo:
         current, at_import = todo.pop()

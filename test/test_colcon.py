@@ -8,6 +8,8 @@ import sys
 import pytest
 from rosenv import REPO, child_env
 
+pytestmark = pytest.mark.ros  # colcon builds planner_msgs with the ROS 2 CMake packages
+
 
 def test_colcon_build_yields_ros2_run_layout(tmp_path):
     colcon = os.path.join(os.path.dirname(sys.executable), 'colcon')

@@ -16,6 +16,8 @@ import pytest
 from rosenv import REPO
 import yaml
 
+pytestmark = pytest.mark.ros  # the launch file imports ament_index_python
+
 LAUNCH_FILE = os.path.join(REPO, 'launch', 'household.launch.py')
 
 
