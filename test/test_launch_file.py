@@ -24,6 +24,8 @@ from rclpy.node import Node as RclpyNode
 from rosenv import REPO
 import yaml
 
+pytestmark = pytest.mark.ros  # the launch file imports ament_index_python
+
 LAUNCH_FILE = os.path.join(REPO, 'launch', 'household.launch.py')
 PLANNER_YAML = os.path.join(REPO, 'config', 'planner.yaml')
 NODE_NAMES = ['executor', 'replanner', 'semantic_gate', 'summarizer']
