@@ -4,7 +4,7 @@
   <name>planner_msgs</name>
   <version>0.1.0</version>
   <description>Messages of the planner_pkg household tidying graph: scene, preference, gate
-    decisions, plans, action results and planner status.</description>
+    decisions, plans, action results and planner status; the PickPlace action.</description>
   <maintainer email="maintainers@planner-pkg.dev">planner_pkg maintainers</maintainer>
   <license>Apache-2.0</license>
 
@@ -13,6 +13,7 @@
 
   <depend>std_msgs</depend>
   <depend>builtin_interfaces</depend>
+  <depend>action_msgs</depend>
 
   <exec_depend>rosidl_default_runtime</exec_depend>
 

@@ -44,7 +44,8 @@ fi
 
 export AMENT_PREFIX_PATH=$VENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}
 mkdir -p build
-msgs=$(digest msg_defs/CMakeLists.txt msg_defs/package.xml msg_defs/msg/*.msg)
+msgs=$(digest msg_defs/CMakeLists.txt msg_defs/package.xml msg_defs/msg/*.msg \
+  msg_defs/action/*.action)
 if ! fresh msgs "$msgs" || [ ! -d "$VENV/share/planner_msgs" ]; then
   say 'building planner_msgs into the venv'
   rm -rf build/planner_msgs

@@ -16,11 +16,12 @@ from sim_bridge.spec import (
     scene_from_names,
 )
 
-__all__ = ['FakeWorld', 'load_scene', 'ObjectSpec', 'REASONS', 'ReceptacleSpec',
+__all__ = ['FakeWorld', 'load_scene', 'ObjectSpec', 'PHASES', 'REASONS', 'ReceptacleSpec',
            'scene_from_names', 'SceneError', 'SceneSpec', 'SkillResult', 'World']
 
 _LAZY = {'World': 'sim_bridge.world', 'SkillResult': 'sim_bridge.world',
-         'REASONS': 'sim_bridge.world', 'FakeWorld': 'sim_bridge.fake_world'}
+         'REASONS': 'sim_bridge.world', 'PHASES': 'sim_bridge.world',
+         'FakeWorld': 'sim_bridge.fake_world'}
 
 
 def __getattr__(name: str) -> Any:

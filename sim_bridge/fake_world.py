@@ -1,16 +1,20 @@
 """An in-memory stand-in for `sim_bridge.World`, for fast node and graph tests (`sim:=fake`).
 
 Same methods as the PyBullet world (docs/INTERFACES.md), no physics: a step takes
-`step_time` seconds and succeeds unless the names are unknown or the object is listed in
-`fail_once` (it then fails with `grasp_failed` the first time it is picked). An object's pose
-(`export_poses`, `import_poses`) is only the receptacle it rests in.
+`step_time` seconds and succeeds unless the names are unknown, the receptacle holds its
+`capacity` already (`receptacle_full`), or the object is listed in `fail_once` (it then fails
+with `grasp_failed` the first time it is picked). It reports a reduced set of phases
+(`FAKE_PHASES`) and honours a stop between them. An object's pose (`export_poses`,
+`import_poses`) is only the receptacle it rests in.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 import time
-from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence
+from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence
+
+FAKE_PHASES = ('approach', 'grasp', 'carry', 'place')
 
 
 @dataclass
@@ -28,16 +32,20 @@ class FakeWorld:
 
     def __init__(self, objects: Sequence[str], receptacles: Sequence[str],
                  step_time: float = 0.0, fail_once: Iterable[str] = (),
-                 locations: Optional[Dict[str, str]] = None) -> None:
+                 locations: Optional[Dict[str, str]] = None,
+                 capacity: Optional[Mapping[str, int]] = None) -> None:
         self.object_names: List[str] = list(objects)
         self.receptacle_names: List[str] = list(receptacles)
         self.step_time = step_time
         self._where: Dict[str, Optional[str]] = {name: None for name in self.object_names}
         self._where.update(locations or {})
         self._fail_once = set(fail_once)
+        self.capacity = {name: int(n) for name, n in (capacity or {}).items() if n}
         self.calls: List[tuple] = []
 
-    def pick_and_place(self, object_name: str, receptacle: str) -> FakeSkillResult:
+    def pick_and_place(self, object_name: str, receptacle: str,
+                       on_phase: Optional[Callable[[str], None]] = None,
+                       should_stop: Optional[Callable[[], bool]] = None) -> FakeSkillResult:
         """Move `object_name` into `receptacle` after `step_time` seconds."""
         started = time.monotonic()
         self.calls.append((object_name, receptacle))
@@ -45,8 +53,18 @@ class FakeWorld:
             return FakeSkillResult(False, 'unknown_object', 0.0, 0.0)
         if receptacle not in self.receptacle_names:
             return FakeSkillResult(False, 'unknown_receptacle', 0.0, 0.0)
-        if self.step_time > 0:
-            time.sleep(self.step_time)  # the simulated duration of the motion
+        if self._where[object_name] == receptacle:
+            return FakeSkillResult(True, 'already_there', 0.0, 0.0)
+        inside = sum(1 for o, r in self._where.items() if r == receptacle and o != object_name)
+        if receptacle in self.capacity and inside >= self.capacity[receptacle]:
+            return FakeSkillResult(False, 'receptacle_full', 0.0, time.monotonic() - started)
+        for phase in FAKE_PHASES:
+            if should_stop is not None and should_stop():
+                return FakeSkillResult(False, 'cancelled', 0.0, time.monotonic() - started)
+            if on_phase is not None:
+                on_phase(phase)
+            if self.step_time > 0:
+                time.sleep(self.step_time / len(FAKE_PHASES))  # the simulated motion
         if object_name in self._fail_once:
             self._fail_once.discard(object_name)
             return FakeSkillResult(False, 'grasp_failed', self.step_time,

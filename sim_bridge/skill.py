@@ -27,7 +27,13 @@ from sim_bridge.spec import ReceptacleSpec
 LOG = logging.getLogger(__name__)
 
 REASONS = ('unknown_object', 'unknown_receptacle', 'unreachable', 'grasp_failed', 'dropped',
-           'receptacle_full')
+           'receptacle_full', 'cancelled')
+# The phases a pick-and-place goes through, in order, as reported to `on_phase`. A stop asked
+# for (`should_stop`) is honoured when the next phase would start, never inside one; once the
+# object is released (`retreat`) the skill finishes.
+PHASES = ('approach', 'grasp', 'lift', 'carry', 'place', 'retreat')
+HOLDING = ('lift', 'carry', 'place')   # phases that start with the object between the fingers
+PhaseHook = Callable[[str], None]
 
 
 @dataclass
@@ -71,10 +77,20 @@ class PickAndPlace:
         self.motion = motion
         self.gripper = gripper
         self.slots = slots
+        self._on_phase: Optional[PhaseHook] = None
+        self._should_stop: Optional[Callable[[], bool]] = None
+        self._width = MAX_WIDTH
 
-    def __call__(self, object_name: str, receptacle: str) -> SkillResult:
-        """Run the skill; failures carry one of `REASONS` and are never raised."""
+    def __call__(self, object_name: str, receptacle: str, on_phase: Optional[PhaseHook] = None,
+                 should_stop: Optional[Callable[[], bool]] = None) -> SkillResult:
+        """Run the skill; failures carry one of `REASONS` and are never raised.
+
+        `on_phase(phase)` is called as each of `PHASES` starts; when `should_stop()` is true at
+        a phase boundary the skill lets go of anything it holds, retreats and ends with
+        `cancelled`.
+        """
         wall0, sim0 = time.perf_counter(), self.motion.sim_time
+        self._on_phase, self._should_stop = on_phase, should_stop
         try:
             reason = self._sequence(object_name, receptacle)
             success = reason in ('placed', 'already_there')
@@ -84,6 +100,8 @@ class PickAndPlace:
             LOG.warning('pick_and_place(%r, %r): pybullet error: %s', object_name,
                         receptacle, err)
             reason, success = 'unreachable', False
+        finally:
+            self._on_phase = self._should_stop = None
         result = SkillResult(success, reason, self.motion.sim_time - sim0,
                              time.perf_counter() - wall0)
         LOG.info('pick_and_place(%r, %r) -> %s', object_name, receptacle, result)
@@ -117,6 +135,8 @@ class PickAndPlace:
         if rec.capacity and len(inside) >= rec.capacity:
             raise _Abort('receptacle_full')
         plan = self._plan(name, rec)
+        self._width = plan.grasp.width
+        self._phase('approach')
         self.motion.unpark()
         self._pick(name, plan)
         self._carry(name, rec, plan)
@@ -160,6 +180,7 @@ class PickAndPlace:
         self.gripper.preshape(grasp.width)
         self.motion.follow(plan.approach, 'approach')
         self.motion.follow(plan.descend, 'descend')
+        self._phase('grasp')
         self.gripper.close()
         z_before = object_pos(self.scene, name)[2]
         self.motion.follow(self.paths.line(plan.descend[-1], ((at[0], at[1], at[2] + 0.06),
@@ -187,9 +208,12 @@ class PickAndPlace:
                 carry = new_carry
         if rest is None:
             rest = plan.lift
+        self._phase('lift')
         self.motion.follow(rest, 'lift', self._slip_watch(name))
         transit, lower = carry
+        self._phase('carry')
         self.motion.follow(transit, 'carry', self._slip_watch(name))
+        self._phase('place')
         self.motion.follow(lower, 'lower', self._slip_watch(name))
         self.motion.run(0.1, 'lower')
 
@@ -210,6 +234,8 @@ class PickAndPlace:
     def _let_go(self, width: float) -> None:
         """Open the fingers fully (an object must not stay pinched), then retreat home."""
         self.gripper.release(width)
+        if self._on_phase is not None:
+            self._on_phase('retreat')
         pos, yaw, q = self.motion.ee_pose()
         up = self.paths.line((pos, yaw, q), ((pos[0], pos[1], max(pos[2] + 0.08, TRAVEL_Z)), yaw),
                              0.4)
@@ -220,6 +246,16 @@ class PickAndPlace:
         if home is not None:
             self.motion.follow(home, 'retreat')
         self.gripper.open_fully()
+
+    def _phase(self, phase: str) -> None:
+        """Start `phase`: report it, or stop here (letting go first) when a stop is asked."""
+        if self._should_stop is not None and self._should_stop():
+            LOG.info('stop asked before %s: stopping the skill', phase)
+            if phase in HOLDING or phase == 'grasp':
+                self._let_go(self._width)
+            raise _Abort('cancelled')
+        if self._on_phase is not None:
+            self._on_phase(phase)
 
     def _first_carry(self, start, slots: Sequence[Slot]) -> Optional[Tuple[list, list]]:
         for slot in slots:

@@ -24,11 +24,11 @@ from sim_bridge.panda import DT
 from sim_bridge.paths import Paths
 from sim_bridge.render import Recorder, save_gif, save_snapshot
 from sim_bridge.scene_builder import build_scene
-from sim_bridge.skill import REASONS, PickAndPlace, SkillResult
+from sim_bridge.skill import PHASES, REASONS, PickAndPlace, SkillResult
 from sim_bridge.slots import SlotSearch
 from sim_bridge.spec import ObjectSpec, ReceptacleSpec, SceneSpec, load_scene, scene_from_names
 
-__all__ = ['REASONS', 'SkillResult', 'World']
+__all__ = ['PHASES', 'REASONS', 'SkillResult', 'World']
 
 
 class World:
@@ -166,12 +166,16 @@ class World:
 
     # --- the skill ---------------------------------------------------------------------------
 
-    def pick_and_place(self, object_name: str, receptacle: str) -> SkillResult:
+    def pick_and_place(self, object_name: str, receptacle: str,
+                       on_phase: Optional[Callable[[str], None]] = None,
+                       should_stop: Optional[Callable[[], bool]] = None) -> SkillResult:
         """Pick the object with the gripper and put it into the receptacle.
 
         Returns a `SkillResult`; failures carry one of `REASONS` and are never raised.
+        `on_phase` hears each of `PHASES` start; `should_stop` is asked at every phase
+        boundary (a stop lets go, retreats and ends with `cancelled`).
         """
-        return self._skill(object_name, receptacle)
+        return self._skill(object_name, receptacle, on_phase, should_stop)
 
     def park(self) -> None:
         """Move the arm over the back of its base, out of the pictures' way (physically)."""

@@ -14,3 +14,9 @@ string reason
 # Simulated and wall-clock seconds the step took.
 float32 sim_time
 float32 wall_time
+# Which try of this step it was (1 = first), and true when the executor will not try the step
+# again (success, or a failure after max_retries retries): the replanner acts on these.
+uint32 attempt
+bool final
+# The receptacle the object rests in after the step, "" when in none.
+string final_location

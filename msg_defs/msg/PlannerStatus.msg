@@ -15,3 +15,6 @@ uint32 revision
 uint32 preference_revision
 # Human-readable detail: backend, strategy, error message on failure.
 string detail
+# Objects the robot gave up on after retries (grasp_failed, unreachable, dropped, unknown):
+# "object: reason" each; they need a person and are left out of plans until they move.
+string[] needs_help

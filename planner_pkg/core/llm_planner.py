@@ -115,8 +115,9 @@ class LLMPlanner:
                 raise ValueError('the scene has no receptacles')
             block = self.preference_block(preference, placed)
             if self.choice == 'score':
-                return self._finish(objects, placed, self._scored(decide, receptacles, block,
-                                                                  diagnostics, cancel),
+                scored = self._scored(decide, receptacles, block, diagnostics, cancel)
+                return self._finish(objects, placed, self._avoid(scene, scored, preference,
+                                                                 diagnostics, cancel),
                                     preference, diagnostics, started)
             assignments, missing = self._ask(decide, decide, receptacles, block, {},
                                              diagnostics, cancel)
@@ -131,6 +132,7 @@ class LLMPlanner:
             if self.self_repair:
                 assignments = self._self_repair(decide, receptacles, block, assignments,
                                                 diagnostics, cancel)
+            assignments = self._avoid(scene, assignments, preference, diagnostics, cancel)
         return self._finish(objects, placed, assignments, preference, diagnostics, started)
 
     def _finish(self, objects: Sequence[str], placed: Mapping[str, str],
@@ -256,6 +258,18 @@ class LLMPlanner:
         for obj in missing:
             diagnostics.add('filled', f'"{obj}" -> "{choice[obj]}" by the offline planner')
         return {o: choice[o] for o in missing}
+
+    def _avoid(self, scene: Scene, assignments: Dict[str, str], preference: Preference,
+               diagnostics: PlanDiagnostics,
+               cancel: Optional[threading.Event]) -> Dict[str, str]:
+        """Move every assignment the scene avoids to that object's next best receptacle."""
+        out = dict(assignments)
+        for obj, rec in scene.avoid:
+            if out.get(obj) == rec:
+                allowed = scene.allowed(obj)
+                out[obj] = self._fill([obj], allowed, preference, diagnostics, cancel)[obj]
+                diagnostics.add('avoided', f'"{obj}" not to "{rec}": "{out[obj]}" instead')
+        return out
 
     def _self_repair(self, objects: Sequence[str], receptacles: Sequence[str], block: str,
                      assignments: Dict[str, str], diagnostics: PlanDiagnostics,

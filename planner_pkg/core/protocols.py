@@ -97,7 +97,9 @@ class World(Protocol):
     """An arm and the objects and receptacles it acts on.
 
     Failure reasons are `unknown_object`, `unknown_receptacle`, `unreachable`,
-    `grasp_failed`, `dropped` and `receptacle_full`.
+    `grasp_failed`, `dropped`, `receptacle_full` and `cancelled`. `pick_and_place` may take
+    `on_phase` (called as each phase starts: approach, grasp, lift, carry, place, retreat) and
+    `should_stop` (asked between phases) keywords; they are passed only when set.
     """
 
     object_names: List[str]

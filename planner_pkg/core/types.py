@@ -23,15 +23,26 @@ class Placement:
 
 @dataclass(frozen=True)
 class Scene:
-    """What the robot sees: objects to tidy and the receptacles it may use."""
+    """What the robot sees: objects to tidy and the receptacles it may use.
+
+    `avoid` holds (object, receptacle) pairs the plan must not use, e.g. a receptacle the arm
+    found full for that object; a planner picks the object's next best receptacle instead.
+    """
 
     objects: Tuple[str, ...]
     receptacles: Tuple[str, ...]
+    avoid: Tuple[Tuple[str, str], ...] = ()
 
     @classmethod
-    def of(cls, objects: Sequence[str], receptacles: Sequence[str]) -> 'Scene':
-        """Build a scene from any two sequences of names."""
-        return cls(tuple(objects), tuple(receptacles))
+    def of(cls, objects: Sequence[str], receptacles: Sequence[str],
+           avoid: Sequence[Tuple[str, str]] = ()) -> 'Scene':
+        """Build a scene from any two sequences of names (and pairs to avoid)."""
+        return cls(tuple(objects), tuple(receptacles), tuple((o, r) for o, r in avoid))
+
+    def allowed(self, object_name: str) -> Tuple[str, ...]:
+        """Return the receptacles `object_name` may go to (all of them if every one is avoided)."""
+        banned = {r for o, r in self.avoid if o == object_name}
+        return tuple(r for r in self.receptacles if r not in banned) or self.receptacles
 
 
 @dataclass

@@ -110,8 +110,11 @@ def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None) -
 
 
 def run_node(factory: Callable[[], Node], args: Optional[Sequence[str]], node_name: str,
-             summary: str, specs: Sequence[ParamSpec] = ()) -> None:
+             summary: str, specs: Sequence[ParamSpec] = (),
+             executor_factory: Optional[Callable[[], rclpy.executors.Executor]] = None) -> None:
     """Be a node's console script: `--help`, or init, build with `factory`, spin, shut down.
+
+    `executor_factory` builds the executor to spin on (default: rclpy.spin's).
 
     A node that cannot start (a bad parameter value, a missing file or key) prints one line
     naming the problem and exits with status 2; no traceback.
@@ -129,7 +132,7 @@ def run_node(factory: Callable[[], Node], args: Optional[Sequence[str]], node_na
         rclpy.try_shutdown()
         sys.exit(EXIT_BAD_START)
     bridge_logging({'': node.get_logger()})
-    spin_node(node)
+    spin_node(node, executor_factory() if executor_factory is not None else None)
 
 
 def wants_help(args: Optional[Sequence[str]], node_name: str, summary: str,

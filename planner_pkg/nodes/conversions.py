@@ -101,9 +101,10 @@ def plan_from_msg(msg: PlanMsg) -> Plan:
 
 
 def status_msg(state: str, revision: int, preference_revision: int,
-               detail: str = '') -> PlannerStatus:
-    """Build a /planner_status message."""
+               detail: str = '', needs_help: Sequence[str] = ()) -> PlannerStatus:
+    """Build a /planner_status message (`needs_help`: 'object: reason' lines)."""
     msg = PlannerStatus()
+    msg.needs_help = list(needs_help)
     msg.state = state
     msg.revision = int(revision)
     msg.preference_revision = int(preference_revision)

@@ -1,16 +1,24 @@
-"""The executor node: owns the simulated world, publishes /scene, runs /plan step by step.
+"""The executor node: the sequencer of /plan, and the client of the arm that carries it out.
 
 An arm thread executes one pick-and-place at a time; ROS callbacks only record the newest
 /plan and /planner_status. At every action boundary the arm thread adopts the newest plan
 revision (waiting, bounded by `replan_wait`, while the replanner is planning something newer),
-so a step of a superseded plan never starts and a step in progress is never cut in half.
-After each step it publishes /action_done and the updated /scene.
+so a step of a superseded plan never starts and a step in progress is never cut in half: a new
+plan never cancels a goal (cancel is for shutdown only). After each step it publishes
+/action_done (with the attempt, and `final` once it will not try that step again).
+
+The arm (`arm` parameter):
+- `internal` (default): the simulated world (sim_bridge, `sim` and the world parameters of
+  `sim_arm`) is built in this process and driven through the same `WorldArm` the `sim_arm`
+  node serves as the `pick_place` action; this node owns the world and publishes /scene.
+- `external`: any `pick_place` action server (`sim_arm`, a real robot's); the world's owner
+  publishes /scene, which this node follows (and each result's `final_location`).
 
 The action journal (`runtime.journal`, SQLite under `state_dir`) records an intent before each
 action and its outcome, with the world's object poses, after it; and every plan received. A
-restarted executor puts the objects back where they were, re-checks an action the crash
-interrupted against that world, publishes the restored /scene and resumes the newest plan at
-the first step not yet done.
+restarted executor puts the objects back where they were (internal), re-checks an action the
+crash interrupted against the world (with `external`, against the first /scene), publishes the
+restored /scene (internal) and resumes the newest plan at the first step not yet done.
 """
 
 from __future__ import annotations
@@ -18,7 +26,6 @@ from __future__ import annotations
 import os
 import re
 import threading
-import time
 from typing import Any, Dict, Optional
 
 from planner_msgs.msg import ActionDone, PlannerStatus
@@ -27,7 +34,6 @@ from planner_msgs.msg import Scene as SceneMsg
 from rclpy.node import Node
 
 from planner_pkg.core.protocols import World
-from planner_pkg.core.resources import config_path
 from planner_pkg.nodes.common import (
     ACTION_DONE_QOS,
     STATE_QOS,
@@ -37,8 +43,15 @@ from planner_pkg.nodes.common import (
     TOPIC_STATUS,
     run_node,
 )
-from planner_pkg.nodes.conversions import action_done_msg, plan_from_msg, scene_to_msg
+from planner_pkg.nodes.conversions import (
+    action_done_msg,
+    locations_from_msg,
+    plan_from_msg,
+    scene_to_msg,
+)
 from planner_pkg.nodes.parameters import ParamSpec, declare_parameters, state_folder, state_params
+from planner_pkg.nodes.world_setup import WORLD_PARAMS, make_world
+from planner_pkg.runtime.arm import ArmGoal, ArmResult, SceneMirror, WorldArm
 from planner_pkg.runtime.journal import ActionJournal
 from planner_pkg.runtime.sequencer import NextStep, StepSequencer
 from planner_pkg.runtime.state import StateDB
@@ -46,44 +59,20 @@ from planner_pkg.runtime.state import StateDB
 NODE_NAME = 'executor'
 
 PARAMS = [
-    ParamSpec('sim', 'pybullet', 'World to drive: pybullet (sim_bridge.World) or fake '
-              '(in-memory, for tests).', choices=('pybullet', 'fake')),
-    ParamSpec('scene_file', 'living_room', 'Scene file: a path, or a name under '
-              'config/scenes/ of the installed package (used when objects is empty).'),
-    ParamSpec('objects', [], 'Object names for a generated scene (overrides scene_file).',
-              kind='string_array'),
-    ParamSpec('receptacles', [], 'Receptacle names for a generated scene (with objects).',
-              kind='string_array'),
-    ParamSpec('seed', 0, 'Random seed of the simulated world.', low=0, high=2 ** 31 - 1),
-    ParamSpec('gui', False, 'Open the PyBullet GUI instead of headless DIRECT mode.'),
+    ParamSpec('arm', 'internal', 'internal: the simulated arm in this process (the world '
+              'parameters below); external: any pick_place action server (sim_arm, a real '
+              'robot), waited for as long as it takes.', choices=('internal', 'external')),
+] + WORLD_PARAMS + [
     ParamSpec('replan_wait', 10.0, 'Longest wait in seconds at an action boundary while the '
               'replanner is planning a newer plan; then the current plan continues.',
               low=0.0, high=3600.0, live=True),
-    ParamSpec('max_retries', 1, 'Times a failed step is retried before moving on.',
-              low=0, high=100, live=True),
-    ParamSpec('snapshot_dir', '', 'Folder for a PNG snapshot after every step ("" = none).',
-              live=True),
-    ParamSpec('fake_step_time', 0.05, 'Seconds one step takes in the fake world.',
-              low=0.0, high=600.0),
+    ParamSpec('max_retries', 1, 'Times a failed step is retried before it is reported final '
+              '(then the replanner plans around it).', low=0, high=100, live=True),
+    ParamSpec('snapshot_dir', '', 'Folder for a PNG snapshot after every step ("" = none; '
+              'arm:=internal only).', live=True),
 ] + state_params('action journal, object poses, plans received: executor.sqlite3')
 
-
-def make_world(values: Dict[str, Any]) -> World:
-    """Build the world the parameters describe (pybullet is imported only for `pybullet`)."""
-    import sim_bridge
-
-    objects, receptacles = list(values['objects']), list(values['receptacles'])
-    if values['sim'] == 'fake':
-        if not objects:
-            spec = sim_bridge.load_scene(config_path(values['scene_file'], 'scenes'))
-            objects = [o.name for o in spec.objects]
-            receptacles = [r.name for r in spec.receptacles]
-        return sim_bridge.FakeWorld(objects, receptacles, step_time=values['fake_step_time'])
-    if objects:
-        return sim_bridge.World.from_names(objects, receptacles, seed=values['seed'],
-                                           gui=values['gui'])
-    return sim_bridge.World.from_file(config_path(values['scene_file'], 'scenes'),
-                                      seed=values['seed'], gui=values['gui'])
+__all__ = ['ExecutorNode', 'make_world', 'PARAMS']
 
 
 def _slug(text: str) -> str:
@@ -91,17 +80,27 @@ def _slug(text: str) -> str:
 
 
 class ExecutorNode(Node):
-    """Execute the newest plan on the world, one uninterrupted step at a time."""
+    """Execute the newest plan through the arm, one uninterrupted step at a time."""
 
     def __init__(self, world: Optional[World] = None,
                  sequencer: Optional[StepSequencer] = None, start: bool = True,
                  **node_kwargs: Any) -> None:
         super().__init__(NODE_NAME, **node_kwargs)
         self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
-        self.world = world if world is not None else make_world(self.params)
+        self.external = self.params['arm'] == 'external' and world is None
+        self.action_arm = None
+        if self.external:
+            from planner_pkg.nodes.arm_client import ActionArm
+
+            self.world = SceneMirror()
+            self.action_arm = ActionArm(self)
+            self.create_subscription(SceneMsg, TOPIC_SCENE, self._on_scene, STATE_QOS)
+        else:
+            self.world = world if world is not None else make_world(self.params)
+            self.world_arm = WorldArm(self.world)
+            self._scene_pub = self.create_publisher(SceneMsg, TOPIC_SCENE, STATE_QOS)
         self.sequencer = sequencer or StepSequencer(replan_wait=self.params['replan_wait'],
                                                     max_retries=self.params['max_retries'])
-        self._scene_pub = self.create_publisher(SceneMsg, TOPIC_SCENE, STATE_QOS)
         self._done_pub = self.create_publisher(ActionDone, TOPIC_ACTION_DONE, ACTION_DONE_QOS)
         self.create_subscription(PlanMsg, TOPIC_PLAN, self._on_plan, STATE_QOS)
         self.create_subscription(PlannerStatus, TOPIC_STATUS, self._on_status, STATE_QOS)
@@ -111,11 +110,15 @@ class ExecutorNode(Node):
         self._arm = threading.Thread(target=self._arm_loop, name='executor-arm', daemon=True)
         folder = state_folder(self.params)
         self.journal = ActionJournal(StateDB(folder, NODE_NAME))
-        self._restore()
-        self.publish_scene()
-        self.get_logger().info(
-            f'world ready ({self.params["sim"]}): {len(self.world.object_names)} objects, '
-            f'receptacles {", ".join(self.world.receptacle_names)}')
+        if self.external:
+            self.get_logger().info('arm:=external: steps go to any pick_place action server; '
+                                   "waiting for /scene from the world's owner")
+        else:
+            self._restore()
+            self.publish_scene()
+            self.get_logger().info(
+                f'world ready ({self.params["sim"]}): {len(self.world.object_names)} objects, '
+                f'receptacles {", ".join(self.world.receptacle_names)}')
         if start:
             self._arm.start()
 
@@ -157,6 +160,14 @@ class ExecutorNode(Node):
             log.info(f'resuming plan revision {stored.plan.revision} at step {resume.index} '
                      f'of {len(stored.plan.steps)}')
 
+    def _on_scene(self, msg: SceneMsg) -> None:
+        """Follow the world's owner (arm:=external)."""
+        first = not self.world.ready.is_set()
+        self.world.update(msg.objects, msg.receptacles, locations_from_msg(msg))
+        if first:
+            self.get_logger().info(f"/scene from the world's owner: {len(msg.objects)} "
+                                   f'objects, receptacles {", ".join(msg.receptacles)}')
+
     def _on_plan(self, msg: PlanMsg) -> None:
         plan = plan_from_msg(msg)
         if self.sequencer.offer_plan(plan):
@@ -168,7 +179,9 @@ class ExecutorNode(Node):
         self.sequencer.set_status(msg.state, msg.revision, msg.preference_revision)
 
     def publish_scene(self) -> None:
-        """Publish the world's objects, receptacles and where each object rests now."""
+        """Publish the world's objects, receptacles and where each object rests (internal)."""
+        if self.external:
+            return
         msg = scene_to_msg(self.world.object_names, self.world.receptacle_names,
                            self.world.placements())
         msg.header.stamp = self.get_clock().now().to_msg()
@@ -183,10 +196,12 @@ class ExecutorNode(Node):
                 raise
             self.get_logger().debug(f'not published during shutdown: {exc}')
 
-    def _publish_done(self, nxt: NextStep, success: bool, reason: str, sim_time: float,
-                      wall_time: float) -> None:
-        msg = action_done_msg(nxt.plan_revision, nxt.index, nxt.step, success, reason,
-                              sim_time, wall_time)
+    def _publish_done(self, nxt: NextStep, result: ArmResult, final: bool) -> None:
+        msg = action_done_msg(nxt.plan_revision, nxt.index, nxt.step, result.success,
+                              result.reason, result.sim_time, result.wall_time)
+        msg.attempt = int(nxt.attempt)
+        msg.final = bool(final)
+        msg.final_location = result.final_location
         msg.header.stamp = self.get_clock().now().to_msg()
         self._safe_publish(self._done_pub, msg)
 
@@ -197,9 +212,11 @@ class ExecutorNode(Node):
                                f'{nxt.step.object_name} already in {nxt.step.receptacle}')
         self.journal.outcome(None, nxt.plan_revision, nxt.index, nxt.attempt, nxt.step, True,
                              'already_in_place', True)
-        self._publish_done(nxt, True, 'already_in_place', 0.0, 0.0)
+        self._publish_done(nxt, ArmResult(True, 'already_in_place', nxt.step.receptacle), True)
 
     def _arm_loop(self) -> None:
+        if self.external and not self._start_external():
+            return
         while not self._stopping.is_set():
             nxt = self.sequencer.next_step(self.world.where, on_skip=self._on_skip)
             if nxt is None:
@@ -214,43 +231,62 @@ class ExecutorNode(Node):
             finally:
                 self.busy = False
 
+    def _start_external(self) -> bool:
+        """Wait for a pick_place server and the first /scene, then restore (arm:=external)."""
+        if not self.action_arm.wait_for_server():
+            return False
+        self.get_logger().info(f'pick_place action server found ({self.action_arm.name!r})')
+        while not self.world.ready.wait(1.0):
+            if self._stopping.is_set():
+                return False
+        self._restore()
+        return True
+
+    def _run_goal(self, goal: ArmGoal) -> ArmResult:
+        """Carry out one goal on the arm: in this process, or through the action."""
+        if self.external:
+            result = self.action_arm.execute(goal)
+            self.world.moved(goal.object_name, result.final_location)
+            return result
+        return self.world_arm.execute(goal)
+
     def _execute(self, nxt: NextStep) -> None:
         step = nxt.step
         retry = f' (attempt {nxt.attempt})' if nxt.attempt > 1 else ''
         self.get_logger().info(f'plan {nxt.plan_revision} step {nxt.index}: '
                                f'pick_and_place({step.object_name!r}, {step.receptacle!r})'
                                f'{retry}')
-        started = time.monotonic()
         intent = self.journal.intent(nxt.plan_revision, nxt.index, nxt.attempt, step)
-        try:
-            result = self.world.pick_and_place(step.object_name, step.receptacle)
-            success, reason = bool(result.success), str(result.reason)
-            sim_time = float(result.sim_time)
-        except Exception as exc:  # noqa: BLE001 - a world bug must not kill the arm thread
-            success, reason, sim_time = False, f'error: {exc}', 0.0
+        result = self._run_goal(ArmGoal(step.object_name, step.receptacle, nxt.plan_revision,
+                                        nxt.index))
         self.steps_done += 1
-        folder = self.params['snapshot_dir']
-        if folder:
-            os.makedirs(folder, exist_ok=True)
-            name = (f'step_{self.steps_done:02d}_p{nxt.plan_revision}_'
-                    f'{_slug(step.object_name)}.png')
-            try:
-                self.world.snapshot(os.path.join(folder, name))
-            except Exception as exc:  # noqa: BLE001 - a missing picture is not fatal
-                self.get_logger().warning(f'snapshot failed: {exc}')
-        wall_time = time.monotonic() - started
-        advanced = self.sequencer.report(success)
-        self.journal.outcome(intent, nxt.plan_revision, nxt.index, nxt.attempt, step, success,
-                             reason, advanced, self.world.export_poses(),
-                             self.world.placements())
-        if success:
+        self._snapshot(nxt)
+        advanced = self.sequencer.report(result.success)
+        self.journal.outcome(intent, nxt.plan_revision, nxt.index, nxt.attempt, step,
+                             result.success, result.reason, advanced,
+                             self.world.export_poses(), self.world.placements())
+        if result.success:
             self.get_logger().info(f'plan {nxt.plan_revision} step {nxt.index} done: ok '
-                                   f'({wall_time:.2f} s)')
+                                   f'({result.wall_time:.2f} s)')
         else:
+            then = ('given up: the replanner plans around it' if advanced
+                    else 'retried next')
             self.get_logger().warning(f'plan {nxt.plan_revision} step {nxt.index} FAILED: '
-                                      f'{reason} ({wall_time:.2f} s)')
-        self._publish_done(nxt, success, reason, sim_time, wall_time)
+                                      f'{result.reason} ({result.wall_time:.2f} s); {then}')
+        self._publish_done(nxt, result, advanced)
         self.publish_scene()
+
+    def _snapshot(self, nxt: NextStep) -> None:
+        folder = self.params['snapshot_dir']
+        if not folder or self.external:
+            return
+        os.makedirs(folder, exist_ok=True)
+        name = (f'step_{self.steps_done:02d}_p{nxt.plan_revision}_'
+                f'{_slug(nxt.step.object_name)}.png')
+        try:
+            self.world.snapshot(os.path.join(folder, name))
+        except Exception as exc:  # noqa: BLE001 - a missing picture is not fatal
+            self.get_logger().warning(f'snapshot failed: {exc}')
 
     @property
     def arm_alive(self) -> bool:
@@ -263,9 +299,15 @@ class ExecutorNode(Node):
         return not self.busy and self.sequencer.finished()
 
     def stop(self, timeout: float = 60.0) -> None:
-        """Let the step in progress finish, then stop the arm thread."""
+        """Stop the arm thread: internal, after the step in progress; external, cancel it.
+
+        An external goal is cancelled (honoured by the server between phases); its intent
+        stays open in the journal and is re-checked against the world on restart.
+        """
         self._stopping.set()
         self.sequencer.stop()
+        if self.action_arm is not None:
+            self.action_arm.stop()
         if self._arm.is_alive() and threading.current_thread() is not self._arm:
             self._arm.join(timeout)
 
@@ -274,6 +316,8 @@ class ExecutorNode(Node):
         self.stop()
         try:
             self.world.close()
+            if self.action_arm is not None:
+                self.action_arm.destroy()
         finally:
             self.journal.db.close()
             super().destroy_node()
@@ -282,7 +326,8 @@ class ExecutorNode(Node):
 def main(args=None) -> None:
     """Run the executor node until Ctrl-C."""
     run_node(ExecutorNode, args, NODE_NAME,
-             'run /plan on the simulated arm, publish /scene and /action_done', PARAMS)
+             'sequence /plan through the pick_place arm (in-process sim or external), '
+             'publish /action_done (and /scene when it owns the world)', PARAMS)
 
 
 if __name__ == '__main__':

@@ -63,6 +63,7 @@ from planner_pkg.nodes.parameters import (
     state_params,
 )
 from planner_pkg.runtime.coordinator import PlanCoordinator, PlanRequest
+from planner_pkg.runtime.failures import FailureMemory
 from planner_pkg.runtime.plan_store import PlanStore
 from planner_pkg.runtime.state import StateDB
 
@@ -164,6 +165,7 @@ class ReplannerNode(Node):
         self.scene: Optional[SceneMsg] = None
         self.preference: Optional[Preference] = None
         self.placed: Dict[str, str] = {}
+        self.failures = FailureMemory()  # steps the arm gave up on: plan around them
         self.revision = 0
         self.planned_preference: Optional[int] = None
         self._scene_key: Optional[tuple] = None
@@ -254,6 +256,9 @@ class ReplannerNode(Node):
             key = (tuple(msg.objects), tuple(msg.receptacles))
             changed = key != self._scene_key
             self._scene_key = key
+            freed = self.failures.refresh(dict(zip(msg.objects, msg.object_locations)))
+        if freed and not changed:
+            self._replan('; '.join(freed))
         if not changed:
             self._idle_if_done()
         if changed:
@@ -279,6 +284,15 @@ class ReplannerNode(Node):
             self.revision = max(self.revision, int(msg.plan_revision))
             if msg.success:
                 self.placed[msg.object_name] = msg.receptacle
+            gave_up, note = not msg.success and msg.final, ''
+            if gave_up:
+                note = self.failures.record(msg.object_name, msg.receptacle, msg.reason,
+                                            self.placed)
+        if gave_up:
+            self.get_logger().warning(f'step {msg.step_index} of plan {msg.plan_revision} '
+                                      f'failed for good: {note}; planning again')
+            self._replan(f'failed step: {note}')
+            return
         self._idle_if_done()
 
     # -- planning ------------------------------------------------------------------------
@@ -287,9 +301,12 @@ class ReplannerNode(Node):
         with self._lock:
             if self.scene is None or self.preference is None:
                 return
-            objects = [o for o in self.scene.objects if o not in self.placed]
-            placed = {o: r for o, r in self.placed.items() if o in self.scene.objects}
-            scene = Scene.of(objects, self.scene.receptacles)
+            blocked = set(self.failures.blocked())
+            objects = [o for o in self.scene.objects
+                       if o not in self.placed and o not in blocked]
+            placed = {o: r for o, r in self.placed.items()
+                      if o in self.scene.objects and o not in blocked}
+            scene = Scene.of(objects, self.scene.receptacles, self.failures.avoid())
             preference = self.preference
             covered = (preference.revision, (tuple(sorted(self.scene.objects)),
                                              tuple(sorted(self.scene.receptacles))))
@@ -310,6 +327,8 @@ class ReplannerNode(Node):
             plan.preference = plan.preference or request.preference.text
             plan.backend = plan.backend or self.planner.name
             plan.strategy = plan.strategy or self.planner.strategy
+            for kind, detail in self.failures.notes():
+                plan.diagnostics.add(kind, detail)
             msg = plan_to_msg(plan)
             msg.header.stamp = self.get_clock().now().to_msg()
             self.plans.record(plan, request.scene.objects + tuple(request.placed),
@@ -344,7 +363,8 @@ class ReplannerNode(Node):
     def _publish_status(self, state: str, preference_revision: int, detail: str) -> None:
         with self._lock:
             self._state = state
-            msg = status_msg(state, self.revision, preference_revision, detail)
+            msg = status_msg(state, self.revision, preference_revision, detail,
+                             self.failures.needs_help())
             msg.header.stamp = self.get_clock().now().to_msg()
             if self.context.ok():
                 self._status_pub.publish(msg)

@@ -20,7 +20,7 @@ from __future__ import annotations
 import logging
 import threading
 import time
-from typing import Dict, List, Mapping, Optional, Sequence
+from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -76,7 +76,11 @@ class OfflinePlanner:
             for rewrite in norm.rewrites:
                 diagnostics.add(f'read_{rewrite.kind}', f'{rewrite.before!r} -> '
                                 f'{rewrite.after!r} in {norm.original!r}')
-        choice = self.assign(objects + list(placed), receptacles, preference, cancel)
+        choice = self.assign(objects + list(placed), receptacles, preference, cancel,
+                             avoid=scene.avoid)
+        for obj, rec in scene.avoid:
+            if obj in choice:
+                diagnostics.add('avoided', f'"{obj}" not to "{rec}": "{choice[obj]}" instead')
         steps = [Placement(o, choice[o]) for o in placed if choice[o] != placed[o]]
         steps += [Placement(o, choice[o]) for o in objects]
         diagnostics.seconds = time.monotonic() - started
@@ -85,9 +89,13 @@ class OfflinePlanner:
                     diagnostics=diagnostics)
 
     def assign(self, objects: Sequence[str], receptacles: Sequence[str],
-               preference: Preference,
-               cancel: Optional[threading.Event] = None) -> Dict[str, str]:
-        """Return object -> receptacle for every object, under the whole preference history."""
+               preference: Preference, cancel: Optional[threading.Event] = None,
+               avoid: Sequence[Tuple[str, str]] = ()) -> Dict[str, str]:
+        """Return object -> receptacle for every object, under the whole preference history.
+
+        An object whose choice is one of its `avoid` pairs gets its best-scoring receptacle
+        among the others (when there is another).
+        """
         objects = list(dict.fromkeys(objects))
         if not objects:
             return {}
@@ -110,6 +118,10 @@ class OfflinePlanner:
             choice, member = apply_update(objects, receptacles, reading, rules, choice, member,
                                           scores, ctx)
             rules += reading.rules
+        for obj, rec in avoid:
+            if choice.get(obj) == rec:
+                choice[obj] = _next_best(objects.index(obj), receptacles, scores,
+                                         {r for o, r in avoid if o == obj})
         return choice
 
     # ------------------------------------------------------------------ embedding
@@ -152,6 +164,13 @@ def choose_receptacles(objects: Sequence[str], receptacles: Sequence[str],
     """Return a receptacle for each object (constrained choice from the scene's names)."""
     planner = OfflinePlanner(embedder)
     return planner.assign(objects, receptacles, preference)
+
+
+def _next_best(row: int, receptacles: Sequence[str], scores, banned) -> str:
+    """Return the best-scoring receptacle of object `row` that is not `banned`."""
+    order = np.argsort(-np.asarray(scores[row]), kind='stable')
+    allowed = [receptacles[int(j)] for j in order if receptacles[int(j)] not in banned]
+    return allowed[0] if allowed else receptacles[int(order[0])]
 
 
 def _normalized(preference: Preference, receptacles: Sequence[str],
