@@ -154,6 +154,11 @@ class Graph:
         rclpy.try_shutdown(context=self.context)
         return codes
 
+    def stop_cleanly(self) -> None:
+        """Stop every process; each must exit 0."""
+        codes = self.stop()
+        assert all(code == 0 for code in codes.values()), f'exit codes {codes}\n{self.logs()}'
+
     def start_graph(self, scripted: str, step_time: float = 0.3, llm_delay: float = 0.0,
                     summarizer_last: bool = True) -> None:
         self.start('executor', sim='fake', objects=name_list(OBJECTS),
@@ -172,8 +177,7 @@ class Graph:
 def graph(tmp_path):
     g = Graph(str(tmp_path))
     yield g
-    codes = g.stop()
-    assert all(code == 0 for code in codes.values()), f'exit codes {codes}\n{g.logs()}'
+    g.stop_cleanly()
 
 
 def latest_scene(probe: Probe) -> Dict[str, str]:

@@ -19,7 +19,6 @@ from __future__ import annotations
 import argparse
 from dataclasses import dataclass, field
 import datetime
-import json
 import os
 import sys
 import threading
@@ -60,6 +59,7 @@ from planner_pkg.runtime.plan_diff import (
     reworded,
     unsatisfied,
 )
+from planner_pkg.tools.demo_report import explain, failure_notes, write_run
 
 NODE_NAME = 'demo_user'
 
@@ -128,9 +128,8 @@ class DemoUser(Node):
 
     def _on_done(self, msg: ActionDone) -> None:
         self.done.append(msg)
-        outcome = 'ok' if msg.success else f'FAILED ({msg.reason})'
-        if msg.reason == 'already_in_place':
-            outcome = 'already there'
+        outcome = 'ok' if msg.success else f'FAILED ({msg.reason}{", given up" * msg.final})'
+        outcome = 'already there' if msg.reason == 'already_in_place' else outcome
         self.timeline.add('step', [f'STEP plan {msg.plan_revision} #{msg.step_index}: '
                                    f'{msg.object_name} -> {msg.receptacle}: {outcome} '
                                    f'({msg.wall_time:.2f} s)'],
@@ -162,6 +161,9 @@ class DemoUser(Node):
         self._notify()
 
     def _on_status(self, msg: PlannerStatus) -> None:
+        if msg.needs_help and list(msg.needs_help) != list(getattr(self.status, 'needs_help', [])):
+            self.timeline.add('needs_help', [f'NEEDS HELP: {", ".join(msg.needs_help)}'],
+                              objects=list(msg.needs_help))
         self.status = msg
         self._notify()
 
@@ -277,41 +279,6 @@ def run_script(user: DemoUser, nodes: Dict[str, Node], script: Dict[str, Any],
     return checks
 
 
-def write_run(folder: str, timeline: Timeline, checks: Dict[str, Any],
-              final: Dict[str, Optional[str]], expected: Dict[str, str],
-              last_plan: Optional[PlanMsg], wall: float) -> bool:
-    """Write timeline.json, summary.json and summary.md; return True when all is well."""
-    planned = dict(steps_of(last_plan)) if last_plan is not None else {}
-    wrong = unsatisfied(final, expected)
-    rows = []
-    for obj in sorted(final):
-        want = expected.get(obj)
-        rows.append({'object': obj, 'final': final[obj], 'expected': want,
-                     'ok': want is None or final[obj] in acceptable(want)})
-    ok = not wrong and all(v for k, v in checks.items() if isinstance(v, bool))
-    summary = {'ok': ok, 'checks': checks, 'wall_time_s': round(wall, 2),
-               'objects': rows, 'wrong': [list(w) for w in wrong],
-               'final_plan_revision': last_plan.revision if last_plan is not None else None,
-               'final_preference': last_plan.preference if last_plan is not None else '',
-               'final_plan_destinations': planned}
-    with open(os.path.join(folder, 'timeline.json'), 'w', encoding='utf-8') as out:
-        json.dump(timeline.events, out, indent=2)
-    with open(os.path.join(folder, 'summary.json'), 'w', encoding='utf-8') as out:
-        json.dump(summary, out, indent=2)
-    lines = ['# Demo run', '', f'Result: **{"PASS" if ok else "FAIL"}** '
-             f'({wall:.1f} s wall)', '', f'Final preference: {summary["final_preference"]}',
-             '', '| object | ended in | final preference wants | ok |', '|---|---|---|---|']
-    for row in rows:
-        wants = ' or '.join(acceptable(row['expected'])) if row['expected'] else '(any)'
-        lines.append(f'| {row["object"]} | {row["final"] or "(table)"} | {wants} | '
-                     f'{"yes" if row["ok"] else "NO"} |')
-    lines += ['', '| check | value |', '|---|---|']
-    lines += [f'| {k} | {v} |' for k, v in checks.items()]
-    with open(os.path.join(folder, 'summary.md'), 'w', encoding='utf-8') as out:
-        out.write('\n'.join(lines) + '\n')
-    return ok
-
-
 def finish_run(user: 'DemoUser', nodes: Dict[str, Node], script: Dict[str, Any],
                checks: Dict[str, Any], folder: str, started: float,
                timeline: Timeline) -> bool:
@@ -325,15 +292,16 @@ def finish_run(user: 'DemoUser', nodes: Dict[str, Node], script: Dict[str, Any],
         except Exception as exc:  # noqa: BLE001 - a missing picture is not fatal
             print(f'planner-demo: final {view} snapshot failed: {exc}', file=sys.stderr)
     expected = dict(script.get('expected_final') or {})
+    why = failure_notes(user.done, user.status.needs_help if user.status else ())
     ok = write_run(folder, timeline, checks, final, expected,
-                   user.plans[-1] if user.plans else None, time.monotonic() - started)
+                   user.plans[-1] if user.plans else None, time.monotonic() - started, why)
     wrong = unsatisfied(final, expected)
     print(f'\nfinal state ({len(final)} objects), run folder {folder}:')
     for obj, where in sorted(final.items()):
         want = expected.get(obj)
-        mark = ('' if want is None or where in acceptable(want)
-                else f'   <- wanted {" or ".join(acceptable(want))}')
-        print(f'  {obj}: {where or "(table)"}{mark}')
+        wanted = None if want is None or where in acceptable(want) else ' or '.join(
+            acceptable(want))
+        print(f'  {obj}: {where or "(table)"}{explain(obj, where, wanted, why)}')
     print(f'checks: {checks}')
     print(f'{"PASS" if ok else "FAIL"}: {len(expected) - len(wrong)}/{len(expected)} '
           f'objects where the final preference wants them '
