@@ -325,3 +325,23 @@ def test_docs_example_server_drives_with_the_executor(arm_graph):
         ('apple', True, 'fruit bowl'), ('toy car', True, 'storage box')]
     graph.spin_until(lambda: probe.log['scene'] and latest_scene(probe)['toy car']
                      == 'storage box', 30, "the example server's /scene")
+
+
+def test_external_executor_killed_mid_action_rechecks_it_against_the_scene(arm_graph):
+    """The journal with arm:=external: the interrupted step is judged by the owner's /scene."""
+    graph = arm_graph
+    stub = graph.node(StubArm(graph.context, OBJECTS, RECEPTACLES, {}, hold='banana'))
+    graph.start('executor', arm='external')
+    plans = graph.probe.create_publisher(Plan, TOPIC_PLAN, STATE_QOS)
+    plans.publish(Plan(revision=1, steps=[
+        PlacementStep(object_name='banana', receptacle='coffee table'),
+        PlacementStep(object_name='apple', receptacle='shelf')]))
+    graph.spin_until(stub.held.is_set, 60, 'the executor to start banana -> coffee table')
+    graph.procs.pop('executor').kill()   # dies mid-action: its intent stays open
+    stub.release.set()                   # the arm finishes the goal all the same
+    graph.spin_until(lambda: stub.results, 30, 'the arm to finish banana')
+    graph.start('executor', arm='external')
+    graph.spin_until(lambda: len(stub.goals) >= 2, 60, 'the restarted executor to go on')
+    assert stub.goals == [('banana', 'coffee table', 1, 0), ('apple', 'shelf', 1, 1)]
+    graph.spin_until(lambda: 'was interrupted by a restart: done' in graph.logs(), 30,
+                     'the restart note in the executor log')
