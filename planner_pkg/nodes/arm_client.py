@@ -2,7 +2,9 @@
 
 `ActionArm.execute` runs on the executor's arm thread; the node's executor (another thread)
 delivers the responses. It waits for a server as long as it takes, saying so in the log every
-`log_every` seconds, and never cancels a goal except at shutdown (`stop`).
+`log_every` seconds, and never cancels a goal except at shutdown (`stop`). A goal the server
+does not answer within `ack_timeout` seconds (a server that went away after it was discovered)
+is sent again once a server is up; it never counts as a failed step.
 """
 
 from __future__ import annotations
@@ -20,14 +22,16 @@ from planner_pkg.runtime.arm import REASON_CANCELLED, ArmGoal, ArmResult
 ACTION_PICK_PLACE = 'pick_place'
 REASON_REJECTED = 'rejected'   # the server refused the goal (e.g. busy with another client's)
 REASON_NO_SERVER = 'no_server'
+_TIMED_OUT = object()
 
 
 class ActionArm:
     """Send `ArmGoal`s to any `pick_place` server and wait for their results."""
 
     def __init__(self, node: Node, name: str = ACTION_PICK_PLACE,
-                 log_every: float = 5.0) -> None:
+                 log_every: float = 5.0, ack_timeout: float = 10.0) -> None:
         self.node = node
+        self.ack_timeout = ack_timeout
         self.name = name
         self.client = ActionClient(node, PickPlace, name)
         self.log_every = log_every
@@ -52,8 +56,6 @@ class ActionArm:
     def execute(self, goal: ArmGoal,
                 on_phase: Optional[Callable[[str], None]] = None) -> ArmResult:
         """Send `goal`, wait for its result; refusals and a stop are results too."""
-        if not self.wait_for_server():
-            return ArmResult(False, REASON_NO_SERVER, '')
         msg = PickPlace.Goal(object_name=goal.object_name, receptacle=goal.receptacle,
                              plan_revision=int(goal.plan_revision),
                              step_index=int(goal.step_index))
@@ -63,7 +65,16 @@ class ActionArm:
             if on_phase is not None:
                 on_phase(fb.feedback.phase)
 
-        handle = self._wait(self.client.send_goal_async(msg, feedback_callback=feedback))
+        handle = _TIMED_OUT
+        while handle is _TIMED_OUT:
+            if not self.wait_for_server():
+                return ArmResult(False, REASON_NO_SERVER, '')
+            handle = self._wait(self.client.send_goal_async(msg, feedback_callback=feedback),
+                                self.ack_timeout)
+            if handle is _TIMED_OUT:
+                self.node.get_logger().warning(
+                    f'no answer to goal {goal.object_name!r} -> {goal.receptacle!r} within '
+                    f'{self.ack_timeout:g} s; sending it again when a server is up')
         if handle is None:
             return ArmResult(False, REASON_CANCELLED, '')
         if not handle.accepted:
@@ -79,13 +90,17 @@ class ActionArm:
         return ArmResult(bool(res.success), str(res.reason), str(res.final_location),
                          float(res.sim_time), float(res.wall_time))
 
-    def _wait(self, future) -> Any:
-        """Return the future's result, or None once `stop` was called."""
+    def _wait(self, future, timeout: Optional[float] = None) -> Any:
+        """Return the future's result; None once `stop` was called; _TIMED_OUT after `timeout`."""
         done = threading.Event()
         future.add_done_callback(lambda _f: done.set())
+        deadline = None if timeout is None else time.monotonic() + timeout
         while not done.wait(0.1):
             if self._stop.is_set():
                 return None
+            if deadline is not None and time.monotonic() > deadline:
+                future.cancel()
+                return _TIMED_OUT
         return future.result()
 
     def stop(self) -> None:

@@ -23,7 +23,6 @@ from planner_pkg.nodes.parameters import ParamSpec
 
 LOG = logging.getLogger(__name__)
 EXIT_BAD_START = 2
-STOP_POLL = 0.25  # seconds between two looks for a stop signal while spinning
 
 TOPIC_FEEDBACK = '/user_feedback'
 TOPIC_SCENE = '/scene'
@@ -90,15 +89,12 @@ def stopped_by_signal(context: rclpy.context.Context, grace: float = 2.0) -> boo
 
 def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None) -> None:
     """Spin `node` until Ctrl-C or an external shutdown, then clean up the portable way."""
-    if executor is None:
-        executor = rclpy.executors.SingleThreadedExecutor(context=node.context)
     try:
-        executor.add_node(node)
-        # Wake up now and then to look for a recorded stop signal too: under load rclpy's
-        # signal thread has been seen to leave a spin waiting after SIGINT (a graph test's
-        # process then hung until killed).
-        while node.context.ok() and not stop_requested():
-            executor.spin_once(timeout_sec=STOP_POLL)
+        if executor is None:
+            rclpy.spin(node)
+        else:
+            executor.add_node(node)
+            executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except RuntimeError:
@@ -107,7 +103,8 @@ def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None) -
         if not stopped_by_signal(node.context):
             raise
     finally:
-        executor.shutdown(timeout_sec=1.0)
+        if executor is not None:
+            executor.shutdown(timeout_sec=1.0)
         node.destroy_node()
         rclpy.try_shutdown()
 
