@@ -49,6 +49,8 @@ from planner_pkg.nodes.conversions import (
     plan_from_msg,
     scene_to_msg,
 )
+from planner_pkg.nodes.diagnostics import Diagnostics
+from planner_pkg.nodes.health import executor_parts
 from planner_pkg.nodes.parameters import ParamSpec, declare_parameters, state_folder, state_params
 from planner_pkg.nodes.world_setup import WORLD_PARAMS, make_world
 from planner_pkg.runtime.arm import ArmGoal, ArmResult, SceneMirror, WorldArm
@@ -119,6 +121,7 @@ class ExecutorNode(Node):
             self.get_logger().info(
                 f'world ready ({self.params["sim"]}): {len(self.world.object_names)} objects, '
                 f'receptacles {", ".join(self.world.receptacle_names)}')
+        self.diagnostics = Diagnostics(self, executor_parts(self))
         if start:
             self._arm.start()
 
