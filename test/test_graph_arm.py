@@ -47,10 +47,19 @@ class ArmGraph(Graph):
         self.executor.shutdown()
         self.executor = MultiThreadedExecutor(num_threads=3, context=self.context)
         self.executor.add_node(self.probe)
+        self.nodes: List[Node] = []
 
     def node(self, node: Node) -> Node:
         self.executor.add_node(node)
+        self.nodes.append(node)
         return node
+
+    def stop(self) -> Dict[str, int]:
+        """Destroy the test's own servers first: a latched /scene must not outlive the test."""
+        for node in self.nodes:
+            self.executor.remove_node(node)
+            node.destroy_node()
+        return super().stop()
 
     def start_script(self, name: str, path: str) -> None:
         log = open(os.path.join(self.folder, f'{name}.log'), 'w', encoding='utf-8')
