@@ -95,7 +95,8 @@ fi
 BUILD=build/$(basename "$VENV")
 mkdir -p "$BUILD"
 export AMENT_PREFIX_PATH=$VENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}
-msgs=$(digest msg_defs/CMakeLists.txt msg_defs/package.xml msg_defs/msg/*.msg msg_defs/srv/*.srv)
+msgs=$(digest msg_defs/CMakeLists.txt msg_defs/package.xml msg_defs/msg/*.msg msg_defs/srv/*.srv \
+  msg_defs/action/*.action)
 if [ "$DISTRO" != none ] && { ! fresh msgs "$msgs" || [ ! -d "$VENV/share/planner_msgs" ]; }; then
   # The ROS wheels' CMake exports name their build image's include paths; point them here.
   "$VENV/bin/python" scripts/fix_ros_wheel_cmake.py
