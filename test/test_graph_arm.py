@@ -308,6 +308,26 @@ def test_new_plan_mid_action_is_adopted_after_the_result(arm_graph):
     assert stub.cancels == 0
 
 
+def test_an_arm_that_never_finishes_is_cancelled_at_goal_timeout_and_the_plan_goes_on(
+        arm_graph):
+    graph = arm_graph
+    stub = graph.node(StubArm(graph.context, OBJECTS, RECEPTACLES, {}, hold='banana'))
+    graph.start('executor', arm='external', goal_timeout='3.0', max_retries='0')
+    plans = graph.probe.create_publisher(Plan, TOPIC_PLAN, STATE_QOS)
+    plans.publish(Plan(revision=1, steps=[
+        PlacementStep(object_name='banana', receptacle='coffee table'),
+        PlacementStep(object_name='toy car', receptacle='storage box')]))
+    try:
+        graph.spin_until(lambda: stub.where['toy car'] == 'storage box', 90,
+                         'the step after the stuck one')
+    finally:
+        stub.release.set()  # let the stub's goal thread end
+    stuck = [d for d in graph.probe.log['done'] if d.object_name == 'banana']
+    assert [(d.success, d.reason, d.final) for d in stuck] == [(False, 'goal_timeout', True)]
+    assert stub.cancels == 1
+    assert [g[:2] for g in stub.goals] == [('banana', 'coffee table'), ('toy car', 'storage box')]
+
+
 def docs_example(folder: str) -> str:
     """Write the example server of docs/REAL_ARM.md to a file; return its path."""
     with open(os.path.join(REPO, 'docs', 'REAL_ARM.md'), encoding='utf-8') as f:

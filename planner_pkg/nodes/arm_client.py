@@ -4,7 +4,8 @@
 delivers the responses. It waits for a server as long as it takes, saying so in the log every
 `log_every` seconds, and never cancels a goal except at shutdown (`stop`). A goal the server
 does not answer within `ack_timeout` seconds (a server that went away after it was discovered)
-is sent again once a server is up; it never counts as a failed step.
+is sent again once a server is up; it never counts as a failed step. A goal accepted but not
+finished within `goal_timeout` seconds (0: no limit) is cancelled and fails `goal_timeout`.
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from planner_pkg.runtime.arm import REASON_CANCELLED, ArmGoal, ArmResult
 ACTION_PICK_PLACE = 'pick_place'
 REASON_REJECTED = 'rejected'   # the server refused the goal (e.g. busy with another client's)
 REASON_NO_SERVER = 'no_server'
+REASON_GOAL_TIMEOUT = 'goal_timeout'   # accepted, but no result within goal_timeout: cancelled
 _TIMED_OUT = object()
 
 
@@ -29,9 +31,11 @@ class ActionArm:
     """Send `ArmGoal`s to any `pick_place` server and wait for their results."""
 
     def __init__(self, node: Node, name: str = ACTION_PICK_PLACE,
-                 log_every: float = 5.0, ack_timeout: float = 10.0) -> None:
+                 log_every: float = 5.0, ack_timeout: float = 10.0,
+                 goal_timeout: float = 0.0) -> None:
         self.node = node
         self.ack_timeout = ack_timeout
+        self.goal_timeout = goal_timeout
         self.name = name
         self.client = ActionClient(node, PickPlace, name)
         self.log_every = log_every
@@ -81,9 +85,16 @@ class ActionArm:
             return ArmResult(False, REASON_REJECTED, '')
         self._handle = handle
         try:
-            response = self._wait(handle.get_result_async())
+            response = self._wait(handle.get_result_async(), self.goal_timeout or None)
         finally:
             self._handle = None
+        if response is _TIMED_OUT:
+            # An arm that does not finish is stopped, as a safety stop would: its step failed.
+            self.node.get_logger().error(
+                f'goal {goal.object_name!r} -> {goal.receptacle!r}: no result within '
+                f'goal_timeout {self.goal_timeout:g} s; cancelling it')
+            handle.cancel_goal_async()
+            return ArmResult(False, REASON_GOAL_TIMEOUT, '')
         if response is None:
             return ArmResult(False, REASON_CANCELLED, '')
         res = response.result

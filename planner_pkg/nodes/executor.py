@@ -68,6 +68,9 @@ PARAMS = [
     ParamSpec('replan_wait', 10.0, 'Longest wait in seconds at an action boundary while the '
               'replanner is planning a newer plan; then the current plan continues.',
               low=0.0, high=3600.0, live=True),
+    ParamSpec('goal_timeout', 300.0, 'arm:=external: longest wait in seconds for the result '
+              'of an accepted goal; then it is cancelled and the step fails with reason '
+              'goal_timeout (0 = no limit).', low=0.0, high=86400.0),
     ParamSpec('max_retries', 1, 'Times a failed step is retried before it is reported final '
               '(then the replanner plans around it).', low=0, high=100, live=True),
     ParamSpec('snapshot_dir', '', 'Folder for a PNG snapshot after every step ("" = none; '
@@ -95,7 +98,7 @@ class ExecutorNode(Node):
             from planner_pkg.nodes.arm_client import ActionArm
 
             self.world = SceneMirror()
-            self.action_arm = ActionArm(self)
+            self.action_arm = ActionArm(self, goal_timeout=self.params['goal_timeout'])
             self.create_subscription(SceneMsg, TOPIC_SCENE, self._on_scene, STATE_QOS)
         else:
             self.world = world if world is not None else make_world(self.params)
