@@ -218,3 +218,31 @@ def test_the_pybullet_executor_reports_the_simulators_real_time_factor(ros):
     values = listener.values('executor: world')
     assert values['world'] == 'pybullet' and listener.level('executor: world') == 'OK'
     assert float(values['real_time_factor']) > 0
+
+
+def test_sim_arm_counts_its_goals_and_warns_after_a_failed_one(ros):
+    from planner_msgs.action import PickPlace
+    from rclpy.action import ActionClient
+
+    from planner_pkg.nodes.sim_arm import SimArmNode
+
+    listener, add, spin_until, context = ros
+    add(SimArmNode(world=FakeWorld(['banana'], RECEPTACLES), context=context,
+                   parameter_overrides=[FAST]))
+    client = ActionClient(add(Node('goal_sender', context=context)), PickPlace, 'pick_place')
+    assert spin_until(client.server_is_ready)
+    for obj in ('banana', 'no such thing'):
+        sent = client.send_goal_async(PickPlace.Goal(object_name=obj, receptacle='storage box'))
+        assert spin_until(sent.done)
+        result = sent.result().get_result_async()
+        assert spin_until(result.done)
+
+    def counted() -> bool:
+        status = listener.latest.get('sim_arm: arm')
+        return status is not None and listener.values('sim_arm: arm')['goals_failed'] == '1'
+
+    assert spin_until(counted), listener.latest.get('sim_arm: arm')
+    values = listener.values('sim_arm: arm')
+    assert (values['world'], values['goals_done'], values['goals_rejected']) == ('fake', '1', '0')
+    assert listener.level('sim_arm: arm') == 'WARN'
+    assert 'unknown_object' in listener.latest['sim_arm: arm'].message

@@ -12,6 +12,9 @@ One function per node returns its parts; each part reads the node's state when a
   (simulated / wall seconds of the steps, where the world reports simulated time); WARN when
   the last step failed.
 
+- sim_arm `arm`: the world kind, goals done, failed and rejected (busy), the simulator's
+  real-time factor; WARN when the last goal failed.
+
 The executor's counts come from its own /action_done, so they count what others see.
 """
 
@@ -110,3 +113,18 @@ def executor_parts(node: Any) -> Dict[str, Part]:
             return Report(WARN, f'the last step failed: {counts["last"]}', values)
         return Report(OK, f'{kind} world: {counts["done"]} steps done', values)
     return {'world': world}
+
+
+def sim_arm_parts(node: Any) -> Dict[str, Part]:
+    """Return sim_arm's part: its world and the goals it served (`node.goals` counts them)."""
+    def arm() -> Report:
+        kind = WORLD_KINDS.get(type(node.world).__name__, type(node.world).__name__)
+        goals = node.goals
+        values = {'world': kind, 'goals_done': goals['done'], 'goals_failed': goals['failed'],
+                  'goals_rejected': node.rejected}
+        if goals['wall'] > 0 and goals['sim'] > 0:
+            values['real_time_factor'] = goals['sim'] / goals['wall']
+        if goals['last']:
+            return Report(WARN, f'the last goal failed: {goals["last"]}', values)
+        return Report(OK, f'{kind} world: {goals["done"]} goals done', values)
+    return {'arm': arm}

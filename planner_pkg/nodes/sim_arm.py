@@ -31,6 +31,8 @@ from planner_pkg.core.protocols import World
 from planner_pkg.nodes.arm_client import ACTION_PICK_PLACE
 from planner_pkg.nodes.common import STATE_QOS, TOPIC_SCENE, event_qos, run_node
 from planner_pkg.nodes.conversions import scene_to_msg
+from planner_pkg.nodes.diagnostics import Diagnostics
+from planner_pkg.nodes.health import sim_arm_parts
 from planner_pkg.nodes.parameters import ParamSpec, declare_parameters
 from planner_pkg.nodes.world_setup import WORLD_PARAMS, make_world
 from planner_pkg.runtime.arm import REASON_CANCELLED, ArmGoal, WorldArm
@@ -53,6 +55,8 @@ class SimArmNode(Node):
         self.world = world if world is not None else make_world(self.params)
         self.arm = WorldArm(self.world)
         self.rejected = 0
+        self.goals = {'done': 0, 'failed': 0, 'last': '', 'sim': 0.0, 'wall': 0.0}
+        self.diagnostics = Diagnostics(self, sim_arm_parts(self))
         self._scene_pub = self.create_publisher(SceneMsg, TOPIC_SCENE, STATE_QOS)
         self._clock_pub = None
         if self.params['publish_clock'] and hasattr(self.world, 'add_step_hook'):
@@ -112,6 +116,7 @@ class SimArmNode(Node):
         finally:
             self.arm.release()
         self.publish_scene()
+        self._count(result)
         if result.success:
             handle.succeed()
         elif result.reason == REASON_CANCELLED and handle.is_cancel_requested:
@@ -124,6 +129,13 @@ class SimArmNode(Node):
         return PickPlace.Result(success=result.success, reason=result.reason,
                                 final_location=result.final_location,
                                 sim_time=result.sim_time, wall_time=result.wall_time)
+
+    def _count(self, result) -> None:
+        """Count a finished goal for diagnostics."""
+        self.goals['done' if result.success else 'failed'] += 1
+        self.goals['last'] = '' if result.success else result.reason
+        self.goals['sim'] += result.sim_time
+        self.goals['wall'] += result.wall_time
 
     def destroy_node(self) -> None:
         """Destroy the action server, close the world, destroy the node."""
