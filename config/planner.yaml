@@ -74,6 +74,10 @@
     scene_file: living_room
     seed: 0
     gui: false
+    # internal: the simulated arm in this process; external: any pick_place action server
+    # (sim_arm, a real robot). Longest wait for an external goal's result (0 = no limit).
+    arm: internal
+    goal_timeout: 300.0
     # Longest wait at an action boundary while the replanner plans a newer plan.
     replan_wait: 10.0
     max_retries: 1
@@ -82,3 +86,14 @@
     # Action journal, object poses, plans received (executor.sqlite3): as the replanner's.
     state_dir: ''
     household: default
+
+# The simulated arm as a pick_place action server (executor arm:=external; the launch file's
+# sim_arm:=true): the same world parameters as the executor's.
+/**/sim_arm:
+  ros__parameters:
+    sim: pybullet
+    scene_file: living_room
+    seed: 0
+    gui: false
+    fake_step_time: 0.05
+    publish_clock: true

@@ -1,5 +1,8 @@
 """Launch the household tidying graph: summarizer, semantic_gate, replanner and executor.
 
+With `sim_arm:=true` a fifth node, sim_arm, owns the simulated world and serves `pick_place`;
+the executor drives it as it would drive a real robot's action server.
+
 Arguments (`ros2 launch planner_pkg household.launch.py --show-args` lists them):
   params_file      parameter file keyed by node name (default: the installed planner.yaml)
   namespace        namespace of all four nodes and so of every topic and service, e.g.
@@ -11,6 +14,10 @@ Arguments (`ros2 launch planner_pkg household.launch.py --show-args` lists them)
   scene_file       scene under config/scenes/ or a path (planner.yaml: living_room)
   examples_file    example placements under config/examples/ or a path (planner.yaml:
                    living_room)
+  arm              internal (the simulated arm in the executor) or external (any pick_place
+                   action server: sim_arm:=true, or your robot's) (planner.yaml: internal)
+  sim_arm          true: also start the sim_arm node (the PyBullet world as the pick_place
+                   server) and run the executor with arm:=external (default: false)
   sim              pybullet or fake (planner.yaml: pybullet)
   gui              open the PyBullet GUI (planner.yaml: false)
   replan_wait      longest wait in seconds at an action boundary while replanning
@@ -39,18 +46,23 @@ from launch_ros.parameter_descriptions import ParameterValue
 from launch import LaunchDescription
 
 NODES = ('executor', 'replanner', 'semantic_gate', 'summarizer')
+SIM_ARM = 'sim_arm'
+WORLD = ('executor', SIM_ARM)   # the world's owner: the executor, or sim_arm with sim_arm:=true
 # Parameter arguments: name -> (type, the nodes that take it, description). Empty = not given.
 PARAMETER_ARGUMENTS = {
-    'use_sim_time': (bool, NODES, 'Follow /clock instead of the wall clock (true/false).'),
+    'use_sim_time': (bool, NODES + (SIM_ARM,),
+                     'Follow /clock instead of the wall clock (true/false).'),
+    'arm': (str, ('executor',), 'internal: the simulated arm in the executor; external: any '
+            'pick_place action server.'),
     'backend': (str, ('replanner', 'summarizer'), 'Planner and summary backend: auto, '
                 'embedding, gemini, openai, local, scripted, replay.'),
     'strategy': (str, ('replanner',), 'Prompting strategy: few_shot, self_consistency, cot, '
                  'iterative_cot, least_to_most.'),
-    'scene_file': (str, ('executor',), 'Scene under config/scenes/ or a path.'),
+    'scene_file': (str, WORLD, 'Scene under config/scenes/ or a path.'),
     'examples_file': (str, ('summarizer',), 'Example placements under config/examples/ or a '
                       'path.'),
-    'sim': (str, ('executor',), 'World of the executor: pybullet or fake.'),
-    'gui': (bool, ('executor',), 'Open the PyBullet GUI (true/false).'),
+    'sim': (str, WORLD, 'World of the executor: pybullet or fake.'),
+    'gui': (bool, WORLD, 'Open the PyBullet GUI (true/false).'),
     'replan_wait': (float, ('executor',), 'Longest wait (s) at an action boundary while the '
                     'replanner plans.'),
     'snapshot_dir': (str, ('executor',), 'Folder for a PNG after every step.'),
@@ -70,6 +82,9 @@ def generate_launch_description():
                               description="Namespace of every node, e.g. /robot1 ('' = root)."),
         DeclareLaunchArgument('log_level', default_value='info',
                               description='ROS log level of every node.'),
+        DeclareLaunchArgument('sim_arm', default_value='false', choices=['true', 'false'],
+                              description='true: also start sim_arm (the simulated world as '
+                              'the pick_place server) and run the executor with arm:=external.'),
     ]
     arguments += [
         DeclareLaunchArgument(name, default_value=NOT_GIVEN,
@@ -79,19 +94,22 @@ def generate_launch_description():
 
 
 def launch_nodes(context):
-    """Return the four nodes; only the parameter arguments given explicitly override the file.
+    """Return the nodes; only the parameter arguments given explicitly override the file.
 
     Runs when the launch arguments are known, so an argument left empty is left out and
     `params_file` keeps its value for that key.
     """
     given = {name for name in PARAMETER_ARGUMENTS
              if context.launch_configurations.get(name, NOT_GIVEN) != NOT_GIVEN}
+    sim_arm = context.launch_configurations.get('sim_arm', 'false') == 'true'
     log_args = ['--ros-args', '--log-level', LaunchConfiguration('log_level')]
     nodes = []
-    for executable in NODES:
+    for executable in NODES + ((SIM_ARM,) if sim_arm else ()):
         overrides = {name: ParameterValue(LaunchConfiguration(name), value_type=kind)
                      for name, (kind, receivers, _) in PARAMETER_ARGUMENTS.items()
                      if name in given and executable in receivers}
+        if sim_arm and executable == 'executor':
+            overrides['arm'] = 'external'   # sim_arm owns the world; the executor drives it
         parameters = [LaunchConfiguration('params_file')] + ([overrides] if overrides else [])
         nodes.append(Node(package='planner_pkg', executable=executable, name=executable,
                           namespace=LaunchConfiguration('namespace'), output='screen',

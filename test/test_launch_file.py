@@ -56,14 +56,18 @@ class LaunchConfiguration:
 
 
 class DeclareLaunchArgument:
-    def __init__(self, name, default_value=None, description=''):
+    def __init__(self, name, default_value=None, description='', choices=None):
         self.name, self.default_value, self.description = name, default_value, description
+        self.choices = choices
 
     def execute(self, context):
         if self.name not in context.launch_configurations:
             if self.default_value is None:
                 raise KeyError(f'required launch argument {self.name!r} not given')
             context.launch_configurations[self.name] = perform(self.default_value, context)
+        value = context.launch_configurations[self.name]
+        if self.choices is not None and value not in self.choices:  # launch's own check
+            raise ValueError(f'argument {self.name!r}: {value!r} is not one of {self.choices}')
         return []
 
 
@@ -108,7 +112,8 @@ class Node:
         for index, entry in enumerate(kw.get('parameters', [])):
             if isinstance(entry, dict):
                 path = os.path.join(folder, f'{kw["name"]}_{index}.yaml')
-                values = {name: v.evaluate(context) for name, v in entry.items()}
+                values = {name: v.evaluate(context) if isinstance(v, ParameterValue) else v
+                          for name, v in entry.items()}   # launch_ros takes plain values too
                 with open(path, 'w', encoding='utf-8') as out:
                     yaml.safe_dump({'/**': {'ros__parameters': values}}, out)
             else:
@@ -212,12 +217,13 @@ def test_every_argument_is_documented_and_used(launch):
     # every argument given explicitly reaches some node's command line
     given = {a.name: 'true' if a.name in ('use_sim_time', 'gui') else '7.5'
              if a.name == 'replan_wait' else f'/x_{a.name}' for a in declared}
+    given['sim_arm'] = 'false'
     _, _, nodes, _ = launch(given)
-    used = set()
+    used = {'sim_arm'} if 'sim_arm' in launch({'sim_arm': 'true'})[2] else set()  # a node
     for n in nodes.values():
         for entry in n.kwargs['parameters']:
             if isinstance(entry, dict):
-                used |= {v.value.name for v in entry.values()}
+                used |= {v.value.name for v in entry.values() if isinstance(v, ParameterValue)}
             else:
                 used.add(entry.name)
         used |= {a.name for a in n.kwargs['arguments'] if isinstance(a, LaunchConfiguration)}
@@ -229,7 +235,7 @@ def test_parameters_it_sets_are_declared_by_the_nodes_and_in_planner_yaml(launch
     module, _, _, _ = launch()
     with open(PLANNER_YAML, encoding='utf-8') as stream:
         config = yaml.safe_load(stream)
-    for name in NODE_NAMES:
+    for name in NODE_NAMES + ['sim_arm']:
         declared = set(node_params(name)) | {'use_sim_time'}
         for argument, (_, receivers, _) in module.PARAMETER_ARGUMENTS.items():
             if name in receivers:
@@ -298,3 +304,22 @@ def test_a_file_keyed_by_bare_node_names_reaches_the_root_namespace_only(launch,
     assert effective_parameters(nodes['executor'], context, tmp_path)[1]['sim'] == 'fake'
     _, _, nodes, context = launch({'params_file': mine, 'namespace': '/robot1'})
     assert 'sim' not in effective_parameters(nodes['executor'], context, tmp_path)[1]
+
+
+def test_sim_arm_true_adds_the_simulated_arm_and_the_executor_drives_it(launch, tmp_path):
+    _, _, nodes, context = launch({'params_file': PLANNER_YAML, 'sim': 'fake',
+                                   'scene_file': 'kitchen'})
+    assert 'sim_arm' not in nodes
+    assert effective_parameters(nodes['executor'], context, tmp_path)[1]['arm'] == 'internal'
+    _, _, nodes, context = launch({'params_file': PLANNER_YAML, 'sim_arm': 'true',
+                                   'sim': 'fake', 'scene_file': 'kitchen',
+                                   'namespace': '/robot1'})
+    assert sorted(nodes) == sorted(NODE_NAMES + ['sim_arm'])
+    assert nodes['sim_arm'].kwargs['executable'] == 'sim_arm'
+    where, arm = effective_parameters(nodes['sim_arm'], context, tmp_path)
+    assert where == '/robot1' and (arm['sim'], arm['scene_file']) == ('fake', 'kitchen')
+    assert arm['publish_clock'] is True   # planner.yaml's /**/sim_arm section reached it
+    _, executor = effective_parameters(nodes['executor'], context, tmp_path)
+    assert executor['arm'] == 'external'
+    with pytest.raises(ValueError, match='sim_arm'):
+        launch({'sim_arm': 'yes'})
