@@ -135,7 +135,9 @@ def test_two_namespaced_graphs_in_one_domain_do_not_cross_talk(tmp_path):
         assert max(p.revision for p in two.log['pref']) == 0
         assert [(p.revision, p.preference_revision) for p in two.log['plan']] == [(1, 0)]
         assert tidied(two, 'storage box')
-        assert two.log['done'] and all(d.plan_revision == 1 for d in two.log['done'])
+        # /action_done is volatile: the probe may have joined after /robot2's steps, so only
+        # what it did hear is checked (the latched scene above shows the steps were done).
+        assert all(d.plan_revision == 1 for d in two.log['done'])
         # Nothing of either robot in the root namespace.
         assert all(not entries for entries in graph.probe.log.values()), {
             k: len(v) for k, v in graph.probe.log.items()}

@@ -114,5 +114,5 @@ def test_sigusr1_prints_every_threads_stack_and_the_node_keeps_running(tmp_path)
             if child.poll() is None:
                 child.kill()
     dump = err.read_text()
-    assert 'most recent call first' in dump and 'spin_node' in dump, dump
+    assert 'most recent call first' in dump and 'run_node' in dump, dump  # building or spinning
     assert code == 0
