@@ -18,6 +18,7 @@ from planner_pkg.gate.words import (
     GENERIC_HEAD,
     MODAL_SUBJECTS,
     OBJECT_VERBS,
+    PRO_FORMS,
     PRONOUNS,
     RELATIVE,
     VERBS,
@@ -95,9 +96,9 @@ def resolve_ones(items: List[Item], previous: Optional[Sequence[Item]],
         return items
     out = []
     for item in items:
-        if 'one' in item.words or 'ones' in item.words:
+        if PRO_FORMS.intersection(item.words):
             head = previous[-1].head_word or 'item'
-            words = [head if w in ('one', 'ones') else w for w in item.words]
+            words = [head if w in PRO_FORMS else w for w in item.words]
             out.append(make_item(words, lexicon) or item)
         else:
             out.append(item)

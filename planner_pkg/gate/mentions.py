@@ -20,6 +20,7 @@ from planner_pkg.gate.words import (
     NEG_PREPS,
     NOT_PLACES,
     NP_STOP,
+    PRO_FORMS,
     PRONOUNS,
     RELATIONS,
     SIDE_WORDS,
@@ -148,7 +149,7 @@ def resolve_receptacle(words: Tuple[str, ...], previous: Optional[Tuple[str, ...
     """
     if not previous or tuple(stem(w) for w in words) in known:
         return words
-    if words[-1] in ('one', 'ones'):
+    if words[-1] in PRO_FORMS:
         return words[:-1] + previous[-1:]
     if all(w in SIDE_WORDS for w in words):
         return words + previous[-1:]

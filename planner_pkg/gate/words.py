@@ -21,6 +21,7 @@ NEG_PREPS = frozenset(tuple(phrase) for phrase in _CLASSES['neg_preps'])
 NEG_WORDS = frozenset(lexicon_data()['negations']) | frozenset(
     lexicon_data()['negative_pronouns'])
 DETERMINERS = frozenset(lexicon_data()['determiners'])
+PRO_FORMS = frozenset(lexicon_data()['pro_forms'])
 PRONOUNS = frozenset(_CLASSES['pronouns'])
 RELATIVE = frozenset(_CLASSES['relative'])
 VERBS = frozenset(_CLASSES['verbs'])

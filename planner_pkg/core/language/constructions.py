@@ -13,12 +13,14 @@ from __future__ import annotations
 
 from typing import Any, Optional, Sequence, Tuple
 
+from planner_pkg.core.language.lexicon import lexicon_data
 from planner_pkg.core.language.normalize import Normalized, Rewrite, words
 
 __all__ = ['not_corrections', 'receptacle_subjects', 'subordinate_asides',
            'where_references']
 
 _BREAKS = {',', ';', '.', '!', '?', 'and', 'then', 'but', 'while'}
+PRO_FORMS = frozenset(lexicon_data()['pro_forms'])
 
 
 def receptacle_subjects(edit: Any, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:
@@ -130,7 +132,7 @@ def _phrase(edit: Any, k: int) -> Tuple[int, int]:
     end = k + 1 if k < len(doc) and doc[k].pos_ == 'ADP' else k
     end += 1 if end < len(doc) and doc[end].pos_ == 'DET' else 0
     while end < len(doc) and edit.alive[end] and (doc[end].pos_ in _PHRASE - {'DET'}
-                                                   or edit.lower[end] in {'one', 'ones'}):
+                                                   or edit.lower[end] in PRO_FORMS):
         end += 1
     return k, end
 
@@ -154,7 +156,7 @@ def not_corrections(edit: Any, out: Normalized) -> None:
         wrong_head = doc[wrong_end - 1]
         if wrong_head.pos_ not in {'NOUN', 'PROPN'}:
             continue
-        if edit.lower[end - 1] in {'one', 'ones'}:
+        if edit.lower[end - 1] in PRO_FORMS:
             edit.replace[end - 1] = wrong_head.text
         elif edit.lemma[end - 1] != edit.lemma[wrong_end - 1]:
             continue

@@ -267,6 +267,9 @@ antonyms:
   - [paperback, hardcover]
   - [adult, kid]
 
+# Pro-forms that stand for a noun said before ("the big ones", "the bottom one").
+pro_forms: ["one", ones]
+
 # Head nouns that only mean "things" ("heavy stuff", "everything else").
 generic_nouns: [items, item, things, thing, stuff, objects, object, belongings, everything,
                 anything, ones, one, kinds, kind, types, type, sorts, pieces, piece]

@@ -28,6 +28,7 @@ from planner_pkg.core.offline.words import (
     MODALS,
     NEGATIONS,
     PART_BREAK,
+    PRO_FORMS,
     PRONOUNS,
     SENTENCE_END,
     SWAP_CUES,
@@ -136,9 +137,9 @@ def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rul
         category, parts, kind = _non_category(content, exclude, chosen)
         return Rule(category, receptacle, parts, kind, negative, examples, source)
     kind, content = _other_or_else(content)
-    if 'ones' in content or 'one' in content:
+    if PRO_FORMS.intersection(content):
         noun = _antecedent(previous)
-        content = [x for w in content for x in (noun if w in ('ones', 'one') else [w])]
+        content = [x for w in content for x in (noun if w in PRO_FORMS else [w])]
     content = [w for w in content if w not in PRONOUNS]
     if not content and kind == 'plain':
         return None
@@ -283,7 +284,7 @@ def _apposition(words: List[str]) -> List[str]:
 
     "ones" opening a second noun phrase right after a first one is that first noun.
     """
-    k = next((i for i, w in enumerate(words) if w in ('ones', 'one')), None)
+    k = next((i for i, w in enumerate(words) if w in PRO_FORMS), None)
     if k is None:
         return words
     d = next((i for i in range(k - 1, -1, -1) if words[i] in DETERMINERS), None)
