@@ -16,7 +16,8 @@ from setuptools import find_packages, setup
 PACKAGE = 'planner_pkg'
 HERE = os.path.dirname(os.path.abspath(__file__))
 
-NODES = ['summarizer', 'semantic_gate', 'replanner', 'executor', 'sim_arm', 'say', 'bringup']
+NODES = ['summarizer', 'semantic_gate', 'replanner', 'executor', 'sim_arm', 'say', 'bringup',
+         'console']
 CONSOLE_SCRIPTS = [f'{name} = planner_pkg.nodes.{name}:main' for name in NODES] + [
     'planner-demo = planner_pkg.tools.demo:main',
     'planner-eval = planner_pkg.evaluation.cli:main',

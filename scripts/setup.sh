@@ -136,4 +136,16 @@ grep -q 'AMENT_PREFIX_PATH' "$VENV/bin/activate" || cat >> "$VENV/bin/activate" 
 # planner_pkg: the ROS 2 wheels' ament index lives in the venv prefix
 export AMENT_PREFIX_PATH="$VIRTUAL_ENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}"
 ACT
+# The web console's browser test drives Debian's chromium (test/test_console_browser.py; it
+# skips with one message where chromium is missing). Installed where that is possible: root
+# with apt-get; anywhere else this says how and goes on.
+if ! command -v chromium >/dev/null && ! command -v chromium-browser >/dev/null; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+    say 'installing chromium (apt-get) for the console browser test'
+    { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; } \
+      > "$BUILD/chromium.log" 2>&1 || say "chromium not installed (log: $BUILD/chromium.log); the browser test will skip"
+  else
+    say 'chromium not installed (needs root and apt-get: apt-get install chromium); the browser test will skip'
+  fi
+fi
 say "ready: $VENV ($(du -sh "$VENV" | cut -f1))"

@@ -1,17 +1,17 @@
 """The console's model and panels, without ROS: step states, verdicts, diffs, bad input."""
 
 from planner_pkg.runtime.console_model import (
-    ConsoleModel,
     DONE,
     FAILED,
     IN_PROGRESS,
     PENDING,
+    RETRYING,
+    SUPERSEDED,
+    ConsoleModel,
     PlanInfo,
     PreferenceInfo,
-    RETRYING,
     StatusInfo,
     StepOutcome,
-    SUPERSEDED,
     Verdict,
 )
 from planner_pkg.runtime.console_view import (
@@ -93,6 +93,12 @@ def test_two_identical_requests_keep_their_own_answers():
     assert model.requests[0].verdict.request_id == 'ab-4'
     assert '**Verdict: rephrase**' in answer_markdown(model)
     assert 'No new plan revision (still revision 1)' in answer_markdown(model)
+    # /gate_decision before the answer, or after it: one timeline row per decision.
+    third = model.submit('again')
+    rows = len(model.events)
+    model.see_decision(Verdict('rejected', 'rate_limited', 'again', 'ab-7'))
+    model.answered(third.ticket, Verdict('rejected', 'rate_limited', 'again', 'ab-7'))
+    assert len(model.events) == rows + 1 and 'request #3' in model.events[-1].text
 
 
 def test_rejections_and_huge_input_are_shown_not_lost():

@@ -14,7 +14,7 @@ import threading
 import time
 from typing import Callable, Dict, List, Optional, Tuple
 
-from planner_pkg.runtime.plan_diff import diff_plans, format_diff, Step
+from planner_pkg.runtime.plan_diff import Step, diff_plans, format_diff
 
 # Step states, as the plan panel shows them.
 DONE = 'done'
@@ -139,17 +139,20 @@ class ConsoleModel:
     status: Optional[StatusInfo] = None
     requests: List[Request] = field(default_factory=list)
     events: List[Event] = field(default_factory=list)
-    seen_ids: Dict[str, Verdict] = field(default_factory=dict)
+    seen_ids: Dict[str, Event] = field(default_factory=dict)   # request id -> its row
     placements: Dict[str, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
+        """Add the lock and the start time."""
         self.lock = threading.RLock()
         self.started = self.clock()
 
     # -- what the graph says ------------------------------------------------------------
 
-    def _event(self, text: str) -> None:
-        self.events.append(Event(self.clock() - self.started, text))
+    def _event(self, text: str) -> Event:
+        event = Event(self.clock() - self.started, text)
+        self.events.append(event)
+        return event
 
     def see_plan(self, plan: PlanInfo) -> bool:
         """Record a plan revision; return False when it was known already."""
@@ -199,16 +202,16 @@ class ConsoleModel:
         with self.lock:
             if verdict.request_id and verdict.request_id in self.seen_ids:
                 return  # the submit_request answer came first: the same decision
-            if verdict.request_id:
-                self.seen_ids[verdict.request_id] = verdict
             waiting = next((r for r in self.requests if r.route == 'user_feedback'
                             and r.verdict is None and r.text.strip() == verdict.text.strip()),
                            None)
             if waiting is not None:
                 waiting.verdict = verdict
-            self._event(f'gate: {verdict.decision} ({verdict.reason}) for '
-                        f'"{shown(verdict.text, 80)}"'
-                        + (f' [{verdict.request_id}]' if verdict.request_id else ''))
+            event = self._event(f'gate: {verdict.decision} ({verdict.reason}) for '
+                                f'"{shown(verdict.text, 80)}"'
+                                + (f' [{verdict.request_id}]' if verdict.request_id else ''))
+            if verdict.request_id:
+                self.seen_ids[verdict.request_id] = event
 
     # -- the console's own requests -----------------------------------------------------
 
@@ -226,12 +229,17 @@ class ConsoleModel:
         with self.lock:
             request = self.requests[ticket - 1]
             request.verdict = verdict
-            if verdict.request_id:
-                self.seen_ids[verdict.request_id] = verdict
             plan = (f', plan revision {verdict.plan_revision}' if verdict.plan_revision
                     else '')
-            self._event(f'gate: {verdict.decision} ({verdict.reason}) for request '
-                        f'#{ticket} [{verdict.request_id}]{plan}')
+            text = (f'gate: {verdict.decision} ({verdict.reason}) for request #{ticket} '
+                    f'[{verdict.request_id}]{plan}')
+            row = self.seen_ids.get(verdict.request_id) if verdict.request_id else None
+            if row is not None:
+                row.text = text  # /gate_decision came first: one row for one decision
+            else:
+                row = self._event(text)
+            if verdict.request_id:
+                self.seen_ids[verdict.request_id] = row
 
     def failed(self, ticket: int, why: str) -> None:
         """Record that request `ticket` could not be sent or answered."""

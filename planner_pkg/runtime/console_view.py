@@ -6,12 +6,12 @@ from collections import Counter
 from typing import List
 
 from planner_pkg.runtime.console_model import (
-    ConsoleModel,
     MARKS,
-    Request,
-    shown,
     SUPERSEDED,
     TIMELINE_ROWS,
+    ConsoleModel,
+    Request,
+    shown,
 )
 
 

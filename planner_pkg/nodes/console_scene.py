@@ -1,0 +1,182 @@
+"""The console's 3D scene on viser: the robot, and what `scene_markers` shows.
+
+The Panda comes from `robot_description` and is posed by `joint_states`; receptacles, objects,
+labels and plan arrows come from `scene_markers`.
+
+The robot is drawn from its URDF with `viser.extras.ViserUrdf` (on yourdfpy). The URDF's mesh
+references are absolute `file://` paths on the simulator's host; where they cannot be read (a
+console on another host) the links are drawn as a stick figure from the URDF's own kinematics
+at the received joint positions, so the arm still moves on the page.
+"""
+
+from __future__ import annotations
+
+import io
+import logging
+import threading
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+LOG = logging.getLogger(__name__)
+
+# visualization_msgs/Marker constants (the message's own, repeated to keep this module light)
+ARROW, CUBE, SPHERE, CYLINDER, TEXT_VIEW_FACING = 0, 1, 2, 3, 9
+ADD, DELETE, DELETEALL = 0, 2, 3
+ROBOT_ROOT = '/robot'
+MARKER_ROOT = '/markers'
+
+
+def _file_path(fname: str) -> str:
+    """Return the local path of a URDF mesh reference (`file://` stripped; yourdfpy's hook)."""
+    return fname[len('file://'):] if fname.startswith('file://') else fname
+
+
+class RobotView:
+    """The Panda in the viser scene, posed by the latest joint positions."""
+
+    def __init__(self, server: Any) -> None:
+        self.server = server
+        self.urdf: Any = None
+        self.view: Any = None
+        self.mode = 'waiting for robot_description'
+        self._lock = threading.Lock()
+        self._latest: Dict[str, float] = {}
+        self._dirty = False
+        self._sticks: Any = None
+
+    def load(self, urdf_text: str) -> str:
+        """Build the robot from URDF text; return how it is drawn ('meshes' or 'links')."""
+        from viser.extras import ViserUrdf
+        import yourdfpy
+
+        urdf = yourdfpy.URDF.load(io.StringIO(urdf_text), filename_handler=_file_path,
+                                  build_scene_graph=True, load_meshes=True)
+        meshes = urdf.scene is not None and len(urdf.scene.geometry) > 0
+        if self.view is not None:
+            self.view.remove()
+        self.urdf = urdf
+        self.view = ViserUrdf(self.server, urdf, root_node_name=ROBOT_ROOT,
+                              load_meshes=meshes)
+        self.mode = 'meshes' if meshes else 'links (meshes not readable on this host)'
+        with self._lock:
+            self._dirty = True
+        self.apply()
+        return self.mode
+
+    def set_joints(self, names: Sequence[str], positions: Sequence[float]) -> None:
+        """Remember the newest joint positions (applied by `apply`)."""
+        with self._lock:
+            self._latest.update(zip(names, (float(p) for p in positions)))
+            self._dirty = True
+
+    def joint_positions(self) -> Dict[str, float]:
+        """Return the newest joint positions received."""
+        with self._lock:
+            return dict(self._latest)
+
+    def apply(self) -> bool:
+        """Pose the robot at the newest joint positions; return False when nothing changed."""
+        with self._lock:
+            if not self._dirty or self.view is None:
+                return False
+            self._dirty = False
+            latest = dict(self._latest)
+        names = self.view.get_actuated_joint_names()
+        cfg = np.array([latest.get(name, 0.0) for name in names])
+        self.view.update_cfg(cfg)
+        if not self.mode.startswith('meshes'):
+            self._draw_sticks()
+        return True
+
+    def _draw_sticks(self) -> None:
+        """Draw each joint as a segment from its parent link's origin to its child's."""
+        urdf = self.urdf
+        segments = []
+        for joint in urdf.joint_map.values():
+            a = urdf.get_transform(joint.parent, urdf.base_link)[:3, 3]
+            b = urdf.get_transform(joint.child, urdf.base_link)[:3, 3]
+            segments.append((a, b))
+        if segments:
+            self._sticks = self.server.scene.add_line_segments(
+                f'{ROBOT_ROOT}/links', np.array(segments, dtype=np.float32),
+                colors=(230, 230, 230), thickness=0.03)
+
+
+def _rgb(color: Any) -> Tuple[Tuple[int, int, int], Optional[float]]:
+    """Return a marker colour as viser's RGB bytes and an opacity (None: opaque)."""
+    rgb = tuple(int(round(255 * max(0.0, min(1.0, c)))) for c in (color.r, color.g, color.b))
+    alpha = float(color.a) if color.a else 1.0
+    return rgb, (None if alpha >= 0.999 else alpha)  # type: ignore[return-value]
+
+
+def _pose(marker: Any) -> Dict[str, Any]:
+    p, q = marker.pose.position, marker.pose.orientation
+    wxyz = (q.w, q.x, q.y, q.z) if (q.w, q.x, q.y, q.z) != (0, 0, 0, 0) else (1, 0, 0, 0)
+    return {'position': (p.x, p.y, p.z), 'wxyz': wxyz}
+
+
+class MarkerView:
+    """`visualization_msgs/MarkerArray` drawn in viser, one scene node per (ns, id)."""
+
+    def __init__(self, server: Any) -> None:
+        self.server = server
+        self.handles: Dict[Tuple[str, int], Any] = {}
+        self.labels: Dict[str, str] = {}   # scene name -> label text (what the page shows)
+
+    def apply(self, markers: Sequence[Any]) -> int:
+        """Apply the markers in order (DELETEALL, DELETE, ADD/MODIFY); return how many drawn."""
+        for marker in markers:
+            key = (marker.ns, int(marker.id))
+            if marker.action == DELETEALL:
+                self.clear()
+            elif marker.action == DELETE:
+                self._remove(key)
+            else:
+                self._remove(key)
+                handle = self._add(marker, f'{MARKER_ROOT}/{marker.ns or "default"}/'
+                                           f'{int(marker.id)}')
+                if handle is not None:
+                    self.handles[key] = handle
+        return len(self.handles)
+
+    def clear(self) -> None:
+        """Remove every marker drawn."""
+        for key in list(self.handles):
+            self._remove(key)
+
+    def _remove(self, key: Tuple[str, int]) -> None:
+        handle = self.handles.pop(key, None)
+        if handle is not None:
+            self.labels.pop(handle.name, None)
+            handle.remove()
+
+    def _add(self, marker: Any, name: str) -> Any:
+        scene = self.server.scene
+        rgb, opacity = _rgb(marker.color)
+        s = marker.scale
+        if marker.type == CUBE:
+            return scene.add_box(name, color=rgb, dimensions=(s.x, s.y, s.z), opacity=opacity,
+                                 **_pose(marker))
+        if marker.type == SPHERE:
+            return scene.add_icosphere(name, radius=0.5, scale=(s.x, s.y, s.z), color=rgb,
+                                       opacity=opacity, **_pose(marker))
+        if marker.type == CYLINDER:
+            return scene.add_cylinder(name, radius=0.5, height=1.0, scale=(s.x, s.y, s.z),
+                                      color=rgb, opacity=opacity, **_pose(marker))
+        if marker.type == TEXT_VIEW_FACING:
+            self.labels[name] = marker.text
+            return scene.add_label(name, marker.text, **_pose(marker))
+        if marker.type == ARROW and len(marker.points) >= 2:
+            a, b = marker.points[0], marker.points[1]
+            points = np.array([[[a.x, a.y, a.z], [b.x, b.y, b.z]]], dtype=np.float32)
+            return scene.add_arrows(name, points, colors=rgb, shaft_radius=max(s.x, 0.005) / 2,
+                                    head_radius=max(s.y, 0.01) / 2,
+                                    head_length=max(s.z, 0.02), **_pose(marker))
+        LOG.debug('marker type %s of %s not drawn', marker.type, name)
+        return None
+
+
+def label_texts(view: MarkerView) -> List[str]:
+    """Return the texts of the labels on the scene, sorted."""
+    return sorted(view.labels.values())

@@ -1,0 +1,132 @@
+"""The web console in a real browser: Debian's chromium driven by Playwright for Python.
+
+The real graph (executor with the in-memory world, replanner and summarizer on the scripted
+backend, the gate) and the console run as processes, with a stand-in for the world-state
+topics (test/console_world.py) until the executor publishes them itself. The test opens the
+page, waits for the 3D scene (a WebGL canvas) and the plan, sends a conflicting request with
+the Send button and reads the verdict `new`, the new plan revision and its diff off the page,
+sees the arm put the toys on the shelf (/scene), then a rephrasing (`rephrase`, no new
+revision) and an empty request (rejected, `empty`). It saves a screenshot and prints its path
+(set PLANNER_CONSOLE_SCREENSHOT to choose it, e.g. docs/console.png).
+
+Needs `apt-get install chromium` (scripts/setup.sh does it where it can) and the `playwright`
+package (requirements.txt); without chromium the module is skipped with one message.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import socket
+import subprocess
+import sys
+
+import pytest
+import rosenv
+from test_graph_loop import REQUEST_SHELF, TOYS, Graph, latest_scene, scripted_file
+
+CHROMIUM = shutil.which('chromium') or shutil.which('chromium-browser')
+if CHROMIUM is None:
+    pytest.skip('the browser test needs Chromium: apt-get install chromium (Debian package '
+                '`chromium`; scripts/setup.sh installs it when run as root)',
+                allow_module_level=True)
+sync_api = pytest.importorskip('playwright.sync_api', reason='pip install playwright '
+                               '(requirements.txt)')
+pytestmark = pytest.mark.ros
+
+CHROMIUM_ARGS = ['--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--no-sandbox']
+WEBGL_CANVAS = """() => {
+    for (const c of document.querySelectorAll('canvas')) {
+        if (c.width > 0 && (c.getContext('webgl2') || c.getContext('webgl'))) return true;
+    }
+    return false;
+}"""
+WAIT_MS = 90_000
+
+
+def free_port() -> int:
+    with socket.socket() as sock:
+        sock.bind(('127.0.0.1', 0))
+        return sock.getsockname()[1]
+
+
+def start_world(graph: Graph) -> None:
+    """Start the world-state stand-in as one more process of the graph."""
+    log = open(os.path.join(graph.folder, 'console_world.log'), 'w', encoding='utf-8')
+    graph.procs['console_world'] = subprocess.Popen(
+        [sys.executable, os.path.join(rosenv.REPO, 'test', 'console_world.py')],
+        env=rosenv.child_env(graph.domain), stdout=log, stderr=subprocess.STDOUT)
+
+
+def console_log(graph: Graph) -> str:
+    with open(os.path.join(graph.folder, 'console.log'), encoding='utf-8') as stream:
+        return stream.read()
+
+
+def send(page, text: str) -> None:
+    box = page.locator('textarea').first
+    box.fill(text)
+    page.get_by_role('button', name='Send').click()
+
+
+def answer_of(page, ticket: int):
+    """Return the locator of the answer panel once it shows request `ticket`."""
+    body = page.locator('body')
+    sync_api.expect(body).to_contain_text(f'Request #{ticket}', timeout=WAIT_MS)
+    return body
+
+
+def test_console_in_a_browser(tmp_path):
+    graph = Graph(str(tmp_path))
+    port = free_port()
+    browser = None
+    try:
+        graph.start_graph(scripted_file(graph.folder), step_time=1.0)
+        start_world(graph)
+        graph.start('console', port=str(port))
+        graph.wait_up('console', 'console_world', 'semantic_gate', timeout=90)
+        graph.spin_until(lambda: graph.probe.log['plan'], 90, 'the first plan')
+        with sync_api.sync_playwright() as play:
+            browser = play.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+            page = browser.new_page(viewport={'width': 1400, 'height': 900})
+            page.goto(f'http://127.0.0.1:{port}/', timeout=WAIT_MS)
+            page.wait_for_function(WEBGL_CANVAS, timeout=WAIT_MS)
+            body = page.locator('body')
+            sync_api.expect(body).to_contain_text('Plan revision 1', timeout=WAIT_MS)
+            sync_api.expect(body).to_contain_text('toy car →', timeout=WAIT_MS)
+            sync_api.expect(body).to_contain_text('Original summary', timeout=WAIT_MS)
+
+            # A conflicting request: verdict new, a new plan revision and its diff.
+            send(page, REQUEST_SHELF)
+            body = answer_of(page, 1)
+            sync_api.expect(body).to_contain_text('Verdict: new', timeout=WAIT_MS)
+            sync_api.expect(body).to_contain_text('New plan revision 2 against revision 1',
+                                                  timeout=WAIT_MS)
+            sync_api.expect(body).to_contain_text('toy car: storage box -> shelf',
+                                                  timeout=WAIT_MS)
+            graph.spin_until(lambda: graph.probe.log['scene'] and all(
+                latest_scene(graph.probe).get(toy) == 'shelf' for toy in TOYS), 90,
+                'the arm to put the toys on the shelf')
+            assert [p.revision for p in graph.probe.log['plan']][-1] == 2
+
+            # The same wish again, reworded: rephrase, no new revision.
+            send(page, 'The toys go on the shelf.')
+            body = answer_of(page, 2)
+            sync_api.expect(body).to_contain_text('Verdict: rephrase', timeout=WAIT_MS)
+            sync_api.expect(body).to_contain_text('No new plan revision (still revision 2)',
+                                                  timeout=WAIT_MS)
+
+            # An empty request: the gate's reason, and the console is still up.
+            send(page, '')
+            body = answer_of(page, 3)
+            sync_api.expect(body).to_contain_text('Verdict: rejected (empty)', timeout=WAIT_MS)
+            sync_api.expect(body).to_contain_text('Nothing changed; your text is still in '
+                                                  'the box', timeout=WAIT_MS)
+            shot = os.environ.get('PLANNER_CONSOLE_SCREENSHOT') or str(tmp_path / 'console.png')
+            page.screenshot(path=shot)
+            print(f'console screenshot: {os.path.abspath(shot)}')
+        assert [p.revision for p in graph.probe.log['plan']][-1] == 2, 'rephrase replanned'
+        log = console_log(graph)
+        assert 'robot drawn from robot_description (meshes)' in log, log
+    finally:
+        graph.stop_cleanly()
