@@ -21,6 +21,7 @@ from planner_pkg.nodes.common import (
     stopped_by_signal,
     wants_help,
 )
+from planner_pkg.nodes.console_process import console_options, start_console, stop_console
 from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import bridge_logging, quiet_libraries
 
@@ -80,13 +81,21 @@ def destroy_nodes(nodes: Dict[str, Node]) -> None:
 def main(args=None) -> None:
     """Run the whole graph in this process until Ctrl-C."""
     if wants_help(args, 'bringup', 'the summarizer, semantic_gate, replanner and executor in '
-                  'one process (MultiThreadedExecutor), configured by config/planner.yaml'):
+                  'one process (MultiThreadedExecutor), configured by config/planner.yaml, '
+                  'and the web console in a process of its own (console:=false: without it; '
+                  'console_port:=N, default 8080)'):
         return
+    try:
+        wanted, port, argv = console_options(sys.argv[1:] if args is None else args)
+    except ValueError as exc:
+        print(f'bringup: {exc}', file=sys.stderr)
+        raise SystemExit(EXIT_BAD_START) from None
     quiet_libraries()
-    rclpy.init(args=graph_args(args))
+    rclpy.init(args=graph_args(argv))
     bridge_logging({'': rclpy.logging.get_logger('bringup')})
     nodes: Dict[str, Node] = {}
     executor = MultiThreadedExecutor(num_threads=4 + SERVICE_THREADS)
+    console = None
     try:
         try:
             nodes = build_nodes()
@@ -95,8 +104,11 @@ def main(args=None) -> None:
             raise SystemExit(EXIT_BAD_START) from None
         for node in nodes.values():
             executor.add_node(node)
-        nodes['executor'].get_logger().info('bringup: graph running; send requests with '
-                                            '`say "..."`; Ctrl-C to stop')
+        if wanted:
+            console = start_console(argv, port)
+        where = f'the console (http://127.0.0.1:{port}) or ' if wanted else ''
+        nodes['executor'].get_logger().info(f'bringup: graph running; send requests with '
+                                            f'{where}`say "..."`; Ctrl-C to stop')
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
@@ -104,6 +116,7 @@ def main(args=None) -> None:
         if not stopped_by_signal(executor.context):  # a take interrupted by Ctrl-C is clean
             raise
     finally:
+        stop_console(console)
         executor.shutdown(timeout_sec=1.0)
         destroy_nodes(nodes)
         rclpy.try_shutdown()

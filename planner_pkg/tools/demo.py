@@ -11,7 +11,9 @@ It prints a readable timeline and writes a run folder: `timeline.json`, `steps/*
 snapshot after every step), `final_front.png` / `final_top.png`, `summary.json` and
 `summary.md` (where every object ended versus the final preference). The exit code is 0 only
 when every object ends where the final preference wants it and both scripted checks held.
-`--interactive` runs the graph until Ctrl-C instead, for requests sent with `say`.
+`--interactive` runs the graph until Ctrl-C instead, for requests sent with `say` or typed into
+the web console, which both modes start in a process of its own (http://127.0.0.1:8080;
+`console:=false` leaves it out, `console_port:=N` moves it).
 """
 
 from __future__ import annotations
@@ -49,6 +51,7 @@ from planner_pkg.nodes.common import (
     TOPIC_PREFERENCE,
     TOPIC_STATUS,
 )
+from planner_pkg.nodes.console_process import console_options, start_console, stop_console
 from planner_pkg.nodes.conversions import steps_of
 from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import quiet_libraries
@@ -310,10 +313,20 @@ def finish_run(user: 'DemoUser', nodes: Dict[str, Node], script: Dict[str, Any],
     return ok
 
 
+def _start_console(raw: List[str], port: int, folder: str):
+    """Start the web console as a child process logging into the run folder."""
+    log = open(os.path.join(folder, 'console.log'), 'w', encoding='utf-8')
+    print(f'console: http://127.0.0.1:{port} (log: {log.name})', flush=True)
+    return start_console(raw, port, log)
+
+
 def main(args=None) -> None:
     """Run the demo (or the interactive graph); exit 0 only on a satisfied final state."""
-    argv = remove_ros_args(list(sys.argv if args is None else args))
-    options = parse_args(argv[1:] if args is None else argv)
+    try:
+        want_console, port, raw = console_options(sys.argv[1:] if args is None else args)
+    except ValueError as exc:
+        sys.exit(f'planner-demo: {exc}')
+    options = parse_args(remove_ros_args(raw))
     examples_path = config_path(options.examples, 'examples')
     spec = load_examples(examples_path)
     script = spec['demo']
@@ -322,8 +335,8 @@ def main(args=None) -> None:
     steps_dir = '' if skip_steps else os.path.join(folder, 'steps')
     os.makedirs(folder, exist_ok=True)
     state_dir = os.path.abspath(options.state_dir or os.path.join(folder, 'state'))
-    ros_args = graph_args(args, extra=_ros_overrides(options, examples_path, spec['scene'],
-                                                     steps_dir, state_dir))
+    ros_args = graph_args(raw, extra=_ros_overrides(options, examples_path, spec['scene'],
+                                                    steps_dir, state_dir))
     started = time.monotonic()
     quiet_libraries()
     rclpy.init(args=ros_args)
@@ -332,12 +345,15 @@ def main(args=None) -> None:
     nodes: Dict[str, Node] = {}
     code = 1
     spinner: Optional[threading.Thread] = None
+    console = None
     try:
         user = DemoUser(timeline)
         executor.add_node(user)
         nodes = build_nodes()
         for node in nodes.values():
             executor.add_node(node)
+        if want_console:
+            console = _start_console(raw, port, folder)
         if options.interactive:
             print('interactive: the graph runs until Ctrl-C; try  say "put the toys on the '
                   'shelf"', flush=True)
@@ -356,6 +372,7 @@ def main(args=None) -> None:
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 0 if options.interactive else 130
     finally:
+        stop_console(console)
         executor.shutdown(timeout_sec=1.0)
         destroy_nodes(nodes)
         rclpy.try_shutdown()
