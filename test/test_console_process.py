@@ -2,7 +2,7 @@
 
 import pytest
 
-from planner_pkg.nodes.console_process import console_options, DEFAULT_PORT, ros_arguments
+from planner_pkg.nodes.console_process import DEFAULT_PORT, console_options, ros_arguments
 
 
 def test_console_is_on_by_default_and_its_tokens_are_taken_out():

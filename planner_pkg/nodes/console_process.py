@@ -8,6 +8,7 @@ line turns it off, `console_port:=N` moves it (default 8080).
 from __future__ import annotations
 
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -55,10 +56,18 @@ def ros_arguments(argv: Sequence[str]) -> List[str]:
     return out
 
 
+# The console is a viewer: on a busy machine the graph's nodes go first (`nice`).
+NICE = 10
+
+
 def start_console(argv: Sequence[str], port: int, log: Optional[IO] = None,
                   extra: Sequence[str] = ()) -> subprocess.Popen:
-    """Start `console` with the caller's ROS arguments (so its namespace), on `port`."""
-    cmd = [sys.executable, '-m', 'planner_pkg.nodes.console', '--ros-args',
+    """Start `console` with the caller's ROS arguments (so its namespace), on `port`.
+
+    It runs at a lower CPU priority (`nice -n NICE`, where `nice` exists).
+    """
+    nice = ['nice', '-n', str(NICE)] if shutil.which('nice') else []
+    cmd = [*nice, sys.executable, '-m', 'planner_pkg.nodes.console', '--ros-args',
            *ros_arguments(argv), *extra, '-p', f'port:={port}']
     return subprocess.Popen(cmd, env=dict(os.environ), stdout=log, stderr=subprocess.STDOUT
                             if log is not None else None, start_new_session=True)
