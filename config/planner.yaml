@@ -83,6 +83,16 @@
     max_retries: 1
     snapshot_dir: ''
     fake_step_time: 0.05
+    # arm:=internal: the world state for RViz, viser and rosbag (docs/INTERFACES.md, "World state"): joint_states
+    # and tf Hz, most scene_markers Hz, camera/image Hz (0 = off; benchmarks set 0), the
+    # camera's size and vertical field of view, a prefix for every TF frame but world.
+    joint_state_rate: 25.0
+    marker_rate: 5.0
+    camera_rate: 2.0
+    camera_width: 320
+    camera_height: 240
+    camera_fov: 50.0
+    frame_prefix: ''
     # Action journal, object poses, plans received (executor.sqlite3): as the replanner's.
     state_dir: ''
     household: default
@@ -97,3 +107,13 @@
     gui: false
     fake_step_time: 0.05
     publish_clock: true
+    # World state for RViz, viser and rosbag (docs/INTERFACES.md, "World state"): joint_states
+    # and tf Hz, most scene_markers Hz, camera/image Hz (0 = off; benchmarks set 0), the
+    # camera's size and vertical field of view, a prefix for every TF frame but world.
+    joint_state_rate: 25.0
+    marker_rate: 5.0
+    camera_rate: 2.0
+    camera_width: 320
+    camera_height: 240
+    camera_fov: 50.0
+    frame_prefix: ''

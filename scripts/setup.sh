@@ -4,7 +4,8 @@
 #   1. the venv itself (Python 3.11 unless PLANNER_PYTHON says otherwise)
 #   2. torch==2.13.0 (CPU build), before anything that depends on torch
 #   3. every other dependency, pinned by constraints.txt
-#   4. the interface package planner_msgs (msg_defs/) built with CMake into the venv prefix
+#   4. the interface package planner_msgs (msg_defs/) built with CMake into the venv prefix,
+#      and tf2_msgs (tf2_defs/: TFMessage only; no wheel exists) unless the environment has it
 #   5. planner_pkg itself, plus AMENT_PREFIX_PATH for every venv Python process
 # One script for every CI leg (see the Makefile); the environment chooses the leg:
 #   PLANNER_VENV    the venv folder (default .venv)
@@ -88,27 +89,49 @@ if ! fresh deps "$deps"; then
   "${PIP[@]}" install --no-deps -r requirements/models.txt
   say "installing dependencies (pinned by ${PINS#$ROOT/})"
   "${PIP[@]}" install -r "$REQS" -c "$PINS"
-  rm -f "$STAMPS/msgs"
+  rm -f "$STAMPS/msgs" "$STAMPS/tf2"
   mark deps "$deps"
 fi
 
 BUILD=build/$(basename "$VENV")
 mkdir -p "$BUILD"
 export AMENT_PREFIX_PATH=$VENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}
+# build_msgs NAME SOURCE: build an ament_cmake interface package with rosidl into the venv.
+build_msgs() {
+  local name=$1 src=$2 log=$BUILD/$1.log
+  # The ROS wheels' CMake exports name their build image's include paths; point them here.
+  "$VENV/bin/python" scripts/fix_ros_wheel_cmake.py
+  say "building $name into the venv (ROS 2 $DISTRO; log: $log)"
+  rm -rf "${BUILD:?}/$name"
+  cmake -S "$src" -B "$BUILD/$name" -DCMAKE_INSTALL_PREFIX="$VENV" \
+    -DCMAKE_PREFIX_PATH="$VENV" -DBUILD_TESTING=OFF -DPython3_EXECUTABLE="$VENV/bin/python" \
+    > "$log" 2>&1 || { tail -30 "$log" >&2; exit 1; }
+  cmake --build "$BUILD/$name" -j "$(nproc)" >> "$log" 2>&1 || { tail -30 "$log" >&2; exit 1; }
+  cmake --install "$BUILD/$name" >> "$log" 2>&1
+}
 msgs=$(digest msg_defs/CMakeLists.txt msg_defs/package.xml msg_defs/msg/*.msg msg_defs/srv/*.srv \
   msg_defs/action/*.action)
 if [ "$DISTRO" != none ] && { ! fresh msgs "$msgs" || [ ! -d "$VENV/share/planner_msgs" ]; }; then
-  # The ROS wheels' CMake exports name their build image's include paths; point them here.
-  "$VENV/bin/python" scripts/fix_ros_wheel_cmake.py
-  say "building planner_msgs into the venv (ROS 2 $DISTRO; log: $BUILD/planner_msgs.log)"
-  rm -rf "$BUILD/planner_msgs"
-  cmake -S msg_defs -B "$BUILD/planner_msgs" -DCMAKE_INSTALL_PREFIX="$VENV" \
-    -DCMAKE_PREFIX_PATH="$VENV" -DBUILD_TESTING=OFF -DPython3_EXECUTABLE="$VENV/bin/python" \
-    > "$BUILD/planner_msgs.log" 2>&1 || { tail -30 "$BUILD/planner_msgs.log" >&2; exit 1; }
-  cmake --build "$BUILD/planner_msgs" -j "$(nproc)" >> "$BUILD/planner_msgs.log" 2>&1 \
-    || { tail -30 "$BUILD/planner_msgs.log" >&2; exit 1; }
-  cmake --install "$BUILD/planner_msgs" >> "$BUILD/planner_msgs.log" 2>&1
+  build_msgs planner_msgs msg_defs
   mark msgs "$msgs"
+fi
+
+# tf2_msgs has no wheel on PyPI: build its TFMessage (the upstream definition) the same way,
+# unless the environment already has a tf2_msgs of its own (a sourced distro).
+tf2_elsewhere() {
+  local p prefixes
+  IFS=: read -ra prefixes <<< "${AMENT_PREFIX_PATH:-}"
+  for p in "${prefixes[@]}"; do
+    [ "$p" != "$VENV" ] && [ -f "$p/share/tf2_msgs/package.xml" ] && return 0
+  done
+  return 1
+}
+tf2=$(digest tf2_defs/CMakeLists.txt tf2_defs/package.xml tf2_defs/msg/*.msg)
+if [ "$DISTRO" != none ] && tf2_elsewhere; then
+  say 'tf2_msgs: the environment has its own (not built)'
+elif [ "$DISTRO" != none ] && { ! fresh tf2 "$tf2" || [ ! -d "$VENV/share/tf2_msgs" ]; }; then
+  build_msgs tf2_msgs tf2_defs
+  mark tf2 "$tf2"
 fi
 
 # A regular (not editable) install: setuptools' editable wheels skip data_files, and the

@@ -8,7 +8,8 @@ import xml.etree.ElementTree as ET
 import pytest
 from rosenv import REPO
 
-PACKAGE_XMLS = ['package.xml', os.path.join('msg_defs', 'package.xml')]
+PACKAGE_XMLS = ['package.xml', os.path.join('msg_defs', 'package.xml'),
+                os.path.join('tf2_defs', 'package.xml')]
 
 
 def test_ruff_is_clean():

@@ -10,7 +10,8 @@ plan never cancels a goal (cancel is for shutdown only). After each step it publ
 The arm (`arm` parameter):
 - `internal` (default): the simulated world (sim_bridge, `sim` and the world parameters of
   `sim_arm`) is built in this process and driven through the same `WorldArm` the `sim_arm`
-  node serves as the `pick_place` action; this node owns the world and publishes /scene.
+  node serves as the `pick_place` action; this node owns the world and publishes /scene and
+  the world-state topics (`world_state`: joint_states, tf, scene_markers, camera, ...).
 - `external`: any `pick_place` action server (`sim_arm`, a real robot's); the world's owner
   publishes /scene, which this node follows (and each result's `final_location`).
 
@@ -53,6 +54,7 @@ from planner_pkg.nodes.diagnostics import Diagnostics
 from planner_pkg.nodes.health import executor_parts
 from planner_pkg.nodes.parameters import ParamSpec, declare_parameters, state_folder, state_params
 from planner_pkg.nodes.world_setup import WORLD_PARAMS, make_world
+from planner_pkg.nodes.world_state import WORLD_STATE_PARAMS, WorldState
 from planner_pkg.runtime.arm import ArmGoal, ArmResult, SceneMirror, WorldArm
 from planner_pkg.runtime.journal import ActionJournal
 from planner_pkg.runtime.sequencer import NextStep, StepSequencer
@@ -75,7 +77,8 @@ PARAMS = [
               '(then the replanner plans around it).', low=0, high=100, live=True),
     ParamSpec('snapshot_dir', '', 'Folder for a PNG snapshot after every step ("" = none; '
               'arm:=internal only).', live=True),
-] + state_params('action journal, object poses, plans received: executor.sqlite3')
+] + WORLD_STATE_PARAMS + state_params(
+    'action journal, object poses, plans received: executor.sqlite3')
 
 __all__ = ['ExecutorNode', 'make_world', 'PARAMS']
 
@@ -94,6 +97,7 @@ class ExecutorNode(Node):
         self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
         self.external = self.params['arm'] == 'external' and world is None
         self.action_arm = None
+        self.world_state: Optional[WorldState] = None
         if self.external:
             from planner_pkg.nodes.arm_client import ActionArm
 
@@ -121,6 +125,7 @@ class ExecutorNode(Node):
         else:
             self._restore()
             self.publish_scene()
+            self.world_state = WorldState(self, self.world, self.params)
             self.get_logger().info(
                 f'world ready ({self.params["sim"]}): {len(self.world.object_names)} objects, '
                 f'receptacles {", ".join(self.world.receptacle_names)}')
@@ -267,6 +272,8 @@ class ExecutorNode(Node):
                                         nxt.index))
         self.steps_done += 1
         self._snapshot(nxt)
+        if self.world_state is not None:
+            self.world_state.refresh()   # where things came to rest (this thread steps it)
         advanced = self.sequencer.report(result.success)
         self.journal.outcome(intent, nxt.plan_revision, nxt.index, nxt.attempt, step,
                              result.success, result.reason, advanced,

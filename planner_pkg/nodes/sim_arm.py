@@ -10,7 +10,8 @@ the executor's) and serves `planner_msgs/action/PickPlace` under the relative na
   what it holds and retreats) and the goal ends `canceled` with reason `cancelled`;
 - the result: success, the reason (sim_bridge REASONS), where the object rests now, times.
 It publishes /scene (as the executor does with `arm:=internal`) at start and after every
-goal, and /clock (rosgraph_msgs/Clock, the simulated time) while the PyBullet world steps.
+goal, /clock (rosgraph_msgs/Clock, the simulated time) while the PyBullet world steps, and
+the world-state topics (`world_state`: joint_states, tf, scene_markers, camera, ...).
 Run the executor with `arm:=external` to drive it.
 """
 
@@ -35,6 +36,7 @@ from planner_pkg.nodes.diagnostics import Diagnostics
 from planner_pkg.nodes.health import sim_arm_parts
 from planner_pkg.nodes.parameters import ParamSpec, declare_parameters
 from planner_pkg.nodes.world_setup import WORLD_PARAMS, make_world
+from planner_pkg.nodes.world_state import WORLD_STATE_PARAMS, WorldState
 from planner_pkg.runtime.arm import REASON_CANCELLED, ArmGoal, WorldArm
 
 NODE_NAME = 'sim_arm'
@@ -43,7 +45,7 @@ CLOCK_EVERY = 8          # physics steps between two /clock messages
 
 PARAMS = WORLD_PARAMS + [
     ParamSpec('publish_clock', True, 'Publish the simulated time on /clock (PyBullet only).'),
-]
+] + WORLD_STATE_PARAMS
 
 
 class SimArmNode(Node):
@@ -67,6 +69,7 @@ class SimArmNode(Node):
             goal_callback=self._on_goal, cancel_callback=self._on_cancel,
             callback_group=ReentrantCallbackGroup())
         self.publish_scene()
+        self.world_state = WorldState(self, self.world, self.params)
         self.get_logger().info(
             f'{self.params["sim"]} world ready: {len(self.world.object_names)} objects, '
             f'receptacles {", ".join(self.world.receptacle_names)}; serving pick_place')
@@ -114,6 +117,7 @@ class SimArmNode(Node):
                                    f'(plan {goal.plan_revision} step {goal.step_index})')
             result = self.arm.run(goal, on_phase, lambda: handle.is_cancel_requested)
         finally:
+            self.world_state.refresh()
             self.arm.release()
         self.publish_scene()
         self._count(result)

@@ -12,8 +12,8 @@ domain, configured by one params file: `processes` starts each node as its own p
    /action_done stamps (start of a step = its stamp minus its wall_time), over the consecutive
    steps of the first plan, before any request arrives (a replan makes the executor wait at the
    boundary on purpose, which is not overhead).
-3. With --demo: peak resident memory (max RSS) and wall time of `planner-demo --no-snapshots`,
-   the whole graph in one process on the real PyBullet world.
+3. With --demo: peak resident memory (max RSS) and wall time of `planner-demo --no-snapshots
+   --camera-rate 0`, the whole graph in one process on the real PyBullet world.
 """
 
 from __future__ import annotations
@@ -73,7 +73,7 @@ def _params_file(folder: str) -> str:
     scripted = _scripted(folder)
     params = {
         'executor': {'sim': 'fake', 'objects': OBJECTS, 'receptacles': RECEPTACLES,
-                     'fake_step_time': 0.05},
+                     'fake_step_time': 0.05, 'camera_rate': 0.0},
         'replanner': {'backend': 'scripted', 'scripted_file': scripted},
         'semantic_gate': {'rate_limit': 0},
         'summarizer': {'backend': 'scripted', 'scripted_file': scripted,
@@ -240,12 +240,12 @@ def bench_latency(n: int, folder: str, mode: str = 'processes') -> Dict[str, flo
 
 
 def bench_demo(folder: str) -> Dict[str, float]:
-    """Run planner-demo --no-snapshots as a child; return its peak RSS and wall time."""
+    """Run planner-demo --no-snapshots --camera-rate 0 as a child; return peak RSS, wall time."""
     started = time.monotonic()
     with open(os.path.join(folder, 'demo.log'), 'w', encoding='utf-8') as log:
         code = subprocess.call([sys.executable, '-m', 'planner_pkg.tools.demo', '--no-snapshots',
-                                '--out', os.path.join(folder, 'demo')], stdout=log,
-                               stderr=subprocess.STDOUT)
+                                '--camera-rate', '0', '--out', os.path.join(folder, 'demo')],
+                               stdout=log, stderr=subprocess.STDOUT)
     wall = time.monotonic() - started
     peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     return {'demo_exit_code': code, 'demo_wall_s': round(wall, 1),

@@ -212,6 +212,9 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
     parser.add_argument('--gui', action='store_true', help='open the PyBullet GUI')
     parser.add_argument('--no-snapshots', action='store_true',
                         help='skip the per-step PNG snapshots (faster)')
+    parser.add_argument('--camera-rate', type=float, default=None,
+                        help='Hz of the simulated camera on camera/image (default: the '
+                        "executor's camera_rate, 2; 0 = off, as the benchmarks run it)")
     parser.add_argument('--timeout', type=float, default=600.0,
                         help='give up after this many seconds (default 600)')
     parser.add_argument('--state-dir', default='',
@@ -233,6 +236,8 @@ def _ros_overrides(options: argparse.Namespace, examples_path: str, scene: str,
         args += ['-p', f'scene_file:={scene}']
     if steps_dir:
         args += ['-p', f'snapshot_dir:={steps_dir}']
+    if options.camera_rate is not None:
+        args += ['-p', f'camera_rate:={float(options.camera_rate)}']
     if not (options.verbose or options.interactive):
         args += ['--log-level', 'warn']
     return args
