@@ -54,8 +54,6 @@ class WorldTap:
         self._lock = threading.Lock()
         self._next_state = self._next_image = float('-inf')
         self._latest = Latest(None, None, {}, 0, 0)
-        if self._camera_period is not None:
-            self.view.render(camera.width, camera.height, camera.fov, camera.view)  # checks
         world.add_step_hook(self._on_step)
 
     def latest(self) -> Latest:
