@@ -84,11 +84,13 @@
     snapshot_dir: ''
     fake_step_time: 0.05
     # arm:=internal: the world state for RViz, viser and rosbag (docs/INTERFACES.md, "World state"): joint_states
-    # and tf Hz, most scene_markers Hz, camera/image Hz (0 = off; benchmarks set 0), the
+    # and tf Hz, most scene_markers Hz, camera/image Hz (0 = off; benchmarks set 0), the most
+    # share of the sim thread rendering may take (a slow renderer lowers the camera rate), the
     # camera's size and vertical field of view, a prefix for every TF frame but world.
     joint_state_rate: 25.0
     marker_rate: 5.0
     camera_rate: 2.0
+    camera_budget: 0.1
     camera_width: 320
     camera_height: 240
     camera_fov: 50.0
@@ -108,11 +110,13 @@
     fake_step_time: 0.05
     publish_clock: true
     # World state for RViz, viser and rosbag (docs/INTERFACES.md, "World state"): joint_states
-    # and tf Hz, most scene_markers Hz, camera/image Hz (0 = off; benchmarks set 0), the
+    # and tf Hz, most scene_markers Hz, camera/image Hz (0 = off; benchmarks set 0), the most
+    # share of the sim thread rendering may take (a slow renderer lowers the camera rate), the
     # camera's size and vertical field of view, a prefix for every TF frame but world.
     joint_state_rate: 25.0
     marker_rate: 5.0
     camera_rate: 2.0
+    camera_budget: 0.1
     camera_width: 320
     camera_height: 240
     camera_fov: 50.0

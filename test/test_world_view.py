@@ -191,6 +191,27 @@ def test_tap_samples_at_the_state_rate_and_renders_only_at_the_camera_rate():
         assert set(after.placements) == set(w.object_names)
 
 
+def test_a_slow_render_lowers_the_camera_rate_to_its_budget(monkeypatch):
+    with World.from_file(SCENE, seed=0) as w:
+        clock = Clock()
+        tap = WorldTap(w, state_rate=0.0, camera_rate=2.0, camera=Camera(32, 24, 50.0),
+                       clock=clock, camera_budget=0.1)
+        render = tap.view.render
+
+        def slow_render(*args):
+            clock.now += 0.2               # a render taking 0.2 s of wall clock
+            return render(*args)
+
+        monkeypatch.setattr(tap.view, 'render', slow_render)
+        for _ in range(400):           # 10 s of wall clock at 25 ms a step, renders aside
+            w.motion.step('test')
+            clock.now += 0.025
+        # 0.2 s at most a tenth of the time: one render every 2 s, not every 0.5 s.
+        assert 4 <= tap.latest().image_count <= 6
+    with pytest.raises(ValueError, match='camera_budget'):
+        WorldTap(w, camera_budget=0.0)
+
+
 def test_tap_with_the_camera_off_never_renders():
     with World.from_file(SCENE, seed=0) as w:
         tap = WorldTap(w, state_rate=0.0, camera_rate=0.0, clock=Clock())

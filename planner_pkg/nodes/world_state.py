@@ -49,6 +49,9 @@ WORLD_STATE_PARAMS = [
               'changed (0 = off).', low=0.0, high=100.0),
     ParamSpec('camera_rate', 2.0, 'Hz of camera/image and camera/camera_info from the '
               "simulator's TinyRenderer (0 = off; benchmarks set 0).", low=0.0, high=30.0),
+    ParamSpec('camera_budget', 0.1, "Most share of the simulator thread's wall clock spent "
+              'rendering: a slow renderer lowers the camera rate, never the arm.',
+              low=0.01, high=1.0),
     ParamSpec('camera_width', 320, 'Camera image width in pixels.', low=16, high=4096),
     ParamSpec('camera_height', 240, 'Camera image height in pixels.', low=16, high=4096),
     ParamSpec('camera_fov', 50.0, "Camera's vertical field of view in degrees.",
@@ -74,7 +77,8 @@ class WorldState:
         camera = Camera(int(values['camera_width']), int(values['camera_height']),
                         float(values['camera_fov']))
         self.tap = WorldTap(world, float(values['joint_state_rate']),
-                            float(values['camera_rate']), camera)
+                            float(values['camera_rate']), camera,
+                            camera_budget=float(values['camera_budget']))
         view = self.tap.view
         self._items = view.items()
         self._receptacles = view.receptacle_poses()
