@@ -16,7 +16,8 @@ from setuptools import find_packages, setup
 PACKAGE = 'planner_pkg'
 HERE = os.path.dirname(os.path.abspath(__file__))
 
-NODES = ['summarizer', 'semantic_gate', 'replanner', 'executor', 'sim_arm', 'say', 'bringup']
+NODES = ['summarizer', 'semantic_gate', 'replanner', 'executor', 'sim_arm', 'say', 'bringup',
+         'recorder', 'foxglove_bridge']
 CONSOLE_SCRIPTS = [f'{name} = planner_pkg.nodes.{name}:main' for name in NODES] + [
     'planner-demo = planner_pkg.tools.demo:main',
     'planner-eval = planner_pkg.evaluation.cli:main',
@@ -64,6 +65,8 @@ setup(
     },
     data_files=data_files,
     install_requires=['setuptools'],
+    # The live Foxglove bridge (planner_pkg/nodes/foxglove_bridge.py): pip install '.[foxglove]'
+    extras_require={'foxglove': ['foxglove-sdk>=0.30']},
     zip_safe=False,
     maintainer='planner_pkg maintainers',
     maintainer_email='maintainers@planner-pkg.dev',

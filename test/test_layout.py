@@ -8,7 +8,8 @@ from ament_index_python.packages import get_package_prefix, get_package_share_di
 import pytest
 from rosenv import REPO, child_env
 
-NODES = ['summarizer', 'semantic_gate', 'replanner', 'executor', 'sim_arm', 'say', 'bringup']
+NODES = ['summarizer', 'semantic_gate', 'replanner', 'executor', 'sim_arm', 'say', 'bringup',
+         'recorder', 'foxglove_bridge']
 TOOLS = ['planner-demo', 'planner-eval']
 
 

@@ -4,6 +4,8 @@ With no arguments it loads config/planner.yaml (installed share directory first,
 source tree), the default scene and the default example placements, starts tidying, and keeps
 listening on /user_feedback until Ctrl-C. ROS arguments are passed through after the default
 file, so `bringup --ros-args --params-file my.yaml` (keyed by node name) overrides it.
+`bringup record:=true` also records every topic into runs/rec-<timestamp>/bag (the recorder
+in a process of its own, closed on Ctrl-C); off by default.
 """
 
 from __future__ import annotations
@@ -23,6 +25,8 @@ from planner_pkg.nodes.common import (
 )
 from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import bridge_logging, quiet_libraries
+from planner_pkg.nodes.recorder import default_output
+from planner_pkg.nodes.recording import start_recorder, stop_recorder, take_switch
 
 NODE_ORDER = ('executor', 'replanner', 'semantic_gate', 'summarizer')
 # Which node logs the core's records in one process: the node that owns that part.
@@ -80,9 +84,16 @@ def destroy_nodes(nodes: Dict[str, Node]) -> None:
 def main(args=None) -> None:
     """Run the whole graph in this process until Ctrl-C."""
     if wants_help(args, 'bringup', 'the summarizer, semantic_gate, replanner and executor in '
-                  'one process (MultiThreadedExecutor), configured by config/planner.yaml'):
+                  'one process (MultiThreadedExecutor), configured by config/planner.yaml; '
+                  'record:=true also records every topic (rosbag2, MCAP)'):
         return
+    try:
+        record, _ = take_switch(sys.argv if args is None else args, 'record', False)
+    except ValueError as exc:
+        print(f'bringup: {exc}', file=sys.stderr)
+        raise SystemExit(EXIT_BAD_START) from None
     quiet_libraries()
+    recorder = start_recorder(default_output(), args) if record else None
     rclpy.init(args=graph_args(args))
     bridge_logging({'': rclpy.logging.get_logger('bringup')})
     nodes: Dict[str, Node] = {}
@@ -107,6 +118,8 @@ def main(args=None) -> None:
         executor.shutdown(timeout_sec=1.0)
         destroy_nodes(nodes)
         rclpy.try_shutdown()
+        if recorder is not None:
+            stop_recorder(recorder)
 
 
 if __name__ == '__main__':

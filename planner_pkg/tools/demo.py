@@ -8,9 +8,11 @@ and (2) a conflicting request mid-task, which must cause a replan that also move
 already put where the new request no longer wants them.
 
 It prints a readable timeline and writes a run folder: `timeline.json`, `steps/*.png` (one
-snapshot after every step), `final_front.png` / `final_top.png`, `summary.json` and
-`summary.md` (where every object ended versus the final preference). The exit code is 0 only
-when every object ends where the final preference wants it and both scripted checks held.
+snapshot after every step), `final_front.png` / `final_top.png`, `summary.json`,
+`summary.md` (where every object ended versus the final preference) and `bag/`, a rosbag2
+(MCAP) of every topic of the run written by the recorder process (`record:=false` skips it).
+The exit code is 0 only when every object ends where the final preference wants it and both
+scripted checks held.
 `--interactive` runs the graph until Ctrl-C instead, for requests sent with `say`.
 """
 
@@ -52,6 +54,7 @@ from planner_pkg.nodes.common import (
 from planner_pkg.nodes.conversions import steps_of
 from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import quiet_libraries
+from planner_pkg.nodes.recording import start_recorder, stop_recorder, take_switch
 from planner_pkg.runtime.plan_diff import (
     acceptable,
     diff_plans,
@@ -198,7 +201,8 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
         prog='planner-demo', description='Run the offline closed-loop tidying demo: the arm '
         'tidies the default scene, a scripted user sends a rephrasing (ignored) and a '
         'conflicting request mid-task (replan). Exits 0 only if every object ends where the '
-        'final preference wants it.')
+        'final preference wants it.', epilog='record:=true|false (default true): record '
+        'every topic into <run folder>/bag, a rosbag2 (MCAP) folder.')
     parser.add_argument('--examples', default='living_room',
                         help='examples file (name under config/examples/ or a path) with the '
                         'example placements and the scripted user (default: living_room)')
@@ -221,7 +225,13 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
     parser.add_argument('--verbose', action='store_true',
                         help="also show the nodes' own INFO logs (default: warnings only, so "
                         'the timeline reads on its own; --interactive always shows them)')
-    return parser.parse_args(argv)
+    try:
+        record, argv = take_switch(argv, 'record', True)
+    except ValueError as exc:
+        parser.error(str(exc))
+    options = parser.parse_args(argv)
+    options.record = record
+    return options
 
 
 def _ros_overrides(options: argparse.Namespace, examples_path: str, scene: str,
@@ -326,6 +336,8 @@ def main(args=None) -> None:
                                                      steps_dir, state_dir))
     started = time.monotonic()
     quiet_libraries()
+    recorder = start_recorder(os.path.join(folder, 'bag'), args, log_level='warn') \
+        if options.record else None
     rclpy.init(args=ros_args)
     timeline = Timeline()
     executor = MultiThreadedExecutor(num_threads=4 + SERVICE_THREADS)
@@ -361,6 +373,9 @@ def main(args=None) -> None:
         rclpy.try_shutdown()
         if spinner is not None:
             spinner.join(2.0)
+        if recorder is not None:
+            stop_recorder(recorder)
+            print(f'bag: {os.path.join(folder, "bag")}')
     sys.exit(code)
 
 
