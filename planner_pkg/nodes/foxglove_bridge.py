@@ -11,7 +11,7 @@ ws://127.0.0.1:8765); `config/foxglove_layout.json` lays out the panels.
 
 from __future__ import annotations
 
-from typing import Any, Dict, List
+from typing import Any, Dict
 
 from rclpy.node import Node
 
@@ -62,15 +62,7 @@ class FoxgloveBridgeNode(Node):
         self.channels: Dict[str, Any] = {}
         self.get_logger().info(f'Foxglove WebSocket server on ws://{self.params["host"]}:'
                                f'{self.port}')
-        self.create_timer(self.params['discovery_period'], self.discover)
-        self.discover()
-
-    def discover(self) -> List[str]:
-        """Advertise and subscribe to the topics that appeared; return their names."""
-        found = self.watcher.poll()
-        for topic in found:
-            self._serve(topic)
-        return [t.bag.name for t in found]
+        self.watcher.every(self.params['discovery_period'], self._serve)
 
     def _serve(self, topic: FoundTopic) -> None:
         name = topic.bag.name

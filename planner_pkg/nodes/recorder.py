@@ -17,7 +17,7 @@ from __future__ import annotations
 import datetime
 import os
 import sys
-from typing import Any, Dict, List, Optional
+from typing import Any, Dict, Optional
 
 from rclpy.node import Node
 from rclpy.subscription import Subscription
@@ -63,16 +63,8 @@ class RecorderNode(Node):
         self.writer = writer or BagWriter(self.params['output'] or default_output())
         self.subscriptions_by_topic: Dict[str, Subscription] = {}
         self.get_logger().info(f'recording to {self.writer.folder}')
-        self.create_timer(self.params['discovery_period'], self.discover)
         self.create_timer(self.params['flush_period'], self.writer.flush)
-        self.discover()
-
-    def discover(self) -> List[str]:
-        """Subscribe to the topics that appeared since the last look; return their names."""
-        found = self.watcher.poll()
-        for topic in found:
-            self._subscribe(topic)
-        return [t.bag.name for t in found]
+        self.watcher.every(self.params['discovery_period'], self._subscribe)
 
     def _subscribe(self, topic: FoundTopic) -> None:
         name = topic.bag.name

@@ -118,6 +118,15 @@ class TopicWatcher:
                 found.append(topic)
         return found
 
+    def every(self, period: float, take: Callable[[FoundTopic], None]) -> None:
+        """Poll now and then every `period` s on the node's timer; hand each new topic on."""
+        def look() -> None:
+            for topic in self.poll():
+                take(topic)
+
+        self.node.create_timer(period, look)
+        look()
+
     def _refuse(self, name: str, why: str) -> None:
         self.refused.add(name)
         self.warn(f'not recording {name}: {why}')
