@@ -87,8 +87,8 @@ def main(args=None) -> None:
                   'one process (MultiThreadedExecutor), configured by config/planner.yaml; '
                   'record:=true also records every topic (rosbag2, MCAP)'):
         return
-    try:
-        record, _ = take_switch(sys.argv if args is None else args, 'record', False)
+    try:  # before rcl, which would take record:= for an old-style remap rule
+        record, args = take_switch(sys.argv[1:] if args is None else args, 'record', False)
     except ValueError as exc:
         print(f'bringup: {exc}', file=sys.stderr)
         raise SystemExit(EXIT_BAD_START) from None

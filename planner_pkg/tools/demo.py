@@ -196,7 +196,10 @@ def default_run_dir() -> str:
 
 
 def parse_args(argv: List[str]) -> argparse.Namespace:
-    """Parse the demo's command line (ROS arguments removed)."""
+    """Parse the demo's command line (no program name); `ros_argv` is it without record:=.
+
+    `record:=` is taken out first: rcl would read it as an old-style remap rule.
+    """
     parser = argparse.ArgumentParser(
         prog='planner-demo', description='Run the offline closed-loop tidying demo: the arm '
         'tidies the default scene, a scripted user sends a rephrasing (ignored) and a '
@@ -226,11 +229,11 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
                         help="also show the nodes' own INFO logs (default: warnings only, so "
                         'the timeline reads on its own; --interactive always shows them)')
     try:
-        record, argv = take_switch(argv, 'record', True)
+        record, ros_argv = take_switch(argv, 'record', True)
     except ValueError as exc:
         parser.error(str(exc))
-    options = parser.parse_args(argv)
-    options.record = record
+    options = parser.parse_args(remove_ros_args(['planner-demo'] + ros_argv)[1:])
+    options.record, options.ros_argv = record, ros_argv
     return options
 
 
@@ -322,8 +325,7 @@ def finish_run(user: 'DemoUser', nodes: Dict[str, Node], script: Dict[str, Any],
 
 def main(args=None) -> None:
     """Run the demo (or the interactive graph); exit 0 only on a satisfied final state."""
-    argv = remove_ros_args(list(sys.argv if args is None else args))
-    options = parse_args(argv[1:] if args is None else argv)
+    options = parse_args(list(sys.argv[1:] if args is None else args))
     examples_path = config_path(options.examples, 'examples')
     spec = load_examples(examples_path)
     script = spec['demo']
@@ -332,12 +334,12 @@ def main(args=None) -> None:
     steps_dir = '' if skip_steps else os.path.join(folder, 'steps')
     os.makedirs(folder, exist_ok=True)
     state_dir = os.path.abspath(options.state_dir or os.path.join(folder, 'state'))
-    ros_args = graph_args(args, extra=_ros_overrides(options, examples_path, spec['scene'],
-                                                     steps_dir, state_dir))
+    overrides = _ros_overrides(options, examples_path, spec['scene'], steps_dir, state_dir)
+    ros_args = graph_args(options.ros_argv, extra=overrides)
     started = time.monotonic()
     quiet_libraries()
-    recorder = start_recorder(os.path.join(folder, 'bag'), args, log_level='warn') \
-        if options.record else None
+    bag = os.path.join(folder, 'bag')
+    recorder = start_recorder(bag, options.ros_argv, 'warn') if options.record else None
     rclpy.init(args=ros_args)
     timeline = Timeline()
     executor = MultiThreadedExecutor(num_threads=4 + SERVICE_THREADS)
@@ -375,7 +377,7 @@ def main(args=None) -> None:
             spinner.join(2.0)
         if recorder is not None:
             stop_recorder(recorder)
-            print(f'bag: {os.path.join(folder, "bag")}')
+            print(f'bag: {bag}')
     sys.exit(code)
 
 
