@@ -17,6 +17,7 @@ import sys
 import time
 from typing import Callable, Dict, List
 
+from diagnostic_msgs.msg import DiagnosticArray
 from planner_msgs.msg import GateDecision, PlacementStep, Plan
 import pytest
 import rclpy
@@ -132,6 +133,14 @@ def test_recorder_writes_what_was_published_and_rosbags_reads_it_back(harness):
     want = {'/chatter': 30, '/gate_decision': 3, '/plan': 1}
     harness.spin_until(lambda: all(harness.described_counts().get(t) == n
                                    for t, n in want.items()), 60, f'the bag to hold {want}')
+    reports = []
+    harness.node.create_subscription(
+        DiagnosticArray, 'diagnostics', lambda m: reports.extend(
+            {v.key: v.value for v in s.values} for s in m.status if s.name == 'recorder: bag'),
+        event_qos(10))
+    harness.spin_until(lambda: reports and int(reports[-1]['messages']) >= 34, 30,
+                       'the recorder to report its bag on diagnostics')
+    assert reports[-1]['folder'] == harness.bag and reports[-1]['not_recorded'] == ''
     harness.proc.send_signal(signal.SIGINT)
     assert harness.proc.wait(timeout=30) == 0, harness.log()
 

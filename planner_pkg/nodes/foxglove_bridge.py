@@ -16,6 +16,7 @@ from typing import Any, Dict
 from rclpy.node import Node
 
 from planner_pkg.nodes.common import run_node
+from planner_pkg.nodes.diagnostics import OK, Diagnostics, Report
 from planner_pkg.nodes.parameters import ParamSpec, declare_parameters
 from planner_pkg.nodes.topic_discovery import FoundTopic, TopicWatcher
 
@@ -63,6 +64,9 @@ class FoxgloveBridgeNode(Node):
         self.get_logger().info(f'Foxglove WebSocket server on ws://{self.params["host"]}:'
                                f'{self.port}')
         self.watcher.every(self.params['discovery_period'], self._serve)
+        self.diagnostics = Diagnostics(self, {'server': lambda: Report(
+            OK, f'serving {len(self.channels)} topics', {'port': self.port,
+                                                        'topics': len(self.channels)})})
 
     def _serve(self, topic: FoundTopic) -> None:
         name = topic.bag.name

@@ -23,6 +23,7 @@ from rclpy.node import Node
 from rclpy.subscription import Subscription
 
 from planner_pkg.nodes.common import run_node
+from planner_pkg.nodes.diagnostics import OK, WARN, Diagnostics, Report
 from planner_pkg.nodes.parameters import ParamSpec, declare_parameters
 from planner_pkg.nodes.topic_discovery import FoundTopic, TopicWatcher
 from planner_pkg.runtime.bag import BagWriter
@@ -65,6 +66,18 @@ class RecorderNode(Node):
         self.get_logger().info(f'recording to {self.writer.folder}')
         self.create_timer(self.params['flush_period'], self.writer.flush)
         self.watcher.every(self.params['discovery_period'], self._subscribe)
+        self.diagnostics = Diagnostics(self, {'bag': self.report})
+
+    def report(self) -> Report:
+        """Say what is being recorded; WARN while a topic cannot be recorded."""
+        refused = sorted(self.watcher.refused)
+        values = {'folder': self.writer.folder, 'topics': len(self.writer.counts),
+                  'messages': sum(self.writer.counts.values()),
+                  'not_recorded': ', '.join(refused)}
+        if refused:
+            return Report(WARN, f'not recording {len(refused)} topics (see not_recorded)',
+                          values)
+        return Report(OK, f'recording {len(self.writer.counts)} topics', values)
 
     def _subscribe(self, topic: FoundTopic) -> None:
         name = topic.bag.name
