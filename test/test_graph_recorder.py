@@ -4,7 +4,8 @@ Known messages go out on known topics (std_msgs String, planner_msgs Plan latche
 recorder starts, GateDecision, a topic left out by `exclude`); the bag must hold exactly them,
 in order, with their types, and with planner_msgs definitions that decode them on their own
 (rosbags' typestore starts empty and learns every type from the bag). A recorder killed with
-SIGKILL leaves a bag readable up to its last flushed chunk.
+SIGKILL leaves a bag readable up to its last flushed chunk. `bringup record:=true` records
+its whole graph into runs/rec-<timestamp>/bag.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from rclpy.publisher import Publisher
 from rosbags.highlevel import AnyReader, AnyReaderError
 import rosenv
 from std_msgs.msg import String
+from test_graph_loop import OBJECTS, RECEPTACLES, name_list, scripted_file
 import yaml
 
 from planner_pkg.nodes.common import GATE_QOS, STATE_QOS, event_qos
@@ -207,3 +209,48 @@ def test_recorder_refuses_an_old_bag_folder(tmp_path):
     assert run.returncode == 2, run.stdout + run.stderr
     assert 'already exists and is not empty' in run.stderr
     assert (old / 'metadata.yaml').read_text() == 'old\n'
+
+
+def test_bringup_record_true_records_the_graph_into_runs(tmp_path):
+    scripted = scripted_file(str(tmp_path))
+    log_path = tmp_path / 'bringup.log'
+    domain = int(os.environ['ROS_DOMAIN_ID'])
+    with open(log_path, 'w', encoding='utf-8') as log:
+        proc = subprocess.Popen(
+            [sys.executable, '-m', 'planner_pkg.nodes.bringup', 'record:=true', '--ros-args',
+             '-p', 'sim:=fake', '-p', f'objects:={name_list(OBJECTS)}',
+             '-p', f'receptacles:={name_list(RECEPTACLES)}', '-p', 'fake_step_time:=0.1',
+             '-p', 'backend:=scripted', '-p', f'scripted_file:={scripted}',
+             '-p', 'examples:=[toy car -> storage box]', '-p', 'state_dir:=none'],
+            cwd=tmp_path, env=rosenv.child_env(domain), stdout=log, stderr=subprocess.STDOUT)
+
+    def bags() -> List[Path]:
+        return sorted((tmp_path / 'runs').glob('rec-*/bag'))
+
+    def counts() -> Dict[str, int]:
+        if not bags():
+            return {}
+        try:
+            info = yaml.safe_load((bags()[0] / 'metadata.yaml').read_text())
+        except (OSError, yaml.YAMLError):
+            return {}
+        return {t['topic_metadata']['name']: t['message_count']
+                for t in info['rosbag2_bagfile_information']['topics_with_message_count']}
+
+    deadline = time.monotonic() + 180
+    try:
+        while counts().get('/action_done', 0) < len(OBJECTS):
+            assert proc.poll() is None, log_path.read_text()[-4000:]
+            assert time.monotonic() < deadline, (f'no whole plan in the bag: {counts()}\n'
+                                                 + log_path.read_text()[-4000:])
+            time.sleep(0.2)  # polling the bag's metadata.yaml, refreshed every second
+    finally:
+        proc.send_signal(signal.SIGINT)
+        code = proc.wait(timeout=60)
+    assert code == 0, log_path.read_text()[-4000:]
+    (bag,) = bags()
+    assert f'bag: {bag.relative_to(tmp_path)}' in log_path.read_text()
+    connections, rows = read_bag(str(bag))
+    assert {'/plan', '/scene', '/preference', '/action_done'} <= set(connections)
+    done = [m.object_name for t, _, m in rows if t == '/action_done']
+    assert sorted(done) == sorted(OBJECTS)

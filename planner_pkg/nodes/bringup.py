@@ -26,7 +26,7 @@ from planner_pkg.nodes.common import (
 from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import bridge_logging, quiet_libraries
 from planner_pkg.nodes.recorder import default_output
-from planner_pkg.nodes.recording import start_recorder, stop_recorder, take_switch
+from planner_pkg.nodes.recording import finish_recording, start_recorder, take_switch
 
 NODE_ORDER = ('executor', 'replanner', 'semantic_gate', 'summarizer')
 # Which node logs the core's records in one process: the node that owns that part.
@@ -93,7 +93,8 @@ def main(args=None) -> None:
         print(f'bringup: {exc}', file=sys.stderr)
         raise SystemExit(EXIT_BAD_START) from None
     quiet_libraries()
-    recorder = start_recorder(default_output(), args) if record else None
+    output = default_output()
+    recorder = start_recorder(output, args) if record else None
     rclpy.init(args=graph_args(args))
     bridge_logging({'': rclpy.logging.get_logger('bringup')})
     nodes: Dict[str, Node] = {}
@@ -119,7 +120,7 @@ def main(args=None) -> None:
         destroy_nodes(nodes)
         rclpy.try_shutdown()
         if recorder is not None:
-            stop_recorder(recorder)
+            finish_recording(recorder, output, 'bringup')
 
 
 if __name__ == '__main__':

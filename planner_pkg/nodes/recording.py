@@ -14,7 +14,8 @@ import subprocess
 import sys
 from typing import List, Optional, Sequence, Tuple
 
-__all__ = ['ros_arguments', 'start_recorder', 'stop_recorder', 'take_switch']
+__all__ = ['finish_recording', 'ros_arguments', 'start_recorder', 'stop_recorder',
+           'take_switch']
 
 TRUE, FALSE = ('true', '1', 'yes', 'on'), ('false', '0', 'no', 'off')
 
@@ -73,3 +74,14 @@ def stop_recorder(proc: subprocess.Popen, timeout: float = 30.0) -> int:
               'the last flushed chunk; `recorder --recover FOLDER` completes it)',
               file=sys.stderr)
         return proc.wait()
+
+
+def finish_recording(proc: subprocess.Popen, folder: str, program: str) -> int:
+    """Stop the recorder and say where the bag is, or that the recorder failed."""
+    code = stop_recorder(proc)
+    if code == 0:
+        print(f'bag: {folder}')
+    else:
+        print(f'{program}: the recorder exited with status {code} (its log is above); '
+              f'{folder} may be missing or incomplete', file=sys.stderr)
+    return code

@@ -1,6 +1,7 @@
 """Benchmark the node graph (scripted LLM, in-memory world) in both ways it runs.
 
     python -m planner_pkg.tools.bench_graph [--requests 100] [--demo] [--mode both] [--out DIR]
+                                            [--with recorder ...]
 
 Each mode runs the real executor, replanner, semantic_gate and summarizer on an isolated
 domain, configured by one params file: `processes` starts each node as its own process (as
@@ -28,7 +29,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from typing import Dict, List, Optional
+from typing import Dict, List, Optional, Sequence
 
 import yaml
 
@@ -90,8 +91,9 @@ MODES = {'processes': ('executor', 'replanner', 'semantic_gate', 'summarizer'),
          'one_process': ('bringup',)}
 
 
-def _start_graph(folder: str, domain: int, mode: str) -> List[subprocess.Popen]:
-    """Start the graph on `domain` as `mode` says, logging into `folder`."""
+def _start_graph(folder: str, domain: int, mode: str,
+                 extra: Sequence[str] = ()) -> List[subprocess.Popen]:
+    """Start the graph on `domain` as `mode` says, and the `extra` nodes; log into `folder`."""
     # Each run starts from no durable state (never the user's, never the other mode's).
     state = tempfile.mkdtemp(prefix=f'state_{mode}_', dir=folder)
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
@@ -99,9 +101,11 @@ def _start_graph(folder: str, domain: int, mode: str) -> List[subprocess.Popen]:
     env.pop('ROS_LOCALHOST_ONLY', None)
     params = _params_file(folder)
     procs = []
-    for name in MODES[mode]:
+    for name in MODES[mode] + tuple(extra):
         cmd = [sys.executable, '-m', f'planner_pkg.nodes.{name}', '--ros-args',
                '--params-file', params]
+        if name == 'recorder':
+            cmd += ['-p', f'output:={os.path.join(folder, f"bag_{mode}")}']
         log = open(os.path.join(folder, f'{mode}_{name}.log'), 'w', encoding='utf-8')
         procs.append(subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT))
     return procs
@@ -199,12 +203,13 @@ def _wait_or_kill(proc: subprocess.Popen, timeout: float):
         return 'hung'
 
 
-def bench_latency(n: int, folder: str, mode: str = 'processes') -> Dict[str, float]:
+def bench_latency(n: int, folder: str, mode: str = 'processes',
+                  extra: Sequence[str] = ()) -> Dict[str, float]:
     """Run the graph as `mode` says; measure feedback -> plan and the step-to-step gap."""
     import domain_coordinator
 
     with domain_coordinator.domain_id() as domain:
-        procs = _start_graph(folder, domain, mode)
+        procs = _start_graph(folder, domain, mode, extra)
         probe = _Probe(domain)
         try:
             if not probe.spin_until(lambda: probe.plans
@@ -224,7 +229,7 @@ def bench_latency(n: int, folder: str, mode: str = 'processes') -> Dict[str, flo
             codes = [_wait_or_kill(proc, 20) for proc in procs]
             probe.close()
     gaps = _boundary_gaps(steady)
-    return {'mode': mode, 'requests': n, 'new_decisions': len(latencies),
+    return {'mode': mode, 'with': list(extra), 'requests': n, 'new_decisions': len(latencies),
             'plan_latency_ms_p50': round(percentile(latencies, 50), 2),
             'plan_latency_ms_p95': round(percentile(latencies, 95), 2),
             'plan_latency_ms_max': round(max(latencies), 2) if latencies else float('nan'),
@@ -260,6 +265,9 @@ def main(argv=None) -> None:
     parser.add_argument('--mode', choices=('both',) + tuple(MODES), default='both',
                         help='separate processes, one process, or both (default)')
     parser.add_argument('--out', default='', help='folder for results.json and the logs')
+    parser.add_argument('--with', dest='extra', action='append', default=[],
+                        metavar='NODE', help='also run this node as its own process (e.g. '
+                        'recorder), to measure the graph with it running')
     options = parser.parse_args(argv)
     folder = options.out or tempfile.mkdtemp(prefix='bench_graph_')
     os.makedirs(folder, exist_ok=True)
@@ -268,7 +276,7 @@ def main(argv=None) -> None:
         results.update(bench_demo(folder))  # first: RUSAGE_CHILDREN keeps the maximum
     modes = tuple(MODES) if options.mode == 'both' else (options.mode,)
     for mode in modes:
-        results[mode] = bench_latency(options.requests, folder, mode)
+        results[mode] = bench_latency(options.requests, folder, mode, options.extra)
     results['loadavg_after'] = _loadavg()
     with open(os.path.join(folder, 'results.json'), 'w', encoding='utf-8') as out:
         json.dump(results, out, indent=2)

@@ -54,7 +54,7 @@ from planner_pkg.nodes.common import (
 from planner_pkg.nodes.conversions import steps_of
 from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import quiet_libraries
-from planner_pkg.nodes.recording import start_recorder, stop_recorder, take_switch
+from planner_pkg.nodes.recording import finish_recording, start_recorder, take_switch
 from planner_pkg.runtime.plan_diff import (
     acceptable,
     diff_plans,
@@ -376,8 +376,7 @@ def main(args=None) -> None:
         if spinner is not None:
             spinner.join(2.0)
         if recorder is not None:
-            stop_recorder(recorder)
-            print(f'bag: {bag}')
+            finish_recording(recorder, bag, 'planner-demo')
     sys.exit(code)
 
 
