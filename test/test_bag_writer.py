@@ -50,6 +50,12 @@ def test_metadata_follows_every_flush_and_the_close(tmp_path):
     assert described['message_count'] == 3 and described['duration']['nanoseconds'] == 25
     assert described['starting_time']['nanoseconds_since_epoch'] == 10
     assert described['relative_file_paths'] == ['bag_0.mcap']
+    # what rosbag2's metadata reader requires of format version 8
+    assert described['version'] == 8 and isinstance(described['ros_distro'], str)
+    topic = described['topics_with_message_count'][0]['topic_metadata']
+    assert set(topic) == {'name', 'type', 'serialization_format', 'offered_qos_profiles',
+                          'type_description_hash'}
+    assert {'compression_format', 'compression_mode', 'files', 'custom_data'} <= set(described)
     topics, kept, complete = flushed_messages(str(folder / 'bag_0.mcap'))
     assert [t.name for t in topics] == ['/chatter'] and len(kept) == 3 and not complete
     writer.write('/chatter', 40, HI)

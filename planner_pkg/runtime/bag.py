@@ -73,8 +73,14 @@ def metadata_text(mcap_name: str, topics: Sequence[BagTopic], counts: Mapping[st
         'files': [{'path': mcap_name, 'starting_time': {'nanoseconds_since_epoch': start},
                    'duration': {'nanoseconds': duration}, 'message_count': total}],
         'custom_data': {'writer': LIBRARY},
+        'ros_distro': ros_distro(),
     }
     return yaml.safe_dump({'rosbag2_bagfile_information': info}, sort_keys=False)
+
+
+def ros_distro() -> str:
+    """Return $ROS_DISTRO ('' when unset): rosbag2 reads it from metadata and the MCAP file."""
+    return os.environ.get('ROS_DISTRO', '')
 
 
 def _write_atomically(path: str, text: str) -> None:
@@ -100,6 +106,7 @@ class BagWriter:
         self._stream = open(os.path.join(folder, self.mcap_name), 'wb')
         self._writer = Writer(self._stream, chunk_size=chunk_size, compression=compression)
         self._writer.start(profile='ros2', library=LIBRARY)
+        self._writer.add_metadata('rosbag2', {'ROS_DISTRO': ros_distro()})
         self._topics: Dict[str, BagTopic] = {}
         self._channels: Dict[str, int] = {}
         self._schemas: Dict[str, int] = {}
@@ -177,7 +184,8 @@ class BagWriter:
                 return
             text = metadata_text(self.mcap_name, self.topics, self.counts,
                                  self._start_ns or 0, self._end_ns)
-            self._writer.add_metadata('rosbag2', {'serialized_metadata': text})
+            self._writer.add_metadata('rosbag2', {'ROS_DISTRO': ros_distro(),
+                                                  'serialized_metadata': text})
             self._writer.finish()
             self._stream.close()
             self._closed = True
