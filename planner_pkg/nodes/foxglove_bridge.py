@@ -64,9 +64,12 @@ class FoxgloveBridgeNode(Node):
         self.get_logger().info(f'Foxglove WebSocket server on ws://{self.params["host"]}:'
                                f'{self.port}')
         self.watcher.every(self.params['discovery_period'], self._serve)
-        self.diagnostics = Diagnostics(self, {'server': lambda: Report(
-            OK, f'serving {len(self.channels)} topics', {'port': self.port,
-                                                        'topics': len(self.channels)})})
+        self.diagnostics = Diagnostics(self, {'server': self.report})
+
+    def report(self) -> Report:
+        """Say how many topics are served on which port."""
+        return Report(OK, f'serving {len(self.channels)} topics',
+                      {'port': self.port, 'topics': len(self.channels)})
 
     def _serve(self, topic: FoundTopic) -> None:
         name = topic.bag.name
