@@ -9,7 +9,7 @@ import pytest
 from rosenv import REPO, child_env
 
 NODES = ['summarizer', 'semantic_gate', 'replanner', 'executor', 'sim_arm', 'say', 'bringup',
-         'console']
+         'console', 'recorder', 'foxglove_bridge']
 TOOLS = ['planner-demo', 'planner-eval']
 
 

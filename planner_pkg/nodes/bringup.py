@@ -4,6 +4,8 @@ With no arguments it loads config/planner.yaml (installed share directory first,
 source tree), the default scene and the default example placements, starts tidying, and keeps
 listening on /user_feedback until Ctrl-C. ROS arguments are passed through after the default
 file, so `bringup --ros-args --params-file my.yaml` (keyed by node name) overrides it.
+`bringup record:=true` also records every topic into runs/rec-<timestamp>/bag (the recorder
+in a process of its own, closed on Ctrl-C); off by default.
 """
 
 from __future__ import annotations
@@ -24,6 +26,8 @@ from planner_pkg.nodes.common import (
 from planner_pkg.nodes.console_process import console_options, start_console, stop_console
 from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import bridge_logging, quiet_libraries
+from planner_pkg.nodes.recorder import default_output
+from planner_pkg.nodes.recording import finish_recording, start_recorder, take_switch
 
 NODE_ORDER = ('executor', 'replanner', 'semantic_gate', 'summarizer')
 # Which node logs the core's records in one process: the node that owns that part.
@@ -83,14 +87,18 @@ def main(args=None) -> None:
     if wants_help(args, 'bringup', 'the summarizer, semantic_gate, replanner and executor in '
                   'one process (MultiThreadedExecutor), configured by config/planner.yaml, '
                   'and the web console in a process of its own (console:=false: without it; '
-                  'console_port:=N, default 8080)'):
+                  'console_port:=N, default 8080); record:=true also records every topic '
+                  '(rosbag2, MCAP)'):
         return
-    try:
+    try:  # before rcl, which would take record:= for an old-style remap rule
         wanted, port, argv = console_options(sys.argv[1:] if args is None else args)
+        record, argv = take_switch(argv, 'record', False)
     except ValueError as exc:
         print(f'bringup: {exc}', file=sys.stderr)
         raise SystemExit(EXIT_BAD_START) from None
     quiet_libraries()
+    output = default_output()
+    recorder = start_recorder(output, argv) if record else None
     rclpy.init(args=graph_args(argv))
     bridge_logging({'': rclpy.logging.get_logger('bringup')})
     nodes: Dict[str, Node] = {}
@@ -120,6 +128,8 @@ def main(args=None) -> None:
         executor.shutdown(timeout_sec=1.0)
         destroy_nodes(nodes)
         rclpy.try_shutdown()
+        if recorder is not None:
+            finish_recording(recorder, output, 'bringup')
 
 
 if __name__ == '__main__':

@@ -8,9 +8,11 @@ and (2) a conflicting request mid-task, which must cause a replan that also move
 already put where the new request no longer wants them.
 
 It prints a readable timeline and writes a run folder: `timeline.json`, `steps/*.png` (one
-snapshot after every step), `final_front.png` / `final_top.png`, `summary.json` and
-`summary.md` (where every object ended versus the final preference). The exit code is 0 only
-when every object ends where the final preference wants it and both scripted checks held.
+snapshot after every step), `final_front.png` / `final_top.png`, `summary.json`,
+`summary.md` (where every object ended versus the final preference) and `bag/`, a rosbag2
+(MCAP) of every topic of the run written by the recorder process (`record:=false` skips it).
+The exit code is 0 only when every object ends where the final preference wants it and both
+scripted checks held.
 `--interactive` runs the graph until Ctrl-C instead, for requests sent with `say` or typed into
 the web console, which both modes start in a process of its own (http://127.0.0.1:8080;
 `console:=false` leaves it out, `console_port:=N` moves it).
@@ -55,6 +57,7 @@ from planner_pkg.nodes.console_process import console_options, start_console, st
 from planner_pkg.nodes.conversions import steps_of
 from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import quiet_libraries
+from planner_pkg.nodes.recording import finish_recording, start_recorder, take_switch
 from planner_pkg.runtime.plan_diff import (
     acceptable,
     diff_plans,
@@ -196,12 +199,16 @@ def default_run_dir() -> str:
 
 
 def parse_args(argv: List[str]) -> argparse.Namespace:
-    """Parse the demo's command line (ROS arguments removed)."""
+    """Parse the demo's command line (no program name); `ros_argv` is it without record:=.
+
+    `record:=` is taken out first: rcl would read it as an old-style remap rule.
+    """
     parser = argparse.ArgumentParser(
         prog='planner-demo', description='Run the offline closed-loop tidying demo: the arm '
         'tidies the default scene, a scripted user sends a rephrasing (ignored) and a '
         'conflicting request mid-task (replan). Exits 0 only if every object ends where the '
-        'final preference wants it.')
+        'final preference wants it.', epilog='record:=true|false (default true): record '
+        'every topic into <run folder>/bag, a rosbag2 (MCAP) folder.')
     parser.add_argument('--examples', default='living_room',
                         help='examples file (name under config/examples/ or a path) with the '
                         'example placements and the scripted user (default: living_room)')
@@ -227,7 +234,13 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
     parser.add_argument('--verbose', action='store_true',
                         help="also show the nodes' own INFO logs (default: warnings only, so "
                         'the timeline reads on its own; --interactive always shows them)')
-    return parser.parse_args(argv)
+    try:
+        record, ros_argv = take_switch(argv, 'record', True)
+    except ValueError as exc:
+        parser.error(str(exc))
+    options = parser.parse_args(remove_ros_args(['planner-demo'] + ros_argv)[1:])
+    options.record, options.ros_argv = record, ros_argv
+    return options
 
 
 def _ros_overrides(options: argparse.Namespace, examples_path: str, scene: str,
@@ -331,7 +344,7 @@ def main(args=None) -> None:
         want_console, port, raw = console_options(sys.argv[1:] if args is None else args)
     except ValueError as exc:
         sys.exit(f'planner-demo: {exc}')
-    options = parse_args(remove_ros_args(raw))
+    options = parse_args(raw)
     examples_path = config_path(options.examples, 'examples')
     spec = load_examples(examples_path)
     script = spec['demo']
@@ -340,10 +353,12 @@ def main(args=None) -> None:
     steps_dir = '' if skip_steps else os.path.join(folder, 'steps')
     os.makedirs(folder, exist_ok=True)
     state_dir = os.path.abspath(options.state_dir or os.path.join(folder, 'state'))
-    ros_args = graph_args(raw, extra=_ros_overrides(options, examples_path, spec['scene'],
-                                                    steps_dir, state_dir))
+    overrides = _ros_overrides(options, examples_path, spec['scene'], steps_dir, state_dir)
+    ros_args = graph_args(options.ros_argv, extra=overrides)
     started = time.monotonic()
     quiet_libraries()
+    bag = os.path.join(folder, 'bag')
+    recorder = start_recorder(bag, options.ros_argv, 'warn') if options.record else None
     rclpy.init(args=ros_args)
     timeline = Timeline()
     executor = MultiThreadedExecutor(num_threads=4 + SERVICE_THREADS)
@@ -358,7 +373,7 @@ def main(args=None) -> None:
         for node in nodes.values():
             executor.add_node(node)
         if want_console:
-            console = _start_console(raw, port, folder)
+            console = _start_console(options.ros_argv, port, folder)
         if options.interactive:
             print('interactive: the graph runs until Ctrl-C; try  say "put the toys on the '
                   'shelf"', flush=True)
@@ -383,6 +398,8 @@ def main(args=None) -> None:
         rclpy.try_shutdown()
         if spinner is not None:
             spinner.join(2.0)
+        if recorder is not None:
+            finish_recording(recorder, bag, 'planner-demo')
     sys.exit(code)
 
 
