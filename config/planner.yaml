@@ -82,6 +82,8 @@
     replan_wait: 10.0
     max_retries: 1
     snapshot_dir: ''
+    # Folder for final_front.png and final_top.png when the node stops ('' = none).
+    final_snapshot_dir: ''
     fake_step_time: 0.05
     # Action journal, object poses, plans received (executor.sqlite3): as the replanner's.
     state_dir: ''

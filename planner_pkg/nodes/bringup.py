@@ -1,22 +1,31 @@
-"""`bringup`: the summarizer, semantic gate, replanner and executor in one process.
+"""`bringup`: the whole graph from one command: summarizer, semantic gate, replanner, executor.
 
 With no arguments it loads config/planner.yaml (installed share directory first, then the
 source tree), the default scene and the default example placements, starts tidying, and keeps
 listening on /user_feedback until Ctrl-C. ROS arguments are passed through after the default
 file, so `bringup --ros-args --params-file my.yaml` (keyed by node name) overrides it.
+
+The summarizer, semantic gate and replanner share this process (one MultiThreadedExecutor);
+the executor, which owns the world and runs the arm, is a child process started with the same
+ROS arguments (`child.NodeProcess`), so no other node's Python work holds up its steps (the
+GIL; see `planner_pkg.nodes.child`). If the executor process ends, bringup stops with its exit
+code; Ctrl-C stops both, the step in progress first. `--single-process` runs all four nodes in
+this process instead (how it was before; the benchmark's `one_process` mode).
 """
 
 from __future__ import annotations
 
 import sys
-from typing import Dict, List, Optional, Sequence
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import rclpy
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 
+from planner_pkg.nodes.child import NodeProcess, ros_args_only
 from planner_pkg.nodes.common import (
     EXIT_BAD_START,
+    SPIN_WAKE,
     default_params_file,
     stopped_by_signal,
     wants_help,
@@ -25,6 +34,9 @@ from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import bridge_logging, quiet_libraries
 
 NODE_ORDER = ('executor', 'replanner', 'semantic_gate', 'summarizer')
+SHARED = NODE_ORDER[1:]   # the nodes that share the process; the executor is a child
+EXECUTOR_MODULE = 'planner_pkg.nodes.executor'
+SINGLE_PROCESS = '--single-process'
 # Which node logs the core's records in one process: the node that owns that part.
 LOG_ROUTES = {'': 'replanner', 'planner_pkg.gate': 'semantic_gate',
               'planner_pkg.runtime.sequencer': 'executor', 'sim_bridge': 'executor'}
@@ -77,36 +89,76 @@ def destroy_nodes(nodes: Dict[str, Node]) -> None:
         nodes[name].destroy_node()
 
 
+def start_executor(ros_args: Sequence[str]) -> NodeProcess:
+    """Start the executor as its own process with the ROS arguments of `ros_args`."""
+    return NodeProcess(EXECUTOR_MODULE, ros_args_only(ros_args)).start()
+
+
+def spin_graph(executor: MultiThreadedExecutor, child: Optional[NodeProcess]) -> Optional[int]:
+    """Spin until shutdown, Ctrl-C or the end of `child`; return its exit code if it ended."""
+    while executor.context.ok():
+        if child is not None and not child.alive:
+            return child.returncode
+        executor.spin_once(timeout_sec=SPIN_WAKE)
+    return None
+
+
+def split_args(args: Optional[Sequence[str]]) -> Tuple[bool, List[str]]:
+    """Return (`--single-process` given, rclpy.init arguments with the default params file)."""
+    argv = list(sys.argv if args is None else args)
+    program, rest = (argv[:1], argv[1:]) if args is None else ([], argv)
+    single = SINGLE_PROCESS in rest
+    return single, program + graph_args([a for a in rest if a != SINGLE_PROCESS])
+
+
+def child_ended(code: int, program: str = 'bringup') -> SystemExit:
+    """Say that the executor process ended under the graph; return the exit to raise."""
+    print(f'{program}: the executor process ended (exit code {code}); stopping the graph',
+          file=sys.stderr)
+    return SystemExit(code if code > 0 else 1)
+
+
 def main(args=None) -> None:
-    """Run the whole graph in this process until Ctrl-C."""
-    if wants_help(args, 'bringup', 'the summarizer, semantic_gate, replanner and executor in '
-                  'one process (MultiThreadedExecutor), configured by config/planner.yaml'):
+    """Run the whole graph until Ctrl-C: three nodes here, the executor as a child."""
+    if wants_help(args, 'bringup', 'the summarizer, semantic_gate and replanner in one '
+                  'process (MultiThreadedExecutor), the executor as its own child process, '
+                  'configured by config/planner.yaml; --single-process: all four in one'):
         return
+    single, ros_args = split_args(args)
     quiet_libraries()
-    rclpy.init(args=graph_args(args))
+    rclpy.init(args=ros_args)
     bridge_logging({'': rclpy.logging.get_logger('bringup')})
+    child = None if single else start_executor(ros_args)
     nodes: Dict[str, Node] = {}
     executor = MultiThreadedExecutor(num_threads=4 + SERVICE_THREADS)
+    ended: Optional[int] = None
     try:
         try:
-            nodes = build_nodes()
+            nodes = build_nodes(include=NODE_ORDER if single else SHARED)
         except Exception as exc:  # noqa: BLE001 - every start-up failure is one line
             print(f'bringup: cannot start: {exc}', file=sys.stderr)
             raise SystemExit(EXIT_BAD_START) from None
         for node in nodes.values():
             executor.add_node(node)
-        nodes['executor'].get_logger().info('bringup: graph running; send requests with '
-                                            '`say "..."`; Ctrl-C to stop')
-        executor.spin()
+        where = 'in this process' if single else f'as process {child.pid}'
+        rclpy.logging.get_logger('bringup').info(
+            f'graph running (executor {where}); send requests with `say "..."`; Ctrl-C to stop')
+        ended = spin_graph(executor, child)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except RuntimeError:
         if not stopped_by_signal(executor.context):  # a take interrupted by Ctrl-C is clean
             raise
     finally:
+        if child is not None:
+            child.interrupt()   # it finishes its step while the others go down
         executor.shutdown(timeout_sec=1.0)
         destroy_nodes(nodes)
         rclpy.try_shutdown()
+        if child is not None:
+            child.stop()
+    if ended is not None:
+        raise child_ended(ended)
 
 
 if __name__ == '__main__':

@@ -32,6 +32,7 @@ from planner_msgs.msg import ActionDone, PlannerStatus
 from planner_msgs.msg import Plan as PlanMsg
 from planner_msgs.msg import Scene as SceneMsg
 from rclpy.node import Node
+from rclpy.time import Time
 
 from planner_pkg.core.protocols import World
 from planner_pkg.nodes.common import (
@@ -75,6 +76,8 @@ PARAMS = [
               '(then the replanner plans around it).', low=0, high=100, live=True),
     ParamSpec('snapshot_dir', '', 'Folder for a PNG snapshot after every step ("" = none; '
               'arm:=internal only).', live=True),
+    ParamSpec('final_snapshot_dir', '', 'Folder for final_front.png and final_top.png, taken '
+              'when the node stops ("" = none; arm:=internal only).', live=True),
 ] + state_params('action journal, object poses, plans received: executor.sqlite3')
 
 __all__ = ['ExecutorNode', 'make_world', 'PARAMS']
@@ -202,13 +205,15 @@ class ExecutorNode(Node):
                 raise
             self.get_logger().debug(f'not published during shutdown: {exc}')
 
-    def _publish_done(self, nxt: NextStep, result: ArmResult, final: bool) -> None:
+    def _publish_done(self, nxt: NextStep, result: ArmResult, final: bool,
+                      ended: Optional[Time] = None) -> None:
+        """Publish /action_done, stamped when the step ended (`ended`, default now)."""
         msg = action_done_msg(nxt.plan_revision, nxt.index, nxt.step, result.success,
                               result.reason, result.sim_time, result.wall_time)
         msg.attempt = int(nxt.attempt)
         msg.final = bool(final)
         msg.final_location = result.final_location
-        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.header.stamp = (ended or self.get_clock().now()).to_msg()
         self._safe_publish(self._done_pub, msg)
 
     # -- arm thread ----------------------------------------------------------------------
@@ -265,6 +270,9 @@ class ExecutorNode(Node):
         intent = self.journal.intent(nxt.plan_revision, nxt.index, nxt.attempt, step)
         result = self._run_goal(ArmGoal(step.object_name, step.receptacle, nxt.plan_revision,
                                         nxt.index))
+        # The stamp says when the arm stopped, so the stamp minus wall_time is when it started
+        # and the gap between two steps includes this step's bookkeeping (bench_graph).
+        ended = self.get_clock().now()
         self.steps_done += 1
         self._snapshot(nxt)
         advanced = self.sequencer.report(result.success)
@@ -279,7 +287,7 @@ class ExecutorNode(Node):
                     else 'retried next')
             self.get_logger().warning(f'plan {nxt.plan_revision} step {nxt.index} FAILED: '
                                       f'{result.reason} ({result.wall_time:.2f} s); {then}')
-        self._publish_done(nxt, result, advanced)
+        self._publish_done(nxt, result, advanced, ended)
         self.publish_scene()
 
     def _snapshot(self, nxt: NextStep) -> None:
@@ -293,6 +301,18 @@ class ExecutorNode(Node):
             self.world.snapshot(os.path.join(folder, name))
         except Exception as exc:  # noqa: BLE001 - a missing picture is not fatal
             self.get_logger().warning(f'snapshot failed: {exc}')
+
+    def final_snapshots(self) -> None:
+        """Photograph the world from the front and the top into `final_snapshot_dir`."""
+        folder = self.params['final_snapshot_dir']
+        if not folder or self.external:
+            return
+        os.makedirs(folder, exist_ok=True)
+        for view in ('front', 'top'):
+            try:
+                self.world.snapshot(os.path.join(folder, f'final_{view}.png'), view=view)
+            except Exception as exc:  # noqa: BLE001 - a missing picture is not fatal
+                self.get_logger().warning(f'final {view} snapshot failed: {exc}')
 
     @property
     def arm_alive(self) -> bool:
@@ -318,9 +338,10 @@ class ExecutorNode(Node):
             self._arm.join(timeout)
 
     def destroy_node(self) -> None:
-        """Stop the arm (finishing its step), close the world, destroy the node."""
+        """Stop the arm (finishing its step), take the final pictures, close the world."""
         self.stop()
         try:
+            self.final_snapshots()
             self.world.close()
             if self.action_arm is not None:
                 self.action_arm.destroy()

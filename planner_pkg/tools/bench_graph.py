@@ -1,19 +1,25 @@
-"""Benchmark the node graph (scripted LLM, in-memory world) in both ways it runs.
+"""Benchmark the node graph (scripted LLM, in-memory world) in the ways it runs.
 
     python -m planner_pkg.tools.bench_graph [--requests 100] [--demo] [--mode both] [--out DIR]
 
 Each mode runs the real executor, replanner, semantic_gate and summarizer on an isolated
 domain, configured by one params file: `processes` starts each node as its own process (as
-`ros2 run` or the launch file does), `one_process` starts them all in one `bringup` process (as
-`planner-demo` does). A probe process measures, in each mode:
+`ros2 run` or the launch file does); `bringup` starts the one-command graph as shipped (the
+executor as bringup's child process, the other three nodes in bringup's process, as in
+`planner-demo`); `one_process` starts all four in one process (`bringup --single-process`).
+`--mode both` runs `processes` and `bringup`, `--mode all` all three. A probe process
+measures, in each mode:
 1. Feedback -> new /plan latency: it sends `--requests` distinct new requests one at a time and
    times publish -> the /plan for that preference revision.
-2. The step-to-step gap (/action_done -> next action start): from the executor's own
-   /action_done stamps (start of a step = its stamp minus its wall_time), over the consecutive
-   steps of the first plan, before any request arrives (a replan makes the executor wait at the
-   boundary on purpose, which is not overhead).
-3. With --demo: peak resident memory (max RSS) and wall time of `planner-demo --no-snapshots`,
-   the whole graph in one process on the real PyBullet world.
+2. The step-to-step gap (one step's end -> the next step's start, the time the arm stands
+   still between two steps): from the executor's own /action_done stamps (taken when a step
+   ends; its start is the stamp minus its wall_time), over the consecutive steps of the first
+   plan, before any request arrives (a replan makes the executor wait at the boundary on
+   purpose, which is not overhead). The first plan runs while the semantic gate loads and
+   warms up its models, as after every start.
+3. With --demo: peak resident memory (max RSS of the largest process) and wall time of
+   `planner-demo --no-snapshots` on the real PyBullet world, and the step-to-step gap of its
+   steps from its timeline (the demo's steps, including those of replans).
 """
 
 from __future__ import annotations
@@ -86,8 +92,12 @@ def _params_file(folder: str) -> str:
     return path
 
 
-MODES = {'processes': ('executor', 'replanner', 'semantic_gate', 'summarizer'),
-         'one_process': ('bringup',)}
+# mode -> the processes it starts: (module under planner_pkg.nodes, extra arguments)
+MODES = {'processes': (('executor', ()), ('replanner', ()), ('semantic_gate', ()),
+                       ('summarizer', ())),
+         'bringup': (('bringup', ()),),
+         'one_process': (('bringup', ('--single-process',)),)}
+MODE_SETS = {'both': ('processes', 'bringup'), 'all': tuple(MODES)}
 
 
 def _start_graph(folder: str, domain: int, mode: str) -> List[subprocess.Popen]:
@@ -99,8 +109,8 @@ def _start_graph(folder: str, domain: int, mode: str) -> List[subprocess.Popen]:
     env.pop('ROS_LOCALHOST_ONLY', None)
     params = _params_file(folder)
     procs = []
-    for name in MODES[mode]:
-        cmd = [sys.executable, '-m', f'planner_pkg.nodes.{name}', '--ros-args',
+    for name, extra in MODES[mode]:
+        cmd = [sys.executable, '-m', f'planner_pkg.nodes.{name}', *extra, '--ros-args',
                '--params-file', params]
         log = open(os.path.join(folder, f'{mode}_{name}.log'), 'w', encoding='utf-8')
         procs.append(subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT))
@@ -178,15 +188,28 @@ class _Probe:
         rclpy.try_shutdown(context=self.context)
 
 
-def _boundary_gaps(steady: List) -> List[float]:
-    """Return ms between one step's end and the next step's start, within one plan."""
-    def stamp(msg) -> float:
-        return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+def _boundary_gaps(steps: List[tuple]) -> List[float]:
+    """Return ms between one step's end and the next step's start, within one plan.
 
-    return [(stamp(nxt) - nxt.wall_time - stamp(prev)) * 1000.0
-            for prev, nxt in zip(steady, steady[1:])
-            if nxt.plan_revision == prev.plan_revision
-            and nxt.step_index == prev.step_index + 1]
+    `steps` are (end stamp s, wall_time s, plan revision, step index) in arrival order.
+    """
+    return [(end - wall - prev[0]) * 1000.0
+            for prev, (end, wall, revision, index) in zip(steps, steps[1:])
+            if revision == prev[2] and index == prev[3] + 1]
+
+
+def _done_steps(done: List) -> List[tuple]:
+    """Return the (end, wall_time, plan revision, step index) of /action_done messages."""
+    return [(m.header.stamp.sec + m.header.stamp.nanosec * 1e-9, m.wall_time, m.plan_revision,
+             m.step_index) for m in done]
+
+
+def _gap_figures(gaps: List[float], prefix: str = 'boundary_overhead') -> Dict[str, float]:
+    """Return p50, p95, max (ms) and the number of step pairs under `prefix`."""
+    return {f'{prefix}_ms_p50': round(percentile(gaps, 50), 3),
+            f'{prefix}_ms_p95': round(percentile(gaps, 95), 3),
+            f'{prefix}_ms_max': round(max(gaps), 3) if gaps else float('nan'),
+            f'{prefix}_pairs': len(gaps)}
 
 
 def _wait_or_kill(proc: subprocess.Popen, timeout: float):
@@ -223,7 +246,7 @@ def bench_latency(n: int, folder: str, mode: str = 'processes') -> Dict[str, flo
                 proc.send_signal(signal.SIGINT)
             codes = [_wait_or_kill(proc, 20) for proc in procs]
             probe.close()
-    gaps = _boundary_gaps(steady)
+    gaps = _boundary_gaps(_done_steps(steady))
     return {'mode': mode, 'requests': n, 'new_decisions': len(latencies),
             'plan_latency_ms_p50': round(percentile(latencies, 50), 2),
             'plan_latency_ms_p95': round(percentile(latencies, 95), 2),
@@ -233,10 +256,7 @@ def bench_latency(n: int, folder: str, mode: str = 'processes') -> Dict[str, flo
             'plan_latency_ms_p50_first10': round(percentile(latencies[:10], 50), 2),
             'plan_latency_ms_p95_first10': round(percentile(latencies[:10], 95), 2),
             'plan_latency_ms_each': [round(x, 1) for x in latencies],
-            'boundary_overhead_ms_p50': round(percentile(gaps, 50), 3),
-            'boundary_overhead_ms_p95': round(percentile(gaps, 95), 3),
-            'boundary_overhead_ms_max': round(max(gaps), 3) if gaps else float('nan'),
-            'boundary_pairs': len(gaps), 'exit_codes': codes}
+            **_gap_figures(gaps), 'exit_codes': codes}
 
 
 def bench_demo(folder: str) -> Dict[str, float]:
@@ -248,8 +268,15 @@ def bench_demo(folder: str) -> Dict[str, float]:
                                stderr=subprocess.STDOUT)
     wall = time.monotonic() - started
     peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    steps = []
+    timeline = os.path.join(folder, 'demo', 'timeline.json')
+    if os.path.exists(timeline):
+        with open(timeline, encoding='utf-8') as stream:
+            steps = [(e['stamp'], e['wall_time'], e['plan_revision'], e['step_index'])
+                     for e in json.load(stream) if e.get('kind') == 'step']
     return {'demo_exit_code': code, 'demo_wall_s': round(wall, 1),
-            'demo_peak_rss_mib': round(peak_kib / 1024.0, 1)}
+            'demo_peak_rss_mib': round(peak_kib / 1024.0, 1),
+            **_gap_figures(_boundary_gaps(steps), 'demo_gap')}
 
 
 def main(argv=None) -> None:
@@ -257,8 +284,9 @@ def main(argv=None) -> None:
     parser = argparse.ArgumentParser(prog='bench_graph', description=__doc__.split('\n')[0])
     parser.add_argument('--requests', type=int, default=100)
     parser.add_argument('--demo', action='store_true', help='also measure planner-demo')
-    parser.add_argument('--mode', choices=('both',) + tuple(MODES), default='both',
-                        help='separate processes, one process, or both (default)')
+    parser.add_argument('--mode', choices=tuple(MODE_SETS) + tuple(MODES), default='both',
+                        help='processes, bringup, one_process; both (default: processes and '
+                        'bringup) or all')
     parser.add_argument('--out', default='', help='folder for results.json and the logs')
     options = parser.parse_args(argv)
     folder = options.out or tempfile.mkdtemp(prefix='bench_graph_')
@@ -266,7 +294,7 @@ def main(argv=None) -> None:
     results: Dict = {'loadavg': _loadavg()}
     if options.demo:
         results.update(bench_demo(folder))  # first: RUSAGE_CHILDREN keeps the maximum
-    modes = tuple(MODES) if options.mode == 'both' else (options.mode,)
+    modes = MODE_SETS.get(options.mode, (options.mode,))
     for mode in modes:
         results[mode] = bench_latency(options.requests, folder, mode)
     results['loadavg_after'] = _loadavg()
@@ -277,9 +305,15 @@ def main(argv=None) -> None:
         r = results[mode]
         print(f'{mode:>11}: step-to-step gap p50 {r["boundary_overhead_ms_p50"]:.1f} ms, '
               f'p95 {r["boundary_overhead_ms_p95"]:.1f} ms, '
-              f'max {r["boundary_overhead_ms_max"]:.1f} ms ({r["boundary_pairs"]} pairs); '
+              f'max {r["boundary_overhead_ms_max"]:.1f} ms '
+              f'({r["boundary_overhead_pairs"]} pairs); '
               'feedback -> plan p50 '
               f'{r["plan_latency_ms_p50"]:.0f} ms, p95 {r["plan_latency_ms_p95"]:.0f} ms')
+    if options.demo:
+        print(f'planner-demo: step-to-step gap p50 {results["demo_gap_ms_p50"]:.1f} ms, '
+              f'p95 {results["demo_gap_ms_p95"]:.1f} ms, max {results["demo_gap_ms_max"]:.1f} '
+              f'ms ({results["demo_gap_pairs"]} pairs); {results["demo_wall_s"]} s, peak RSS '
+              f'{results["demo_peak_rss_mib"]} MiB')
     print(f'load average {results["loadavg"]} -> {results["loadavg_after"]}; '
           f'logs and results.json in {folder}')
 

@@ -1,8 +1,10 @@
 """`planner-demo`: the offline closed loop end to end, with a scripted user.
 
-The four nodes run in this process on a MultiThreadedExecutor (the embedding backend, no
-network). The executor loads the default scene, the summarizer generalises the example
-placements, the arm tidies, and a scripted user (`DemoUser`, from the `demo:` section of the
+The summarizer, semantic gate and replanner run in this process on a MultiThreadedExecutor
+(the embedding backend, no network); the executor, which owns the PyBullet world, runs as a
+child process, as in `bringup` (planner_pkg.nodes.child says why). The executor loads the
+default scene, the summarizer generalises the example placements, the arm tidies, and a
+scripted user (`DemoUser`, from the `demo:` section of the
 examples file) sends (1) a rephrasing of the current preference, which must cause no replan,
 and (2) a conflicting request mid-task, which must cause a replan that also moves objects
 already put where the new request no longer wants them.
@@ -17,7 +19,6 @@ when every object ends where the final preference wants it and both scripted che
 from __future__ import annotations
 
 import argparse
-from dataclasses import dataclass, field
 import datetime
 import os
 import sys
@@ -28,6 +29,7 @@ from typing import Any, Callable, Dict, List, Optional
 from planner_msgs.msg import ActionDone, GateDecision, PlannerStatus
 from planner_msgs.msg import Plan as PlanMsg
 from planner_msgs.msg import Preference as PreferenceMsg
+from planner_msgs.msg import Scene as SceneMsg
 import rclpy
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
@@ -36,7 +38,16 @@ from std_msgs.msg import String
 
 from planner_pkg.core.data import load_examples
 from planner_pkg.core.resources import config_path
-from planner_pkg.nodes.bringup import build_nodes, destroy_nodes, graph_args
+from planner_pkg.nodes.bringup import (
+    SHARED,
+    build_nodes,
+    child_ended,
+    destroy_nodes,
+    graph_args,
+    spin_graph,
+    start_executor,
+)
+from planner_pkg.nodes.child import NodeProcess
 from planner_pkg.nodes.common import (
     ACTION_DONE_QOS,
     FEEDBACK_QOS,
@@ -47,6 +58,7 @@ from planner_pkg.nodes.common import (
     TOPIC_GATE,
     TOPIC_PLAN,
     TOPIC_PREFERENCE,
+    TOPIC_SCENE,
     TOPIC_STATUS,
 )
 from planner_pkg.nodes.conversions import steps_of
@@ -60,30 +72,17 @@ from planner_pkg.runtime.plan_diff import (
     reworded,
     unsatisfied,
 )
-from planner_pkg.tools.demo_report import explain, failure_notes, write_run
+from planner_pkg.tools.demo_report import (
+    Timeline,
+    explain,
+    failure_notes,
+    plan_carried_out,
+    scene_placements,
+    stamp_seconds,
+    write_run,
+)
 
 NODE_NAME = 'demo_user'
-
-
-@dataclass
-class Timeline:
-    """Events with their time since the start, printed as they happen."""
-
-    started: float = field(default_factory=time.monotonic)
-    events: List[Dict[str, Any]] = field(default_factory=list)
-    echo: bool = True
-    lock: threading.Lock = field(default_factory=threading.Lock)
-
-    def add(self, kind: str, lines: List[str], **data: Any) -> None:
-        """Record one event and print its lines."""
-        t = time.monotonic() - self.started
-        with self.lock:
-            self.events.append({'t': round(t, 3), 'kind': kind, **data})
-            if self.echo:
-                head, *rest = lines
-                print(f'[{t:6.1f} s] {head}', flush=True)
-                for line in rest:
-                    print(f'{"":11}{line}', flush=True)
 
 
 class DemoUser(Node):
@@ -98,6 +97,7 @@ class DemoUser(Node):
         self.decisions: List[GateDecision] = []
         self.preferences: List[PreferenceMsg] = []
         self.status: Optional[PlannerStatus] = None
+        self.scene: Optional[SceneMsg] = None
         self.healthy: Callable[[], bool] = lambda: True
         self.feedback = self.create_publisher(String, TOPIC_FEEDBACK, FEEDBACK_QOS)
         self.create_subscription(PlanMsg, TOPIC_PLAN, self._on_plan, STATE_QOS)
@@ -106,6 +106,11 @@ class DemoUser(Node):
         self.create_subscription(PreferenceMsg, TOPIC_PREFERENCE, self._on_preference,
                                  STATE_QOS)
         self.create_subscription(PlannerStatus, TOPIC_STATUS, self._on_status, STATE_QOS)
+        self.create_subscription(SceneMsg, TOPIC_SCENE, self._on_scene, STATE_QOS)
+
+    def _on_scene(self, msg: SceneMsg) -> None:
+        self.scene = msg
+        self._notify()
 
     def _notify(self) -> None:
         with self.cond:
@@ -136,7 +141,8 @@ class DemoUser(Node):
                                    f'({msg.wall_time:.2f} s)'],
                           plan_revision=msg.plan_revision, step_index=msg.step_index,
                           object=msg.object_name, receptacle=msg.receptacle,
-                          success=msg.success, reason=msg.reason, wall_time=msg.wall_time)
+                          success=msg.success, reason=msg.reason, wall_time=msg.wall_time,
+                          stamp=stamp_seconds(msg))
         self._notify()
 
     def _on_decision(self, msg: GateDecision) -> None:
@@ -179,7 +185,7 @@ class DemoUser(Node):
         with self.cond:
             while not predicate():
                 if not self.healthy():
-                    raise TimeoutError(f'the arm thread stopped while waiting for {what}')
+                    raise TimeoutError(f'the executor stopped while waiting for {what}')
                 remaining = deadline - time.monotonic()
                 if remaining <= 0:
                     raise TimeoutError(f'timed out after {timeout:g} s waiting for {what}')
@@ -225,10 +231,12 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
 
 
 def _ros_overrides(options: argparse.Namespace, examples_path: str, scene: str,
-                   steps_dir: str, state_dir: str) -> List[str]:
+                   folder: str, steps_dir: str, state_dir: str) -> List[str]:
     args = ['--ros-args', '-p', f'backend:={options.backend}',
             '-p', f'examples_file:={examples_path}', '-p', f'gui:={str(options.gui).lower()}',
             '-p', f'state_dir:={state_dir}']
+    if not options.interactive:   # the executor photographs the final state as it stops
+        args += ['-p', f'final_snapshot_dir:={folder}']
     if scene:
         args += ['-p', f'scene_file:={scene}']
     if steps_dir:
@@ -239,11 +247,10 @@ def _ros_overrides(options: argparse.Namespace, examples_path: str, scene: str,
 
 
 def run_script(user: DemoUser, nodes: Dict[str, Node], script: Dict[str, Any],
-               timeout: float) -> Dict[str, Any]:
+               timeout: float, arm: NodeProcess) -> Dict[str, Any]:
     """Drive the scripted user; return the checks it made."""
     checks: Dict[str, Any] = {}
-    executor = nodes['executor']
-    user.healthy = lambda: executor.arm_alive
+    user.healthy = lambda: arm.alive
     user.wait_for(lambda: bool(user.plans), timeout, 'the first plan')
     rephrase = script.get('rephrase', '')
     if rephrase:
@@ -275,23 +282,24 @@ def run_script(user: DemoUser, nodes: Dict[str, Node], script: Dict[str, Any],
             user.wait_for(lambda: any(p.preference_revision >= wanted for p in user.plans),
                           timeout, 'the new plan')
             checks['request_replanned'] = True
-    user.wait_for(lambda: executor.idle and not nodes['replanner'].coordinator.busy,
+    user.wait_for(lambda: plan_carried_out(user.plans, user.done, user.scene)
+                  and not nodes['replanner'].coordinator.busy,
                   timeout, 'the arm to finish the newest plan')
     return checks
 
 
-def finish_run(user: 'DemoUser', nodes: Dict[str, Node], script: Dict[str, Any],
+def finish_run(user: 'DemoUser', arm: NodeProcess, script: Dict[str, Any],
                checks: Dict[str, Any], folder: str, started: float,
                timeline: Timeline) -> bool:
-    """Stop the arm, take the final pictures, write the run folder, print the verdict."""
-    world = nodes['executor'].world
-    nodes['executor'].stop()
-    final = world.placements()
+    """Stop the arm (it takes the final pictures), write the run folder, print the verdict."""
+    final = scene_placements(user.scene) if user.scene is not None else {}
+    code = arm.stop()
+    if code:
+        print(f'planner-demo: the executor exited with code {code}', file=sys.stderr)
     for view in ('front', 'top'):
-        try:
-            world.snapshot(os.path.join(folder, f'final_{view}.png'), view=view)
-        except Exception as exc:  # noqa: BLE001 - a missing picture is not fatal
-            print(f'planner-demo: final {view} snapshot failed: {exc}', file=sys.stderr)
+        if not os.path.exists(os.path.join(folder, f'final_{view}.png')):
+            print(f'planner-demo: no final {view} snapshot (see the log above)',
+                  file=sys.stderr)
     expected = dict(script.get('expected_final') or {})
     why = failure_notes(user.done, user.status.needs_help if user.status else ())
     ok = write_run(folder, timeline, checks, final, expected,
@@ -322,11 +330,12 @@ def main(args=None) -> None:
     steps_dir = '' if skip_steps else os.path.join(folder, 'steps')
     os.makedirs(folder, exist_ok=True)
     state_dir = os.path.abspath(options.state_dir or os.path.join(folder, 'state'))
-    ros_args = graph_args(args, extra=_ros_overrides(options, examples_path, spec['scene'],
-                                                     steps_dir, state_dir))
+    ros_args = graph_args(args, extra=_ros_overrides(
+        options, examples_path, spec['scene'], os.path.abspath(folder), steps_dir, state_dir))
     started = time.monotonic()
     quiet_libraries()
     rclpy.init(args=ros_args)
+    arm = start_executor(ros_args)
     timeline = Timeline()
     executor = MultiThreadedExecutor(num_threads=4 + SERVICE_THREADS)
     nodes: Dict[str, Node] = {}
@@ -335,30 +344,34 @@ def main(args=None) -> None:
     try:
         user = DemoUser(timeline)
         executor.add_node(user)
-        nodes = build_nodes()
+        nodes = build_nodes(include=SHARED)
         for node in nodes.values():
             executor.add_node(node)
         if options.interactive:
             print('interactive: the graph runs until Ctrl-C; try  say "put the toys on the '
                   'shelf"', flush=True)
-            executor.spin()
+            ended = spin_graph(executor, arm)
+            if ended is not None:
+                raise child_ended(ended, 'planner-demo')
             code = 0
         else:
             spinner = threading.Thread(target=executor.spin, name='demo-spin', daemon=True)
             spinner.start()
             try:
-                checks = run_script(user, nodes, script, options.timeout)
+                checks = run_script(user, nodes, script, options.timeout, arm)
             except TimeoutError as exc:
                 print(f'planner-demo: {exc}', file=sys.stderr)
                 checks = {'finished': False}
-            ok = finish_run(user, nodes, script, checks, folder, started, timeline)
+            ok = finish_run(user, arm, script, checks, folder, started, timeline)
             code = 0 if ok else 1
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 0 if options.interactive else 130
     finally:
+        arm.interrupt()   # it finishes its step while the others go down
         executor.shutdown(timeout_sec=1.0)
         destroy_nodes(nodes)
         rclpy.try_shutdown()
+        arm.stop()
         if spinner is not None:
             spinner.join(2.0)
     sys.exit(code)

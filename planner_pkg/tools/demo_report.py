@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 import json
 import os
-from typing import Any, Dict, Iterable, Optional
+import threading
+import time
+from typing import Any, Dict, Iterable, List, Optional, Sequence
 
 from planner_pkg.nodes.conversions import steps_of
 from planner_pkg.runtime.plan_diff import acceptable, unsatisfied
@@ -74,3 +77,54 @@ def write_run(folder: str, timeline: Any, checks: Dict[str, Any],
     with open(os.path.join(folder, 'summary.md'), 'w', encoding='utf-8') as out:
         out.write('\n'.join(lines) + '\n')
     return ok
+
+
+def stamp_seconds(msg: Any) -> float:
+    """Return a message's header stamp in seconds."""
+    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+
+def plan_carried_out(plans: Sequence, done: Sequence, scene: Any = None) -> bool:
+    """Return True when every step of the newest plan has a final /action_done.
+
+    `plans` and `done` are /plan and /action_done messages in arrival order. With `scene`
+    (the newest /scene) it must also be stamped no earlier than the last step, so the world
+    it describes includes that step (the executor publishes /scene right after /action_done).
+    """
+    if not plans:
+        return False
+    plan = plans[-1]
+    finals = {d.step_index for d in done if d.plan_revision == plan.revision and d.final}
+    if not finals.issuperset(range(len(steps_of(plan)))):
+        return False
+    moved = [d for d in done if d.reason != 'already_in_place']
+    if not moved:
+        return True
+    return scene is not None and stamp_seconds(scene) >= stamp_seconds(moved[-1])
+
+
+def scene_placements(scene: Any) -> Dict[str, Optional[str]]:
+    """Return object -> receptacle it rests in (None on the table) from a /scene message."""
+    where = dict(zip(scene.objects, scene.object_locations))
+    return {name: where.get(name) or None for name in scene.objects}
+
+
+@dataclass
+class Timeline:
+    """Events with their time since the start, printed as they happen."""
+
+    started: float = field(default_factory=time.monotonic)
+    events: List[Dict[str, Any]] = field(default_factory=list)
+    echo: bool = True
+    lock: threading.Lock = field(default_factory=threading.Lock)
+
+    def add(self, kind: str, lines: List[str], **data: Any) -> None:
+        """Record one event and print its lines."""
+        t = time.monotonic() - self.started
+        with self.lock:
+            self.events.append({'t': round(t, 3), 'kind': kind, **data})
+            if self.echo:
+                head, *rest = lines
+                print(f'[{t:6.1f} s] {head}', flush=True)
+                for line in rest:
+                    print(f'{"":11}{line}', flush=True)
