@@ -1,5 +1,6 @@
 # The executor finished one step. Published on /action_done (reliable, depth 50).
 
+# header.stamp: when the step ended (so stamp - wall_time is when it began).
 std_msgs/Header header
 # Plan revision the step came from, and its index in that plan's steps.
 uint32 plan_revision

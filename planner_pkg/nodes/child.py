@@ -4,9 +4,9 @@ Why: CPython runs one thread at a time per process (the GIL). With all four node
 process, the executor's arm thread waits for the GIL after every blocking call between two
 steps (the journal's SQLite commit, a publish, a log line) whenever another node runs Python
 code: the semantic gate loading and warming up its models, a gate decision, a plan. That made
-the step-to-step gap p95 80-200 ms in one process against about 10 ms across processes
-(README, benchmark section). The executor (the sequencer and the world it owns) therefore runs
-as its own process; the other nodes share one, as before.
+the step-to-step gap p95 20-200 ms in one process; with the executor (the sequencer and the
+world it owns) in its own process it is p95 7 ms (README, benchmark section). The other nodes
+share one process, as before (one copy of the embedding model).
 
 `NodeProcess` starts `python -m planner_pkg.nodes.child PARENT MODULE ARGS...`, which arranges
 to get SIGINT (a clean Ctrl-C: the step in progress finishes) when the parent dies, then runs

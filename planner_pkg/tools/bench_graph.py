@@ -1,6 +1,7 @@
 """Benchmark the node graph (scripted LLM, in-memory world) in the ways it runs.
 
-    python -m planner_pkg.tools.bench_graph [--requests 100] [--demo] [--mode both] [--out DIR]
+    python -m planner_pkg.tools.bench_graph [--requests 100] [--demo] [--mode both] [--rounds 1]
+        [--out DIR]
 
 Each mode runs the real executor, replanner, semantic_gate and summarizer on an isolated
 domain, configured by one params file: `processes` starts each node as its own process (as
@@ -34,7 +35,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from typing import Dict, List, Optional
+from typing import Dict, List, Optional, Tuple
 
 import yaml
 
@@ -222,8 +223,8 @@ def _wait_or_kill(proc: subprocess.Popen, timeout: float):
         return 'hung'
 
 
-def bench_latency(n: int, folder: str, mode: str = 'processes') -> Dict[str, float]:
-    """Run the graph as `mode` says; measure feedback -> plan and the step-to-step gap."""
+def run_graph(n: int, folder: str, mode: str) -> Tuple[List[float], List[float], list]:
+    """Run the graph once as `mode` says; return plan latencies, step gaps (ms), exit codes."""
     import domain_coordinator
 
     with domain_coordinator.domain_id() as domain:
@@ -246,27 +247,43 @@ def bench_latency(n: int, folder: str, mode: str = 'processes') -> Dict[str, flo
                 proc.send_signal(signal.SIGINT)
             codes = [_wait_or_kill(proc, 20) for proc in procs]
             probe.close()
-    gaps = _boundary_gaps(_done_steps(steady))
-    return {'mode': mode, 'requests': n, 'new_decisions': len(latencies),
+    return latencies, _boundary_gaps(_done_steps(steady)), codes
+
+
+def mode_figures(mode: str, n: int, runs: List[tuple]) -> Dict:
+    """Pool the `runs` (results of `run_graph`) of one mode into its figures."""
+    latencies = [ms for run in runs for ms in run[0]]
+    first10 = [ms for run in runs for ms in run[0][:10]]
+    gaps = [ms for run in runs for ms in run[1]]
+    return {'mode': mode, 'requests': n, 'rounds': len(runs), 'new_decisions': len(latencies),
             'plan_latency_ms_p50': round(percentile(latencies, 50), 2),
             'plan_latency_ms_p95': round(percentile(latencies, 95), 2),
             'plan_latency_ms_max': round(max(latencies), 2) if latencies else float('nan'),
             # The gate compares each request with every accepted text: history grows by one
             # per request, so the first requests show the cost with a short history.
-            'plan_latency_ms_p50_first10': round(percentile(latencies[:10], 50), 2),
-            'plan_latency_ms_p95_first10': round(percentile(latencies[:10], 95), 2),
+            'plan_latency_ms_p50_first10': round(percentile(first10, 50), 2),
+            'plan_latency_ms_p95_first10': round(percentile(first10, 95), 2),
             'plan_latency_ms_each': [round(x, 1) for x in latencies],
-            **_gap_figures(gaps), 'exit_codes': codes}
+            **_gap_figures(gaps), 'boundary_gaps_ms_each': [round(x, 2) for x in gaps],
+            'exit_codes': [run[2] for run in runs]}
 
 
 def bench_demo(folder: str) -> Dict[str, float]:
     """Run planner-demo --no-snapshots as a child; return its peak RSS and wall time."""
-    started = time.monotonic()
-    with open(os.path.join(folder, 'demo.log'), 'w', encoding='utf-8') as log:
+    import domain_coordinator
+
+    # Its own domain, on localhost: another graph on the machine's default domain would
+    # answer the demo's topics (two executors carrying out one plan).
+    with domain_coordinator.domain_id() as domain, \
+            open(os.path.join(folder, 'demo.log'), 'w', encoding='utf-8') as log:
+        env = dict(os.environ, ROS_DOMAIN_ID=str(domain),
+                   ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+        env.pop('ROS_LOCALHOST_ONLY', None)
+        started = time.monotonic()
         code = subprocess.call([sys.executable, '-m', 'planner_pkg.tools.demo', '--no-snapshots',
                                 '--out', os.path.join(folder, 'demo')], stdout=log,
-                               stderr=subprocess.STDOUT)
-    wall = time.monotonic() - started
+                               stderr=subprocess.STDOUT, env=env)
+        wall = time.monotonic() - started
     peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     steps = []
     timeline = os.path.join(folder, 'demo', 'timeline.json')
@@ -287,6 +304,9 @@ def main(argv=None) -> None:
     parser.add_argument('--mode', choices=tuple(MODE_SETS) + tuple(MODES), default='both',
                         help='processes, bringup, one_process; both (default: processes and '
                         'bringup) or all')
+    parser.add_argument('--rounds', type=int, default=1,
+                        help='run each mode this many times, the modes taking turns, and pool '
+                        'the figures (one run gives 59 step pairs per mode)')
     parser.add_argument('--out', default='', help='folder for results.json and the logs')
     options = parser.parse_args(argv)
     folder = options.out or tempfile.mkdtemp(prefix='bench_graph_')
@@ -295,8 +315,12 @@ def main(argv=None) -> None:
     if options.demo:
         results.update(bench_demo(folder))  # first: RUSAGE_CHILDREN keeps the maximum
     modes = MODE_SETS.get(options.mode, (options.mode,))
+    runs: Dict[str, List[tuple]] = {mode: [] for mode in modes}
+    for _ in range(max(1, options.rounds)):
+        for mode in modes:   # in turns, so a change of the machine's load hits every mode
+            runs[mode].append(run_graph(options.requests, folder, mode))
     for mode in modes:
-        results[mode] = bench_latency(options.requests, folder, mode)
+        results[mode] = mode_figures(mode, options.requests, runs[mode])
     results['loadavg_after'] = _loadavg()
     with open(os.path.join(folder, 'results.json'), 'w', encoding='utf-8') as out:
         json.dump(results, out, indent=2)
