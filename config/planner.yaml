@@ -82,6 +82,8 @@
     replan_wait: 10.0
     max_retries: 1
     snapshot_dir: ''
+    # Folder for final_front.png and final_top.png when the node stops ('' = none).
+    final_snapshot_dir: ''
     fake_step_time: 0.05
     # arm:=internal: the world state for RViz, viser and rosbag (docs/INTERFACES.md, "World state"): joint_states
     # and tf Hz, most scene_markers Hz, camera/image Hz (0 = off; benchmarks set 0), the most
