@@ -82,13 +82,16 @@ def test_bringup_tidies_with_the_executor_as_its_child_and_stops_both_on_sigint(
         spin_until(lambda: {d.object_name for d in probe.log['done'] if d.success}
                    == set(OBJECTS), 120, 'tidied scene')
         children = _children(proc.pid)
-        assert len(children) == 1, children
-        cmd = _cmdline(children[0])
-        assert 'planner_pkg.nodes.child' in cmd and 'planner_pkg.nodes.executor' in cmd, cmd
-        assert f'__ns:={NAMESPACE}' in cmd, cmd
+        commands = {pid: _cmdline(pid) for pid in children}
+        arms = [pid for pid, cmd in commands.items() if 'planner_pkg.nodes.executor' in cmd]
+        assert len(arms) == 1, commands     # beside the console (a companion: test_companions)
+        cmd = commands[arms[0]]
+        assert 'planner_pkg.nodes.child' in cmd and f'__ns:={NAMESPACE}' in cmd, cmd
         proc.send_signal(signal.SIGINT)
         assert proc.wait(timeout=60) == 0, _log(folder)
-        assert not os.path.exists(f'/proc/{children[0]}'), 'the executor outlived bringup'
+        left = [pid for pid in children if os.path.exists(f'/proc/{pid}')
+                and _cmdline(pid) == commands[pid]]
+        assert not left, f'children outlived bringup: {[commands[p] for p in left]}'
     finally:
         if proc.poll() is None:
             proc.kill()

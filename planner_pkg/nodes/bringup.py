@@ -32,11 +32,16 @@ from planner_pkg.nodes.common import (
     stopped_by_signal,
     wants_help,
 )
-from planner_pkg.nodes.console_process import console_options, start_console, stop_console
+from planner_pkg.nodes.companions import (
+    finish_recording,
+    start_console,
+    start_recorder,
+    stop_console,
+    take_companions,
+)
 from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import bridge_logging, quiet_libraries
 from planner_pkg.nodes.recorder import default_output
-from planner_pkg.nodes.recording import finish_recording, start_recorder, take_switch
 
 NODE_ORDER = ('executor', 'replanner', 'semantic_gate', 'summarizer')
 SHARED = NODE_ORDER[1:]   # the nodes that share the process; the executor is a child
@@ -133,15 +138,14 @@ def main(args=None) -> None:
                   '(rosbag2, MCAP)'):
         return
     try:  # before rcl, which would take record:= for an old-style remap rule
-        wanted, port, argv = console_options(sys.argv[1:] if args is None else args)
-        record, argv = take_switch(argv, 'record', False)
+        wanted, argv = take_companions(sys.argv[1:] if args is None else args, record=False)
     except ValueError as exc:
         print(f'bringup: {exc}', file=sys.stderr)
         raise SystemExit(EXIT_BAD_START) from None
     single, ros_args = split_args(argv)
     quiet_libraries()
     output = default_output()
-    recorder = start_recorder(output, argv) if record else None
+    recorder = start_recorder(output, argv) if wanted.record else None
     rclpy.init(args=ros_args)
     bridge_logging({'': rclpy.logging.get_logger('bringup')})
     child = None if single else start_executor(ros_args)
@@ -157,10 +161,10 @@ def main(args=None) -> None:
             raise SystemExit(EXIT_BAD_START) from None
         for node in nodes.values():
             executor.add_node(node)
-        if wanted:
-            console = start_console(argv, port)
+        if wanted.console:
+            console = start_console(argv, wanted.port)
         where = 'in this process' if single else f'as process {child.pid}'
-        ways = f'the console (http://127.0.0.1:{port}) or ' if wanted else ''
+        ways = f'the console (http://127.0.0.1:{wanted.port}) or ' if wanted.console else ''
         rclpy.logging.get_logger('bringup').info(
             f'graph running (executor {where}); send requests with {ways}`say "..."`; '
             'Ctrl-C to stop')

@@ -20,12 +20,13 @@ import ctypes
 import ctypes.util
 import os
 import runpy
+import shutil
 import signal
 import subprocess
 import sys
 import threading
 import time
-from typing import List, Optional, Sequence
+from typing import IO, List, Optional, Sequence
 
 import planner_pkg
 
@@ -51,11 +52,18 @@ def ros_args_only(argv: Sequence[str]) -> List[str]:
 
 
 class NodeProcess:
-    """One node's console script (`module`'s main) run as a child process with `ros_args`."""
+    """One node's console script (`module`'s main) run as a child process with `ros_args`.
 
-    def __init__(self, module: str, ros_args: Sequence[str]) -> None:
+    `nice` lowers its CPU priority (where `nice` exists); `output` takes its stdout and stderr
+    (default: this process's).
+    """
+
+    def __init__(self, module: str, ros_args: Sequence[str], nice: int = 0,
+                 output: Optional[IO] = None) -> None:
         self.module = module
         self.ros_args = list(ros_args)
+        self.nice = nice
+        self.output = output
         self.proc: Optional[subprocess.Popen] = None
 
     def start(self) -> 'NodeProcess':
@@ -67,7 +75,11 @@ class NodeProcess:
             paths = [p for p in env.get('PYTHONPATH', '').split(os.pathsep) if p]
             env['PYTHONPATH'] = os.pathsep.join([root] + paths)
         cmd = [sys.executable, '-m', 'planner_pkg.nodes.child', str(os.getpid()), self.module]
-        self.proc = subprocess.Popen(cmd + self.ros_args, env=env, start_new_session=True)
+        if self.nice and shutil.which('nice'):
+            cmd = ['nice', '-n', str(self.nice)] + cmd
+        self.proc = subprocess.Popen(cmd + self.ros_args, env=env, start_new_session=True,
+                                     stdout=self.output, stderr=subprocess.STDOUT
+                                     if self.output is not None else None)
         return self
 
     @property

@@ -22,8 +22,6 @@ the web console, which both modes start in a process of its own (http://127.0.0.
 
 from __future__ import annotations
 
-import argparse
-import datetime
 import os
 import sys
 import threading
@@ -37,17 +35,13 @@ from planner_msgs.msg import Scene as SceneMsg
 import rclpy
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
-from rclpy.utilities import remove_ros_args
 from std_msgs.msg import String
 
-from planner_pkg.core.data import load_examples
-from planner_pkg.core.resources import config_path
 from planner_pkg.nodes.bringup import (
     SHARED,
     build_nodes,
     child_ended,
     destroy_nodes,
-    graph_args,
     spin_graph,
     start_executor,
 )
@@ -65,11 +59,15 @@ from planner_pkg.nodes.common import (
     TOPIC_SCENE,
     TOPIC_STATUS,
 )
-from planner_pkg.nodes.console_process import console_options, start_console, stop_console
+from planner_pkg.nodes.companions import (
+    finish_recording,
+    start_console,
+    start_recorder,
+    stop_console,
+)
 from planner_pkg.nodes.conversions import steps_of
 from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import quiet_libraries
-from planner_pkg.nodes.recording import finish_recording, start_recorder, take_switch
 from planner_pkg.runtime.plan_diff import (
     acceptable,
     diff_plans,
@@ -78,6 +76,7 @@ from planner_pkg.runtime.plan_diff import (
     reworded,
     unsatisfied,
 )
+from planner_pkg.tools.demo_args import DemoRun, parse_args, prepare
 from planner_pkg.tools.demo_report import (
     Timeline,
     explain,
@@ -198,75 +197,6 @@ class DemoUser(Node):
                 self.cond.wait(min(0.1, remaining))
 
 
-def default_run_dir() -> str:
-    """Return runs/demo-<timestamp> under the current directory."""
-    stamp = datetime.datetime.now().strftime('%Y%m%d-%H%M%S')
-    return os.path.join('runs', f'demo-{stamp}')
-
-
-def parse_args(argv: List[str]) -> argparse.Namespace:
-    """Parse the demo's command line (no program name); `ros_argv` is it without record:=.
-
-    `record:=` is taken out first: rcl would read it as an old-style remap rule.
-    """
-    parser = argparse.ArgumentParser(
-        prog='planner-demo', description='Run the offline closed-loop tidying demo: the arm '
-        'tidies the default scene, a scripted user sends a rephrasing (ignored) and a '
-        'conflicting request mid-task (replan). Exits 0 only if every object ends where the '
-        'final preference wants it.', epilog='record:=true|false (default true): record '
-        'every topic into <run folder>/bag, a rosbag2 (MCAP) folder.')
-    parser.add_argument('--examples', default='living_room',
-                        help='examples file (name under config/examples/ or a path) with the '
-                        'example placements and the scripted user (default: living_room)')
-    parser.add_argument('--out', default='',
-                        help='run folder (default: runs/demo-<timestamp>)')
-    parser.add_argument('--backend', default='embedding',
-                        help='planner/summary backend (default: embedding, offline)')
-    parser.add_argument('--interactive', action='store_true',
-                        help='no scripted user: run the graph until Ctrl-C; send requests '
-                        'with `say "..."` from another terminal')
-    parser.add_argument('--gui', action='store_true', help='open the PyBullet GUI')
-    parser.add_argument('--no-snapshots', action='store_true',
-                        help='skip the per-step PNG snapshots (faster)')
-    parser.add_argument('--camera-rate', type=float, default=None,
-                        help='Hz of the simulated camera on camera/image (default: the '
-                        "executor's camera_rate, 2; 0 = off, as the benchmarks run it)")
-    parser.add_argument('--timeout', type=float, default=600.0,
-                        help='give up after this many seconds (default 600)')
-    parser.add_argument('--state-dir', default='',
-                        help='durable node state (the preference history) for this run '
-                        '(default: a fresh <run folder>/state, so every run starts from the '
-                        'example summary; give a fixed folder to keep a profile across runs)')
-    parser.add_argument('--verbose', action='store_true',
-                        help="also show the nodes' own INFO logs (default: warnings only, so "
-                        'the timeline reads on its own; --interactive always shows them)')
-    try:
-        record, ros_argv = take_switch(argv, 'record', True)
-    except ValueError as exc:
-        parser.error(str(exc))
-    options = parser.parse_args(remove_ros_args(['planner-demo'] + ros_argv)[1:])
-    options.record, options.ros_argv = record, ros_argv
-    return options
-
-
-def _ros_overrides(options: argparse.Namespace, examples_path: str, scene: str,
-                   folder: str, steps_dir: str, state_dir: str) -> List[str]:
-    args = ['--ros-args', '-p', f'backend:={options.backend}',
-            '-p', f'examples_file:={examples_path}', '-p', f'gui:={str(options.gui).lower()}',
-            '-p', f'state_dir:={state_dir}']
-    if not options.interactive:   # the executor photographs the final state as it stops
-        args += ['-p', f'final_snapshot_dir:={folder}']
-    if scene:
-        args += ['-p', f'scene_file:={scene}']
-    if steps_dir:
-        args += ['-p', f'snapshot_dir:={steps_dir}']
-    if options.camera_rate is not None:
-        args += ['-p', f'camera_rate:={float(options.camera_rate)}']
-    if not (options.verbose or options.interactive):
-        args += ['--log-level', 'warn']
-    return args
-
-
 def run_script(user: DemoUser, nodes: Dict[str, Node], script: Dict[str, Any],
                timeout: float, arm: NodeProcess) -> Dict[str, Any]:
     """Drive the scripted user; return the checks it made."""
@@ -339,67 +269,60 @@ def finish_run(user: 'DemoUser', arm: NodeProcess, script: Dict[str, Any],
     return ok
 
 
-def _start_console(raw: List[str], port: int, folder: str):
+def _start_console(argv: List[str], port: int, folder: str) -> NodeProcess:
     """Start the web console as a child process logging into the run folder."""
     log = open(os.path.join(folder, 'console.log'), 'w', encoding='utf-8')
     print(f'console: http://127.0.0.1:{port} (log: {log.name})', flush=True)
-    return start_console(raw, port, log)
+    return start_console(argv, port, log)
+
+
+def _carry_out(options, run: DemoRun, user: 'DemoUser', nodes: Dict[str, Node],
+               executor: MultiThreadedExecutor, arm: NodeProcess, started: float) -> int:
+    """Run the script (or, with --interactive, the graph until Ctrl-C); return the exit code."""
+    if options.interactive:
+        print('interactive: the graph runs until Ctrl-C; try  say "put the toys on the '
+              'shelf"', flush=True)
+        ended = spin_graph(executor, arm)
+        if ended is not None:
+            raise child_ended(ended, 'planner-demo')
+        return 0
+    try:
+        checks = run_script(user, nodes, run.script, options.timeout, arm)
+    except TimeoutError as exc:
+        print(f'planner-demo: {exc}', file=sys.stderr)
+        checks = {'finished': False}
+    ok = finish_run(user, arm, run.script, checks, run.folder, started, user.timeline)
+    return 0 if ok else 1
 
 
 def main(args=None) -> None:
     """Run the demo (or the interactive graph); exit 0 only on a satisfied final state."""
-    try:
-        want_console, port, raw = console_options(sys.argv[1:] if args is None else args)
-    except ValueError as exc:
-        sys.exit(f'planner-demo: {exc}')
-    options = parse_args(raw)
-    examples_path = config_path(options.examples, 'examples')
-    spec = load_examples(examples_path)
-    script = spec['demo']
-    folder = options.out or default_run_dir()
-    skip_steps = options.no_snapshots or options.interactive
-    steps_dir = '' if skip_steps else os.path.join(folder, 'steps')
-    os.makedirs(folder, exist_ok=True)
-    state_dir = os.path.abspath(options.state_dir or os.path.join(folder, 'state'))
-    ros_args = graph_args(options.ros_argv, extra=_ros_overrides(
-        options, examples_path, spec['scene'], os.path.abspath(folder), steps_dir, state_dir))
+    options = parse_args(list(sys.argv[1:] if args is None else args))
+    run = prepare(options)
     started = time.monotonic()
     quiet_libraries()
-    bag = os.path.join(folder, 'bag')
-    recorder = start_recorder(bag, options.ros_argv, 'warn') if options.record else None
-    rclpy.init(args=ros_args)
-    arm = start_executor(ros_args)
-    timeline = Timeline()
+    bag = os.path.join(run.folder, 'bag')
+    recorder = start_recorder(bag, options.ros_argv, 'warn') \
+        if options.companions.record else None
+    rclpy.init(args=run.ros_args)
+    arm = start_executor(run.ros_args)
     executor = MultiThreadedExecutor(num_threads=4 + SERVICE_THREADS)
     nodes: Dict[str, Node] = {}
     code = 1
     spinner: Optional[threading.Thread] = None
     console = None
     try:
-        user = DemoUser(timeline)
+        user = DemoUser(Timeline())
         executor.add_node(user)
         nodes = build_nodes(include=SHARED)
         for node in nodes.values():
             executor.add_node(node)
-        if want_console:
-            console = _start_console(options.ros_argv, port, folder)
-        if options.interactive:
-            print('interactive: the graph runs until Ctrl-C; try  say "put the toys on the '
-                  'shelf"', flush=True)
-            ended = spin_graph(executor, arm)
-            if ended is not None:
-                raise child_ended(ended, 'planner-demo')
-            code = 0
-        else:
+        if options.companions.console:
+            console = _start_console(options.ros_argv, options.companions.port, run.folder)
+        if not options.interactive:
             spinner = threading.Thread(target=executor.spin, name='demo-spin', daemon=True)
             spinner.start()
-            try:
-                checks = run_script(user, nodes, script, options.timeout, arm)
-            except TimeoutError as exc:
-                print(f'planner-demo: {exc}', file=sys.stderr)
-                checks = {'finished': False}
-            ok = finish_run(user, arm, script, checks, folder, started, timeline)
-            code = 0 if ok else 1
+        code = _carry_out(options, run, user, nodes, executor, arm, started)
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 0 if options.interactive else 130
     finally:
