@@ -1,13 +1,15 @@
 """The web console in a real browser: Debian's chromium driven by Playwright for Python.
 
-The real graph (executor with the in-memory world, replanner and summarizer on the scripted
-backend, the gate) and the console run as processes, with a stand-in for the world-state
-topics (test/console_world.py) until the executor publishes them itself. The test opens the
-page, waits for the 3D scene (a WebGL canvas) and the plan, sends a conflicting request with
-the Send button and reads the verdict `new`, the new plan revision and its diff off the page,
-sees the arm put the toys on the shelf (/scene), then a rephrasing (`rephrase`, no new
-revision) and an empty request (rejected, `empty`). It saves a screenshot and prints its path
-(set PLANNER_CONSOLE_SCREENSHOT to choose it, e.g. docs/console.png).
+The real graph runs as processes: the executor on the PyBullet world (`sim:=pybullet`, its
+internal arm), which publishes the world-state topics the console draws (joint_states,
+robot_description, scene_markers), the replanner and summarizer on the scripted backend, the
+gate, and the console. The test opens the page, waits for the 3D scene (a WebGL canvas), the
+plan and the scene panel naming every receptacle and object drawn from the markers, sends a
+conflicting request with the Send button and reads the verdict `new`, the new plan revision
+and its diff off the page, sees the arm put the toys on the shelf (/scene) and the scene panel
+report joints that moved, then a rephrasing (`rephrase`, no new revision) and an empty request
+(rejected, `empty`). It saves a screenshot and prints its path (set PLANNER_CONSOLE_SCREENSHOT
+to choose it, e.g. docs/console.png).
 
 Needs `apt-get install chromium` (scripts/setup.sh does it where it can) and the `playwright`
 package (requirements.txt); without chromium the module is skipped with one message.
@@ -16,14 +18,20 @@ package (requirements.txt); without chromium the module is skipped with one mess
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import socket
-import subprocess
-import sys
 
 import pytest
-import rosenv
-from test_graph_loop import REQUEST_SHELF, TOYS, Graph, latest_scene, scripted_file
+from test_graph_loop import (
+    OBJECTS,
+    RECEPTACLES,
+    REQUEST_SHELF,
+    TOYS,
+    Graph,
+    latest_scene,
+    scripted_file,
+)
 
 CHROMIUM = shutil.which('chromium') or shutil.which('chromium-browser')
 if CHROMIUM is None:
@@ -42,20 +50,15 @@ WEBGL_CANVAS = """() => {
     return false;
 }"""
 WAIT_MS = 90_000
+# The scene panel's line on the joints: how many joint_states came, how far the joints moved.
+JOINTS_LINE = re.compile(r'joint_states: (\d+) received, the joints moved up to (\d+\.\d+)')
+MOVED = 0.1   # rad: more than the arm's settling at rest, less than any pick
 
 
 def free_port() -> int:
     with socket.socket() as sock:
         sock.bind(('127.0.0.1', 0))
         return sock.getsockname()[1]
-
-
-def start_world(graph: Graph) -> None:
-    """Start the world-state stand-in as one more process of the graph."""
-    log = open(os.path.join(graph.folder, 'console_world.log'), 'w', encoding='utf-8')
-    graph.procs['console_world'] = subprocess.Popen(
-        [sys.executable, os.path.join(rosenv.REPO, 'test', 'console_world.py')],
-        env=rosenv.child_env(graph.domain), stdout=log, stderr=subprocess.STDOUT)
 
 
 def console_log(graph: Graph) -> str:
@@ -81,10 +84,9 @@ def test_console_in_a_browser(tmp_path):
     port = free_port()
     browser = None
     try:
-        graph.start_graph(scripted_file(graph.folder), step_time=1.0)
-        start_world(graph)
+        graph.start_graph(scripted_file(graph.folder), sim='pybullet')
         graph.start('console', port=str(port))
-        graph.wait_up('console', 'console_world', 'semantic_gate', timeout=90)
+        graph.wait_up('console', 'semantic_gate', timeout=90)
         graph.spin_until(lambda: graph.probe.log['plan'], 90, 'the first plan')
         with sync_api.sync_playwright() as play:
             browser = play.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
@@ -95,6 +97,12 @@ def test_console_in_a_browser(tmp_path):
             sync_api.expect(body).to_contain_text('Plan revision 1', timeout=WAIT_MS)
             sync_api.expect(body).to_contain_text('toy car →', timeout=WAIT_MS)
             sync_api.expect(body).to_contain_text('Original summary', timeout=WAIT_MS)
+            # The 3D scene drew the simulator's markers: every receptacle and object, labelled.
+            sync_api.expect(body).to_contain_text(
+                f'Markers drawn: {len(RECEPTACLES)} receptacles, {len(OBJECTS)} objects',
+                timeout=WAIT_MS)
+            sync_api.expect(body).to_contain_text(
+                'Labels: ' + ', '.join(sorted(OBJECTS + RECEPTACLES)), timeout=WAIT_MS)
 
             # A conflicting request: verdict new, a new plan revision and its diff.
             send(page, REQUEST_SHELF)
@@ -108,6 +116,10 @@ def test_console_in_a_browser(tmp_path):
                 latest_scene(graph.probe).get(toy) == 'shelf' for toy in TOYS), 90,
                 'the arm to put the toys on the shelf')
             assert [p.revision for p in graph.probe.log['plan']][-1] == 2
+            # The robot's joints moved on the page: the console got joint_states that changed.
+            sync_api.expect(body).to_contain_text(JOINTS_LINE, timeout=WAIT_MS)
+            received, travel = JOINTS_LINE.search(body.inner_text()).groups()
+            assert int(received) > 10 and float(travel) > MOVED, (received, travel)
 
             # The same wish again, reworded: rephrase, no new revision.
             send(page, 'The toys go on the shelf.')
@@ -122,6 +134,8 @@ def test_console_in_a_browser(tmp_path):
             sync_api.expect(body).to_contain_text('Verdict: rejected (empty)', timeout=WAIT_MS)
             sync_api.expect(body).to_contain_text('Nothing changed; your text is still in '
                                                   'the box', timeout=WAIT_MS)
+            for close in page.locator('.mantine-Notification-closeButton').all():
+                close.click()   # viser's notice of software WebGL would hide the scene
             shot = os.environ.get('PLANNER_CONSOLE_SCREENSHOT') or str(tmp_path / 'console.png')
             page.screenshot(path=shot)
             print(f'console screenshot: {os.path.abspath(shot)}')

@@ -15,9 +15,11 @@ from planner_pkg.runtime.console_model import (
     Verdict,
 )
 from planner_pkg.runtime.console_view import (
+    SceneInfo,
     answer_markdown,
     plan_markdown,
     preference_markdown,
+    scene_markdown,
     status_markdown,
     timeline_markdown,
 )
@@ -152,3 +154,16 @@ def test_preference_status_and_timeline_panels():
     model.see_plan(FIRST)
     rows = timeline_markdown(model).splitlines()
     assert 'plan revision 1' in rows[0] and 'planner failed' in rows[1]
+
+
+def test_scene_panel_names_the_robot_joints_markers_and_labels():
+    empty = scene_markdown(SceneInfo())
+    assert 'waiting for robot_description' in empty and 'joint_states: none yet' in empty
+    assert 'Markers: none yet' in empty
+    text = scene_markdown(SceneInfo('meshes', 40, 1.234, {'receptacles': 2, 'objects': 3,
+                                                         'labels': 5, 'debug': 1},
+                                    ('toy_car*', 'apple')))
+    assert '**Robot**: drawn from robot_description (meshes)' in text
+    assert 'joint_states: 40 received, the joints moved up to 1.23 from the first' in text
+    assert 'Markers drawn: 2 receptacles, 3 objects, 0 plan arrows, 1 debug' in text
+    assert 'Labels: apple, toy\\_car\\*' in text   # names are data: markdown escaped

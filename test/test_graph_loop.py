@@ -164,8 +164,8 @@ class Graph:
         assert all(code == 0 for code in codes.values()), f'exit codes {codes}\n{self.logs()}'
 
     def start_graph(self, scripted: str, step_time: float = 0.3, llm_delay: float = 0.0,
-                    summarizer_last: bool = True) -> None:
-        self.start('executor', sim='fake', objects=name_list(OBJECTS),
+                    summarizer_last: bool = True, sim: str = 'fake') -> None:
+        self.start('executor', sim=sim, objects=name_list(OBJECTS),
                    receptacles=name_list(RECEPTACLES), fake_step_time=str(step_time))
         self.start('replanner', backend='scripted', scripted_file=scripted,
                    llm_delay=str(llm_delay), plan_timeout='20.0')

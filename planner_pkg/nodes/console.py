@@ -56,9 +56,11 @@ from planner_pkg.runtime.console_model import (
     Verdict,
 )
 from planner_pkg.runtime.console_view import (
+    SceneInfo,
     answer_markdown,
     plan_markdown,
     preference_markdown,
+    scene_markdown,
     status_markdown,
     timeline_markdown,
 )
@@ -68,7 +70,8 @@ NODE_NAME = 'console'
 TOPIC_JOINT_STATES = 'joint_states'
 TOPIC_ROBOT_DESCRIPTION = 'robot_description'
 TOPIC_SCENE_MARKERS = 'scene_markers'
-CAMERA_AT, CAMERA_LOOKS_AT = (1.9, -1.7, 1.4), (0.4, 0.0, 0.2)
+CAMERA_AT, CAMERA_LOOKS_AT = (1.35, -1.05, 0.95), (0.15, 0.0, 0.2)
+SCENE_PANEL_PERIOD = 1.0   # seconds between updates of the scene panel (joint counts change fast)
 PARAMS = [
     ParamSpec('host', '127.0.0.1', 'Address the page is served on (0.0.0.0: every interface, '
               'to open it from another machine).'),
@@ -94,6 +97,8 @@ class Panels:
             self.answer = gui.add_markdown(answer_markdown(ConsoleModel()))
         with gui.add_folder('Status'):
             self.status = gui.add_markdown('')
+        with gui.add_folder('Scene'):
+            self.scene = gui.add_markdown(scene_markdown(SceneInfo()))
         with gui.add_folder('Plan'):
             self.plan = gui.add_markdown('')
         with gui.add_folder('Preference'):
@@ -111,9 +116,16 @@ class Panels:
                                     ('preference', self.preference, preference_markdown),
                                     ('timeline', self.timeline, timeline_markdown)):
             content = render(model)
-            if self._shown.get(key) != content:
-                handle.content = content
-                self._shown[key] = content
+            self._set(key, handle, content)
+
+    def show_scene(self, scene: SceneInfo) -> None:
+        """Render the scene panel."""
+        self._set('scene', self.scene, scene_markdown(scene))
+
+    def _set(self, key: str, handle: Any, content: str) -> None:
+        if self._shown.get(key) != content:
+            handle.content = content
+            self._shown[key] = content
 
 
 class ConsoleNode(Node):
@@ -141,6 +153,7 @@ class ConsoleNode(Node):
         self._pending: Dict[int, Tuple[Any, float]] = {}
         self._lock = threading.Lock()
         self._markers: Optional[MarkerArray] = None
+        self._scene_shown = 0.0
         self._subscribe()
         self.feedback = self.create_publisher(String, TOPIC_FEEDBACK, FEEDBACK_QOS)
         self.submit = self.create_client(SubmitRequest, SERVICE_SUBMIT,
@@ -223,6 +236,12 @@ class ConsoleNode(Node):
             if markers is not None:
                 self.markers.apply(markers.markers)
             self._expire_requests()
+            now = time.monotonic()
+            if now - self._scene_shown >= SCENE_PANEL_PERIOD:
+                self._scene_shown = now
+                self.panels.show_scene(SceneInfo(
+                    self.robot.mode, self.robot.received, self.robot.travel,
+                    self.markers.counts(), tuple(self.markers.labels.values())))
             if self._dirty.is_set():
                 self._dirty.clear()
                 self.panels.show(self.model)

@@ -44,6 +44,9 @@ class RobotView:
         self._latest: Dict[str, float] = {}
         self._dirty = False
         self._sticks: Any = None
+        self.received = 0                     # joint_states messages received
+        self._first: Dict[str, float] = {}    # each joint's first position received
+        self.travel = 0.0                     # largest distance of a joint from its first
 
     def load(self, urdf_text: str) -> str:
         """Build the robot from URDF text; return how it is drawn ('meshes' or 'links')."""
@@ -67,7 +70,11 @@ class RobotView:
     def set_joints(self, names: Sequence[str], positions: Sequence[float]) -> None:
         """Remember the newest joint positions (applied by `apply`)."""
         with self._lock:
-            self._latest.update(zip(names, (float(p) for p in positions)))
+            self.received += 1
+            for name, position in zip(names, (float(p) for p in positions)):
+                first = self._first.setdefault(name, position)
+                self.travel = max(self.travel, abs(position - first))
+                self._latest[name] = position
             self._dirty = True
 
     def joint_positions(self) -> Dict[str, float]:
@@ -139,6 +146,13 @@ class MarkerView:
                 if handle is not None:
                     self.handles[key] = handle
         return len(self.handles)
+
+    def counts(self) -> Dict[str, int]:
+        """Return how many markers of each namespace are drawn."""
+        out: Dict[str, int] = {}
+        for ns, _ in self.handles:
+            out[ns] = out.get(ns, 0) + 1
+        return out
 
     def clear(self) -> None:
         """Remove every marker drawn."""

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from collections import Counter
-from typing import List
+from dataclasses import dataclass, field
+from typing import Dict, List, Tuple
 
 from planner_pkg.runtime.console_model import (
     MARKS,
@@ -13,6 +14,42 @@ from planner_pkg.runtime.console_model import (
     Request,
     shown,
 )
+
+# How the scene panel names the marker namespaces of docs/INTERFACES.md ("World state").
+NAMESPACES = (('receptacles', 'receptacles'), ('objects', 'objects'), ('plan', 'plan arrows'))
+
+
+@dataclass(frozen=True)
+class SceneInfo:
+    """What the page's 3D scene holds: the robot, the joints received, the markers drawn."""
+
+    robot: str = 'waiting for robot_description'
+    joint_messages: int = 0
+    joint_travel: float = 0.0          # largest distance (rad or m) of a joint from its first
+    markers: Dict[str, int] = field(default_factory=dict)   # namespace -> markers drawn
+    labels: Tuple[str, ...] = ()
+
+
+def scene_markdown(scene: SceneInfo) -> str:
+    """Return the scene panel: how the robot is drawn, its joints, the markers and labels."""
+    robot = scene.robot
+    if not robot.startswith('waiting'):
+        robot = f'drawn from robot_description ({robot})'
+    lines = [f'**Robot**: {robot}']
+    if scene.joint_messages:
+        lines.append(f'joint_states: {scene.joint_messages} received, the joints moved up to '
+                     f'{scene.joint_travel:.2f} from the first')
+    else:
+        lines.append('*joint_states: none yet.*')
+    if not scene.markers:
+        lines.append('*Markers: none yet (scene_markers).*')
+        return '\n\n'.join(lines)
+    known = [f'{scene.markers.get(ns, 0)} {name}' for ns, name in NAMESPACES]
+    others = [f'{n} {ns}' for ns, n in sorted(scene.markers.items())
+              if ns not in dict(NAMESPACES) and ns != 'labels']
+    lines.append('Markers drawn: ' + ', '.join(known + others))
+    lines.append('Labels: ' + (', '.join(shown(t) for t in sorted(scene.labels)) or 'none'))
+    return '\n\n'.join(lines)
 
 
 def plan_markdown(model: ConsoleModel) -> str:
