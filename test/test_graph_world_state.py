@@ -23,8 +23,14 @@ from test_graph_loop import Graph, name_list
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker, MarkerArray
 
-from planner_pkg.nodes.common import ACTION_DONE_QOS, STATE_QOS, TOPIC_ACTION_DONE, TOPIC_PLAN
-from planner_pkg.nodes.world_state import JOINT_STATE_QOS, TF_QOS
+from planner_pkg.nodes.common import (
+    ACTION_DONE_QOS,
+    JOINT_STATE_QOS,
+    STATE_QOS,
+    TF_QOS,
+    TOPIC_ACTION_DONE,
+    TOPIC_PLAN,
+)
 from sim_bridge import scene_from_names
 
 OBJECTS = ['apple', 'book', 'tennis ball']

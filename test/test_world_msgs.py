@@ -73,7 +73,7 @@ def test_joint_state_and_camera_messages():
 
 
 def test_rviz_config_shows_every_world_state_topic_in_the_world_frame():
-    from planner_pkg.nodes import world_state
+    from planner_pkg.nodes import common
 
     path = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'config',
                         'planner.rviz')
@@ -84,8 +84,8 @@ def test_rviz_config_shows_every_world_state_topic_in_the_world_frame():
     assert {'RobotModel', 'TF', 'MarkerArray', 'Image'} <= set(displays)
     robot = displays['RobotModel']
     assert robot['Description Source'] == 'Topic'
-    assert robot['Description Topic']['Value'] == '/' + world_state.TOPIC_ROBOT_DESCRIPTION
+    assert robot['Description Topic']['Value'] == '/' + common.TOPIC_ROBOT_DESCRIPTION
     assert robot['Description Topic']['Durability Policy'] == 'Transient Local'
-    assert displays['MarkerArray']['Topic']['Value'] == '/' + world_state.TOPIC_MARKERS
-    assert displays['Image']['Topic']['Value'] == '/' + world_state.TOPIC_IMAGE
+    assert displays['MarkerArray']['Topic']['Value'] == '/' + common.TOPIC_SCENE_MARKERS
+    assert displays['Image']['Topic']['Value'] == '/' + common.TOPIC_IMAGE
     assert displays['Image']['Topic']['Reliability Policy'] == 'Best Effort'

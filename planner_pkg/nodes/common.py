@@ -38,6 +38,15 @@ TOPIC_ACTION_DONE = 'action_done'
 TOPIC_STATUS = 'planner_status'
 TOPIC_GATE_STATUS = 'gate_status'
 TOPIC_DIAGNOSTICS = 'diagnostics'
+# The world state (docs/INTERFACES.md): published by the world's owner (nodes/world_state.py),
+# read by the console and any RViz or recorder.
+TOPIC_JOINT_STATES = 'joint_states'
+TOPIC_ROBOT_DESCRIPTION = 'robot_description'
+TOPIC_TF = 'tf'
+TOPIC_TF_STATIC = 'tf_static'
+TOPIC_SCENE_MARKERS = 'scene_markers'
+TOPIC_IMAGE = 'camera/image'
+TOPIC_CAMERA_INFO = 'camera/camera_info'
 SERVICE_RESET = 'reset_preference'
 SERVICE_HISTORY = 'preference_history'
 SERVICE_SUBMIT = 'submit_request'
@@ -67,6 +76,8 @@ FEEDBACK_QOS = event_qos(BURST_DEPTH)
 GATE_QOS = event_qos(BURST_DEPTH)
 ACTION_DONE_QOS = event_qos(50)
 STATE_QOS = state_qos()
+JOINT_STATE_QOS = event_qos(10)
+TF_QOS = event_qos(100)
 
 
 # ---------------------------------------------------------------------------------------------

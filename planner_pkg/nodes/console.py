@@ -32,16 +32,19 @@ from planner_pkg.nodes.common import (
     ACTION_DONE_QOS,
     FEEDBACK_QOS,
     GATE_QOS,
+    JOINT_STATE_QOS,
     SERVICE_SUBMIT,
     STATE_QOS,
     TOPIC_ACTION_DONE,
     TOPIC_FEEDBACK,
     TOPIC_GATE,
+    TOPIC_JOINT_STATES,
     TOPIC_PLAN,
     TOPIC_PREFERENCE,
+    TOPIC_ROBOT_DESCRIPTION,
     TOPIC_SCENE,
+    TOPIC_SCENE_MARKERS,
     TOPIC_STATUS,
-    event_qos,
     run_node,
 )
 from planner_pkg.nodes.console_scene import MarkerView, RobotView
@@ -66,10 +69,6 @@ from planner_pkg.runtime.console_view import (
 )
 
 NODE_NAME = 'console'
-# The world-state topics (docs/DESIGN.md; published by the executor or sim_arm).
-TOPIC_JOINT_STATES = 'joint_states'
-TOPIC_ROBOT_DESCRIPTION = 'robot_description'
-TOPIC_SCENE_MARKERS = 'scene_markers'
 CAMERA_AT, CAMERA_LOOKS_AT = (1.35, -1.05, 0.95), (0.15, 0.0, 0.2)
 SCENE_PANEL_PERIOD = 1.0   # seconds between updates of the scene panel (joint counts change fast)
 PARAMS = [
@@ -168,7 +167,7 @@ class ConsoleNode(Node):
                 (PreferenceMsg, TOPIC_PREFERENCE, self._on_preference, STATE_QOS),
                 (PlannerStatus, TOPIC_STATUS, self._on_status, STATE_QOS),
                 (SceneMsg, TOPIC_SCENE, self._on_scene, STATE_QOS),
-                (JointState, TOPIC_JOINT_STATES, self._on_joints, event_qos(10)),
+                (JointState, TOPIC_JOINT_STATES, self._on_joints, JOINT_STATE_QOS),
                 (String, TOPIC_ROBOT_DESCRIPTION, self._on_description, STATE_QOS),
                 (MarkerArray, TOPIC_SCENE_MARKERS, self._on_markers, STATE_QOS)]
         for kind, topic, callback, qos in subs:

@@ -29,18 +29,20 @@ from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import MarkerArray
 
 from planner_pkg.nodes import world_msgs
-from planner_pkg.nodes.common import STATE_QOS, TOPIC_PLAN, event_qos
+from planner_pkg.nodes.common import (  # the topic names and QoS, one of each (common.py)
+    JOINT_STATE_QOS,
+    STATE_QOS,
+    TF_QOS,
+    TOPIC_CAMERA_INFO,
+    TOPIC_IMAGE,
+    TOPIC_JOINT_STATES,
+    TOPIC_PLAN,
+    TOPIC_ROBOT_DESCRIPTION,
+    TOPIC_SCENE_MARKERS,
+    TOPIC_TF,
+    TOPIC_TF_STATIC,
+)
 from planner_pkg.nodes.parameters import ParamSpec
-
-TOPIC_JOINT_STATES = 'joint_states'
-TOPIC_ROBOT_DESCRIPTION = 'robot_description'
-TOPIC_TF = 'tf'
-TOPIC_TF_STATIC = 'tf_static'
-TOPIC_MARKERS = 'scene_markers'
-TOPIC_IMAGE = 'camera/image'
-TOPIC_CAMERA_INFO = 'camera/camera_info'
-JOINT_STATE_QOS = event_qos(10)
-TF_QOS = event_qos(100)
 
 WORLD_STATE_PARAMS = [
     ParamSpec('joint_state_rate', 25.0, 'Hz of joint_states and tf (the Panda and the '
@@ -87,7 +89,7 @@ class WorldState:
         self._shown: Optional[Tuple[int, int]] = None     # (sample count, plan count) drawn
         self._plan_count = 0
         self._publish_static(values, camera)
-        self._markers = node.create_publisher(MarkerArray, TOPIC_MARKERS, STATE_QOS)
+        self._markers = node.create_publisher(MarkerArray, TOPIC_SCENE_MARKERS, STATE_QOS)
         if values['joint_state_rate'] > 0:
             self._joints = node.create_publisher(JointState, TOPIC_JOINT_STATES,
                                                  JOINT_STATE_QOS)
