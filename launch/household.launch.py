@@ -1,7 +1,9 @@
 """Launch the household tidying graph: summarizer, semantic_gate, replanner and executor.
 
 With `sim_arm:=true` a fifth node, sim_arm, owns the simulated world and serves `pick_place`;
-the executor drives it as it would drive a real robot's action server.
+the executor drives it as it would drive a real robot's action server. The web console (the
+`console` node, a viser page at http://127.0.0.1:<console_port>) starts too unless
+`console:=false`, as with `bringup`; it runs at a lower CPU priority (`nice`) where it can.
 
 Arguments (`ros2 launch planner_pkg household.launch.py --show-args` lists them):
   params_file      parameter file keyed by node name (default: the installed planner.yaml)
@@ -18,6 +20,8 @@ Arguments (`ros2 launch planner_pkg household.launch.py --show-args` lists them)
                    action server: sim_arm:=true, or your robot's) (planner.yaml: internal)
   sim_arm          true: also start the sim_arm node (the PyBullet world as the pick_place
                    server) and run the executor with arm:=external (default: false)
+  console          true: also start the web console node (default: true, as bringup)
+  console_port     port of the console's page (default: 8080; the next free one if taken)
   sim              pybullet or fake (planner.yaml: pybullet)
   gui              open the PyBullet GUI (planner.yaml: false)
   replan_wait      longest wait in seconds at an action boundary while replanning
@@ -36,6 +40,7 @@ Then talk to it: `ros2 topic pub --once /user_feedback std_msgs/msg/String
 """
 
 import os
+import shutil
 
 from ament_index_python.packages import get_package_share_directory
 from launch.actions import DeclareLaunchArgument, OpaqueFunction
@@ -44,10 +49,12 @@ from launch_ros.actions import Node
 from launch_ros.parameter_descriptions import ParameterValue
 
 from launch import LaunchDescription
+from planner_pkg.nodes.console_process import DEFAULT_PORT, NICE
 
 NODES = ('executor', 'replanner', 'semantic_gate', 'summarizer')
 SIM_ARM = 'sim_arm'
 WORLD = ('executor', SIM_ARM)   # the world's owner: the executor, or sim_arm with sim_arm:=true
+CONSOLE = 'console'
 # Parameter arguments: name -> (type, the nodes that take it, description). Empty = not given.
 PARAMETER_ARGUMENTS = {
     'use_sim_time': (bool, NODES + (SIM_ARM,),
@@ -71,7 +78,7 @@ NOT_GIVEN = ''
 
 
 def generate_launch_description():
-    """Return the launch arguments and the four nodes of the tidying graph."""
+    """Return the launch arguments and the nodes of the tidying graph (and the console)."""
     share = get_package_share_directory('planner_pkg')
     arguments = [
         DeclareLaunchArgument('params_file',
@@ -85,6 +92,11 @@ def generate_launch_description():
         DeclareLaunchArgument('sim_arm', default_value='false', choices=['true', 'false'],
                               description='true: also start sim_arm (the simulated world as '
                               'the pick_place server) and run the executor with arm:=external.'),
+        DeclareLaunchArgument('console', default_value='true', choices=['true', 'false'],
+                              description='true: also start the web console node (viser).'),
+        DeclareLaunchArgument('console_port', default_value=str(DEFAULT_PORT),
+                              description="Port of the console's page (the next free one if "
+                              'taken).'),
     ]
     arguments += [
         DeclareLaunchArgument(name, default_value=NOT_GIVEN,
@@ -114,4 +126,16 @@ def launch_nodes(context):
         nodes.append(Node(package='planner_pkg', executable=executable, name=executable,
                           namespace=LaunchConfiguration('namespace'), output='screen',
                           emulate_tty=True, arguments=log_args, parameters=parameters))
+    if context.launch_configurations.get('console', 'true') == 'true':
+        nodes.append(console_node(log_args))
     return nodes
+
+
+def console_node(log_args):
+    """Return the web console's node: the graph's namespace, its port, a lower CPU priority."""
+    port = {'port': ParameterValue(LaunchConfiguration('console_port'), value_type=int)}
+    nice = f'nice -n {NICE}' if shutil.which('nice') else None
+    return Node(package='planner_pkg', executable=CONSOLE, name=CONSOLE,
+                namespace=LaunchConfiguration('namespace'), output='screen', emulate_tty=True,
+                arguments=log_args, parameters=[LaunchConfiguration('params_file'), port],
+                prefix=nice)

@@ -7,7 +7,7 @@ turns into the command line launch_ros builds (`-r __ns:=` with the namespace ma
 one `--params-file` per entry of `parameters`, a dict written as a `/**` YAML file, in order).
 The parameters each node ends up with are then read by rclpy itself from that command line, so
 rcl decides the precedence and which file keys reach a namespaced node. Checked: the four
-nodes by their console-script names, every argument documented and used, every parameter
+nodes and the web console (unless console:=false) by their console-script names, every argument documented and used, every parameter
 declared by its node, the params file winning over arguments left at their defaults, explicit
 arguments winning over the file, and the namespace reaching every node.
 """
@@ -15,6 +15,7 @@ arguments winning over the file, and the namespace reaching every node.
 import importlib
 import importlib.util
 import os
+import shutil
 import sys
 import types
 
@@ -202,11 +203,27 @@ def node_params(node_name):
     return {p.name: p for p in module.PARAMS}
 
 
-def test_starts_the_four_nodes_by_console_script(launch):
+def test_starts_the_four_nodes_and_the_console_by_console_script(launch):
     _, _, nodes, _ = launch()
-    assert sorted(nodes) == NODE_NAMES
+    assert sorted(nodes) == sorted(NODE_NAMES + ['console'])
     for name, n in nodes.items():
         assert n.kwargs['package'] == 'planner_pkg' and n.kwargs['executable'] == name
+    assert sorted(launch({'console': 'false'})[2]) == NODE_NAMES
+
+
+def test_the_console_gets_its_port_and_the_graphs_namespace(launch, tmp_path):
+    _, _, nodes, context = launch({'params_file': PLANNER_YAML, 'namespace': '/robot1'})
+    where, values = effective_parameters(nodes['console'], context, tmp_path)
+    assert where == '/robot1' and values['port'] == 8080   # the default, as bringup's
+    if shutil.which('nice'):
+        assert nodes['console'].kwargs['prefix'] == 'nice -n 10'   # a viewer goes last
+    _, _, nodes, context = launch({'params_file': PLANNER_YAML, 'console_port': '8091'})
+    assert effective_parameters(nodes['console'], context, tmp_path)[1]['port'] == 8091
+    with pytest.raises(ValueError, match='console'):
+        launch({'console': 'maybe'})
+    _, _, nodes, context = launch({'console_port': 'eighty'})
+    with pytest.raises(TypeError, match='eighty'):
+        nodes['console'].command(context, str(tmp_path))
 
 
 def test_every_argument_is_documented_and_used(launch):
@@ -217,9 +234,10 @@ def test_every_argument_is_documented_and_used(launch):
     # every argument given explicitly reaches some node's command line
     given = {a.name: 'true' if a.name in ('use_sim_time', 'gui') else '7.5'
              if a.name == 'replan_wait' else f'/x_{a.name}' for a in declared}
-    given['sim_arm'] = 'false'
+    given.update(sim_arm='false', console='true', console_port='8090')
     _, _, nodes, _ = launch(given)
     used = {'sim_arm'} if 'sim_arm' in launch({'sim_arm': 'true'})[2] else set()  # a node
+    used |= {'console'} if 'console' not in launch({'console': 'false'})[2] else set()
     for n in nodes.values():
         for entry in n.kwargs['parameters']:
             if isinstance(entry, dict):
@@ -235,12 +253,12 @@ def test_parameters_it_sets_are_declared_by_the_nodes_and_in_planner_yaml(launch
     module, _, _, _ = launch()
     with open(PLANNER_YAML, encoding='utf-8') as stream:
         config = yaml.safe_load(stream)
-    for name in NODE_NAMES + ['sim_arm']:
+    for name in NODE_NAMES + ['sim_arm', 'console']:
         declared = set(node_params(name)) | {'use_sim_time'}
         for argument, (_, receivers, _) in module.PARAMETER_ARGUMENTS.items():
             if name in receivers:
                 assert argument in declared, f'{name}: launch sets undeclared {argument}'
-        in_yaml = set(config[f'/**/{name}']['ros__parameters'])
+        in_yaml = set(config.get(f'/**/{name}', {}).get('ros__parameters', {}))
         assert in_yaml <= declared, f'{name}: planner.yaml sets {in_yaml - declared}'
 
 
@@ -314,7 +332,7 @@ def test_sim_arm_true_adds_the_simulated_arm_and_the_executor_drives_it(launch, 
     _, _, nodes, context = launch({'params_file': PLANNER_YAML, 'sim_arm': 'true',
                                    'sim': 'fake', 'scene_file': 'kitchen',
                                    'namespace': '/robot1'})
-    assert sorted(nodes) == sorted(NODE_NAMES + ['sim_arm'])
+    assert sorted(nodes) == sorted(NODE_NAMES + ['sim_arm', 'console'])
     assert nodes['sim_arm'].kwargs['executable'] == 'sim_arm'
     where, arm = effective_parameters(nodes['sim_arm'], context, tmp_path)
     assert where == '/robot1' and (arm['sim'], arm['scene_file']) == ('fake', 'kitchen')
