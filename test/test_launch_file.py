@@ -1,15 +1,16 @@
 """launch/household.launch.py against the nodes it starts (launch_ros is not installable here).
 
 The launch file is evaluated with small stand-ins for the `launch` and `launch_ros` classes it
-uses that keep their semantics: a DeclareLaunchArgument sets its default only when the
-argument was not given, an OpaqueFunction runs with the launch context, and a launch_ros Node
-turns into the command line launch_ros builds (`-r __ns:=` with the namespace made absolute,
-one `--params-file` per entry of `parameters`, a dict written as a `/**` YAML file, in order).
-The parameters each node ends up with are then read by rclpy itself from that command line, so
-rcl decides the precedence and which file keys reach a namespaced node. Checked: the four
-nodes and the web console (unless console:=false) by their console-script names, every argument documented and used, every parameter
-declared by its node, the params file winning over arguments left at their defaults, explicit
-arguments winning over the file, and the namespace reaching every node.
+uses that keep their semantics: a DeclareLaunchArgument sets its default only when the argument
+was not given, an OpaqueFunction runs with the launch context, and a launch_ros Node turns into
+the command line launch_ros builds (`-r __ns:=` with the namespace made absolute, one
+`--params-file` per entry of `parameters`, a dict written as a `/**` YAML file, in order). The
+parameters each node ends up with are then read by rclpy itself from that command line, so rcl
+decides the precedence and which file keys reach a namespaced node. Checked: the four nodes and
+the web console (unless console:=false) by their console-script names, every argument
+documented and used, every parameter declared by its node, the params file winning over
+arguments left at their defaults, explicit arguments winning over the file, and the namespace
+reaching every node.
 """
 
 import importlib
