@@ -75,3 +75,17 @@ def context():
     rclpy.init(context=ctx)
     yield ctx
     rclpy.try_shutdown(context=ctx)
+
+
+@pytest.fixture
+def viser_server():
+    """Give a console test a real viser server on a free local port (stopped afterwards)."""
+    import socket
+
+    viser = pytest.importorskip('viser')
+    with socket.socket() as sock:
+        sock.bind(('127.0.0.1', 0))
+        port = sock.getsockname()[1]
+    srv = viser.ViserServer(host='127.0.0.1', port=port, verbose=False)
+    yield srv
+    srv.stop()

@@ -4,12 +4,12 @@ The real graph runs as processes: the executor on the PyBullet world (`sim:=pybu
 internal arm), which publishes the world-state topics the console draws (joint_states,
 robot_description, scene_markers), the replanner and summarizer on the scripted backend, the
 gate, and the console. The test opens the page, waits for the 3D scene (a WebGL canvas), the
-plan and the scene panel naming every receptacle and object drawn from the markers, sends a
-conflicting request with the Send button and reads the verdict `new`, the new plan revision
-and its diff off the page, sees the arm put the toys on the shelf (/scene) and the scene panel
-report joints that moved, then a rephrasing (`rephrase`, no new revision) and an empty request
-(rejected, `empty`). It saves a screenshot and prints its path (set PLANNER_CONSOLE_SCREENSHOT
-to choose it, e.g. docs/console.png).
+plan, the scene panel naming every receptacle and object drawn from the markers and the camera
+panel showing the simulator's image, sends a conflicting request with the Send button and reads
+the verdict `new`, the new plan revision and its diff off the page, sees the arm put the toys
+on the shelf (/scene) and the scene panel report joints that moved, then a rephrasing
+(`rephrase`, no new revision) and an empty request (rejected, `empty`). It saves a screenshot
+and prints its path (set PLANNER_CONSOLE_SCREENSHOT to choose it, e.g. docs/console.png).
 
 Needs `apt-get install chromium` (scripts/setup.sh does it where it can) and the `playwright`
 package (requirements.txt); without chromium the module is skipped with one message.
@@ -90,7 +90,7 @@ def test_console_in_a_browser(tmp_path):
         graph.spin_until(lambda: graph.probe.log['plan'], 90, 'the first plan')
         with sync_api.sync_playwright() as play:
             browser = play.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-            page = browser.new_page(viewport={'width': 1400, 'height': 900})
+            page = browser.new_page(viewport={'width': 1400, 'height': 1200})
             page.goto(f'http://127.0.0.1:{port}/', timeout=WAIT_MS)
             page.wait_for_function(WEBGL_CANVAS, timeout=WAIT_MS)
             body = page.locator('body')
@@ -103,6 +103,9 @@ def test_console_in_a_browser(tmp_path):
                 timeout=WAIT_MS)
             sync_api.expect(body).to_contain_text(
                 'Labels: ' + ', '.join(sorted(OBJECTS + RECEPTACLES)), timeout=WAIT_MS)
+            # The simulator's camera in its panel (the executor's default 320x240 rgb8).
+            sync_api.expect(body).to_contain_text('camera/image 320x240 rgb8, drawn at most',
+                                                  timeout=WAIT_MS)
 
             # A conflicting request: verdict new, a new plan revision and its diff.
             send(page, REQUEST_SHELF)

@@ -4,7 +4,6 @@ The URDF is the one the simulator's owner publishes (`sim_bridge.world_view.urdf
 the markers are built by the publisher's own `world_msgs.scene_markers`.
 """
 
-import socket
 
 from builtin_interfaces.msg import Time as TimeMsg
 import pytest
@@ -24,21 +23,10 @@ ITEMS = [Item('shelf', 'receptacle', 'box', (0.4, 0.3, 0.1), (0.0, 0.0, 0.05), B
 RECEPTACLES = {'shelf': Pose((0.5, 0.3, 0.4)), 'storage box': Pose((0.5, -0.3, 0.4))}
 OBJECTS = {'apple': Pose((0.3, 0.0, 0.45)), 'toy car': Pose((0.5, 0.3, 0.52))}
 
-viser = pytest.importorskip('viser')
 
 
-@pytest.fixture
-def server():
-    with socket.socket() as sock:
-        sock.bind(('127.0.0.1', 0))
-        port = sock.getsockname()[1]
-    srv = viser.ViserServer(host='127.0.0.1', port=port, verbose=False)
-    yield srv
-    srv.stop()
-
-
-def test_the_robot_is_drawn_with_meshes_and_follows_joint_states(server):
-    robot = RobotView(server)
+def test_the_robot_is_drawn_with_meshes_and_follows_joint_states(viser_server):
+    robot = RobotView(viser_server)
     assert robot.load(urdf_text()) == 'meshes'
     assert not robot.apply()  # nothing new since the load
     robot.set_joints(['panda_joint1', 'panda_joint4'], [0.5, -2.0])
@@ -49,16 +37,16 @@ def test_the_robot_is_drawn_with_meshes_and_follows_joint_states(server):
     assert cfg[names.index('panda_joint4')] == pytest.approx(-2.0)
 
 
-def test_without_readable_meshes_the_links_are_drawn(server):
-    robot = RobotView(server)
+def test_without_readable_meshes_the_links_are_drawn(viser_server):
+    robot = RobotView(viser_server)
     text = urdf_text().replace('file://', 'file:///nonexistent')
     assert robot.load(text).startswith('links')
     robot.set_joints(['panda_joint1'], [1.0])
     assert robot.apply() and robot._sticks is not None
 
 
-def test_markers_follow_deleteall_and_show_labels(server):
-    view = MarkerView(server)
+def test_markers_follow_deleteall_and_show_labels(viser_server):
+    view = MarkerView(viser_server)
     markers = scene_markers(ITEMS, RECEPTACLES, OBJECTS, [('apple', 'shelf')], TimeMsg())
     drawn = view.apply(markers.markers)
     assert drawn == 2 + 2 + 4 + 1  # boxes, objects, labels, the apple's plan arrow
@@ -71,8 +59,8 @@ def test_markers_follow_deleteall_and_show_labels(server):
     assert view.labels == {}
 
 
-def test_the_robot_counts_joint_states_and_how_far_the_joints_moved(server):
-    robot = RobotView(server)
+def test_the_robot_counts_joint_states_and_how_far_the_joints_moved(viser_server):
+    robot = RobotView(viser_server)
     robot.set_joints(['panda_joint1', 'panda_joint2'], [0.2, -0.4])
     assert (robot.received, robot.travel) == (1, 0.0)
     robot.set_joints(['panda_joint1', 'panda_joint2'], [0.5, -0.5])

@@ -3,12 +3,13 @@
 It serves one page (viser's own client, no internet needed) at `http://<host>:<port>`: the 3D
 scene (the Panda from `robot_description` driven by `joint_states`; receptacles, objects,
 labels and plan arrows from `scene_markers`), and panels for the plan with each step's state,
-the preference (the original summary and the accepted updates), planner status and a timeline
-of requests and gate verdicts. A request typed into the box goes, on Send, through the gate's
-`submit_request` service, so the page shows that very request's verdict, reason and new plan
-revision with its diff; without the service it is published on `user_feedback` and the page
-says so. The console holds no state of its own: restart it and it catches up from the
-latched topics.
+the preference (the original summary and the accepted updates), planner status, a timeline of
+requests and gate verdicts, what the 3D scene drew, and the camera image (`camera/image`, at
+most `camera_rate` Hz; hidden when none comes). A request typed into the box goes, on Send,
+through the gate's `submit_request` service, so the page shows that very request's verdict,
+reason and new plan revision with its diff; without the service it is published on
+`user_feedback` and the page says so. The console holds no state of its own: restart it and it
+catches up from the latched topics.
 """
 
 from __future__ import annotations
@@ -24,7 +25,8 @@ from planner_msgs.msg import Scene as SceneMsg
 from planner_msgs.srv import SubmitRequest
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.node import Node
-from sensor_msgs.msg import JointState
+from rclpy.qos import qos_profile_sensor_data
+from sensor_msgs.msg import Image, JointState
 from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
@@ -38,6 +40,7 @@ from planner_pkg.nodes.common import (
     TOPIC_ACTION_DONE,
     TOPIC_FEEDBACK,
     TOPIC_GATE,
+    TOPIC_IMAGE,
     TOPIC_JOINT_STATES,
     TOPIC_PLAN,
     TOPIC_PREFERENCE,
@@ -47,7 +50,7 @@ from planner_pkg.nodes.common import (
     TOPIC_STATUS,
     run_node,
 )
-from planner_pkg.nodes.console_scene import MarkerView, RobotView
+from planner_pkg.nodes.console_scene import CameraPanel, MarkerView, RobotView
 from planner_pkg.nodes.conversions import locations_from_msg, steps_of
 from planner_pkg.nodes.parameters import ParamSpec, declare_parameters
 from planner_pkg.runtime.console_model import (
@@ -78,6 +81,8 @@ PARAMS = [
               '(the log prints the address).', low=1, high=65535),
     ParamSpec('scene_rate', 20.0, 'Highest rate (Hz) at which the page is updated (robot '
               'pose, panels).', low=1.0, high=60.0),
+    ParamSpec('camera_rate', 2.0, 'Most Hz at which the camera panel draws camera/image '
+              '(0 = no camera panel).', low=0.0, high=30.0),
     ParamSpec('request_timeout', 150.0, 'Seconds to wait for the answer of a submit_request '
               "call (it waits for the plan, up to the gate's plan_wait).", low=1.0),
 ]
@@ -86,7 +91,7 @@ PARAMS = [
 class Panels:
     """The GUI of the page: the request box and the markdown panels."""
 
-    def __init__(self, server: Any, on_send) -> None:
+    def __init__(self, server: Any, on_send, camera_rate: float = 0.0) -> None:
         gui = server.gui
         gui.configure_theme(control_width='large', dark_mode=False)
         with gui.add_folder('Request'):
@@ -102,6 +107,10 @@ class Panels:
             self.plan = gui.add_markdown('')
         with gui.add_folder('Preference'):
             self.preference = gui.add_markdown('')
+        self.camera: Optional[CameraPanel] = None
+        if camera_rate > 0:
+            with gui.add_folder('Camera'):
+                self.camera = CameraPanel(gui, camera_rate)
         with gui.add_folder('Timeline', expand_by_default=True):
             self.timeline = gui.add_markdown('')
         self.send.on_click(lambda _event: on_send(self.text.value))
@@ -146,7 +155,7 @@ class ConsoleNode(Node):
         server.scene.add_grid('/ground', width=4.0, height=4.0, cell_size=0.25)
         server.initial_camera.position = CAMERA_AT
         server.initial_camera.look_at = CAMERA_LOOKS_AT
-        self.panels = Panels(server, self.send_request)
+        self.panels = Panels(server, self.send_request, self.params['camera_rate'])
         self._dirty = threading.Event()
         self._dirty.set()
         self._pending: Dict[int, Tuple[Any, float]] = {}
@@ -170,6 +179,8 @@ class ConsoleNode(Node):
                 (JointState, TOPIC_JOINT_STATES, self._on_joints, JOINT_STATE_QOS),
                 (String, TOPIC_ROBOT_DESCRIPTION, self._on_description, STATE_QOS),
                 (MarkerArray, TOPIC_SCENE_MARKERS, self._on_markers, STATE_QOS)]
+        if self.panels.camera is not None:
+            subs.append((Image, TOPIC_IMAGE, self._on_image, qos_profile_sensor_data))
         for kind, topic, callback, qos in subs:
             self.create_subscription(kind, topic, callback, qos)
 
@@ -210,6 +221,9 @@ class ConsoleNode(Node):
     def _on_joints(self, msg: JointState) -> None:
         self.robot.set_joints(list(msg.name), list(msg.position))
 
+    def _on_image(self, msg: Image) -> None:
+        self.panels.camera.offer(msg.width, msg.height, msg.encoding, msg.step, msg.data)
+
     def _on_description(self, msg: String) -> None:
         threading.Thread(target=self._load_robot, args=(msg.data,), name='console-urdf',
                          daemon=True).start()
@@ -234,6 +248,8 @@ class ConsoleNode(Node):
                 markers, self._markers = self._markers, None
             if markers is not None:
                 self.markers.apply(markers.markers)
+            if self.panels.camera is not None:
+                self.panels.camera.update()
             self._expire_requests()
             now = time.monotonic()
             if now - self._scene_shown >= SCENE_PANEL_PERIOD:

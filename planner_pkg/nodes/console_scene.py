@@ -1,7 +1,7 @@
-"""The console's 3D scene on viser: the robot, and what `scene_markers` shows.
+"""The console's 3D scene on viser: the robot, what `scene_markers` shows, the camera image.
 
 The Panda comes from `robot_description` and is posed by `joint_states`; receptacles, objects,
-labels and plan arrows come from `scene_markers`.
+labels and plan arrows come from `scene_markers`; `camera/image` goes to a GUI panel.
 
 The robot is drawn from its URDF with `viser.extras.ViserUrdf` (on yourdfpy). The URDF's mesh
 references are absolute `file://` paths on the simulator's host; where they cannot be read (a
@@ -14,7 +14,8 @@ from __future__ import annotations
 import io
 import logging
 import threading
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+import time
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -194,3 +195,89 @@ class MarkerView:
 def label_texts(view: MarkerView) -> List[str]:
     """Return the texts of the labels on the scene, sorted."""
     return sorted(view.labels.values())
+
+
+# sensor_msgs/Image encodings the camera panel draws: channels, and how to reach RGB.
+ENCODINGS = {'rgb8': 3, 'bgr8': 3, 'rgba8': 4, 'bgra8': 4, 'mono8': 1}
+CAMERA_SILENT = 5.0   # seconds without an image after which the panel hides it
+
+
+def image_array(width: int, height: int, encoding: str, step: int, data: Any) -> np.ndarray:
+    """Return an Image message's pixels as an RGB array (height, width, 3) of uint8.
+
+    Rows may be padded (`step` bytes each). Raise ValueError for an encoding not in ENCODINGS
+    or a size the data does not fill.
+    """
+    channels = ENCODINGS.get(encoding)
+    if channels is None:
+        raise ValueError(f'encoding {encoding!r}: the console draws {", ".join(ENCODINGS)}')
+    size, row = len(data), width * channels
+    if width <= 0 or height <= 0:
+        raise ValueError(f'{width}x{height}: an image needs a positive width and height')
+    if step < row:
+        raise ValueError(f'step {step} is shorter than a row of {width} {encoding} pixels '
+                         f'({row} bytes)')
+    if size < step * height:
+        raise ValueError(f'{width}x{height} {encoding} with step {step} needs '
+                         f'{step * height} bytes, got {size}')
+    rows = np.frombuffer(data, dtype=np.uint8, count=step * height).reshape(height, step)
+    pixels = rows[:, :width * channels].reshape(height, width, channels)
+    if channels == 1:
+        return np.repeat(pixels, 3, axis=2)
+    rgb = pixels[..., 2::-1] if encoding.startswith('bgr') else pixels[..., :3]
+    return np.ascontiguousarray(rgb)
+
+
+class CameraPanel:
+    """The newest camera image in a GUI panel, drawn at most `rate` times a second.
+
+    `offer` (any thread) keeps the newest image; `update` (the page's timer) draws it when the
+    last drawing is at least 1 / rate s old, and hides the image after CAMERA_SILENT s without
+    one, so a camera that stops (or is off: `camera_rate` 0 at the world's owner) shows a note
+    instead of a stale picture.
+    """
+
+    def __init__(self, gui: Any, rate: float = 2.0,
+                 clock: Callable[[], float] = time.monotonic) -> None:
+        self.rate, self.clock = rate, clock
+        self.note = gui.add_markdown('*No camera image yet (camera/image).*')
+        self.image = gui.add_image(np.zeros((2, 2, 3), dtype=np.uint8), visible=False)
+        self.received = self.drawn = 0
+        self._lock = threading.Lock()
+        self._pending: Optional[Tuple[int, int, str, int, Any]] = None
+        self._arrived = self._drawn_at = -1e9
+
+    def offer(self, width: int, height: int, encoding: str, step: int, data: Any) -> None:
+        """Keep an image to draw (the newest wins)."""
+        with self._lock:
+            self._pending = (int(width), int(height), encoding, int(step), data)
+            self._arrived = self.clock()
+            self.received += 1
+
+    def update(self) -> bool:
+        """Draw the newest image if it is time; return True when one was drawn."""
+        now = self.clock()
+        with self._lock:
+            due = self._pending is not None and now - self._drawn_at >= 1.0 / self.rate
+            pending, self._pending = (self._pending, None) if due else (None, self._pending)
+            silent = now - self._arrived > CAMERA_SILENT
+        if pending is None:
+            if silent and self.image.visible:
+                self.image.visible = False
+                self._say(f'*No camera image for {CAMERA_SILENT:g} s (camera/image).*')
+            return False
+        self._drawn_at = now
+        width, height, encoding = pending[:3]
+        try:
+            self.image.image = image_array(*pending)
+        except ValueError as exc:
+            self._say(f'camera/image not drawn: {exc}')
+            return False
+        self.image.visible = True
+        self._say(f'camera/image {width}x{height} {encoding}, drawn at most {self.rate:g} Hz')
+        self.drawn += 1
+        return True
+
+    def _say(self, text: str) -> None:
+        if self.note.content != text:
+            self.note.content = text
