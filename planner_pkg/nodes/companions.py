@@ -23,7 +23,7 @@ from typing import IO, List, Optional, Sequence, Tuple
 
 from planner_pkg.nodes.child import NodeProcess, ros_args_only
 
-__all__ = ['Companions', 'DEFAULT_PORT', 'finish_recording', 'start_console',
+__all__ = ['CONSOLE_NICE', 'Companions', 'DEFAULT_PORT', 'finish_recording', 'start_console',
            'start_recorder', 'stop_console', 'take_companions', 'take_switch']
 
 DEFAULT_PORT = 8080
