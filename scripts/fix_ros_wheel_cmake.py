@@ -3,8 +3,9 @@
 The `ros-jazzy-*` wheels were built in a manylinux image and their exported CMake targets
 (`*__rosidl_generator_pyExport.cmake`) name that image's Python and NumPy include directories,
 which do not exist here. Building an interface package against them then fails with
-"Imported target ... includes non-existent path". This rewrites those two paths in place, in the
-prefix of the running interpreter. Idempotent: a second run changes nothing.
+"Imported target ... includes non-existent path". This rewrites those two paths in the prefix
+of the running interpreter. Each file is replaced, never written in place: uv installs files as
+hard links to its cache, which other venvs share. Idempotent: a second run changes nothing.
 """
 
 import glob
@@ -35,8 +36,10 @@ def main() -> int:
             fixed = fixed.replace(f'{prefix}/lib/{py}/site-packages/numpy/_core/include',
                                   numpy_include)
         if fixed != text:
-            with open(path, 'w', encoding='utf-8') as stream:
+            fresh = path + '.fixed'
+            with open(fresh, 'w', encoding='utf-8') as stream:
                 stream.write(fixed)
+            os.replace(fresh, path)
             changed += 1
     print(f'fix_ros_wheel_cmake: {changed} export file(s) rewritten')
     return 0
