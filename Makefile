@@ -1,6 +1,6 @@
 # The two commands of the README, plus the stages they are made of.
 # Every target sets up its venv first (scripts/setup.sh is idempotent and quick when nothing
-# changed). `make test` is what CI runs: the jazzy leg of scripts/test_legs.sh.
+# changed). `make test` is what CI runs: the three legs of scripts/test_legs.sh.
 
 VENV ?= .venv
 PY := $(VENV)/bin/python
@@ -14,14 +14,15 @@ setup:
 demo: setup
 	$(VENV)/bin/planner-demo
 
-# jazzy: every test on .venv (Python 3.11, ROS 2 Jazzy); kilted: the planner_msgs build, the
-# message and graph tests on .venv-kilted (ROS 2 Kilted); py310: the tests not marked `ros` on
-# .venv-py310 (Python 3.10, no ROS). Every leg runs; the summary names the ones that failed.
-# `make test` (CI) runs the jazzy leg; `make test-all` all three (not yet in CI: README).
-test: test-jazzy
-
-test-all:
+# jazzy: every test on .venv (Python 3.11, ROS 2 Jazzy), as `-m "not graph"` then `-m graph`;
+# kilted: the planner_msgs build and `-m graph` (the message and graph tests) on .venv-kilted
+# (ROS 2 Kilted); py310: `-m "not ros"` on .venv-py310 (Python 3.10, no ROS). The legs run side
+# by side, one leg's graph tests at a time; the summary names the ones that failed.
+# `make test` (CI) runs all three legs; test-all is the same; test-LEG runs one leg.
+test:
 	bash scripts/test_legs.sh jazzy kilted py310
+
+test-all: test
 
 test-jazzy test-kilted test-py310:
 	bash scripts/test_legs.sh $(@:test-%=%)

@@ -1,6 +1,6 @@
 """Read pytest's JUnit XML files: the counts of a CI leg, or the total over legs.
 
-python3 scripts/junit_counts.py FILE           -> "N passed, N failed, N skipped"
+python3 scripts/junit_counts.py FILE...        -> "N passed, N failed, N skipped" (summed)
 python3 scripts/junit_counts.py --ran FILE     -> exit 1 when FILE ran no test
 python3 scripts/junit_counts.py --total FILE.. -> "total: N passed, N failed, N skipped"
 """
@@ -23,6 +23,15 @@ def counts(path: str) -> Dict[str, int]:
     return total
 
 
+def summed(paths: List[str]) -> Dict[str, int]:
+    """Return the counts of several files added up."""
+    total = {'tests': 0, 'failed': 0, 'skipped': 0}
+    for path in paths:
+        for key, value in counts(path).items():
+            total[key] += value
+    return total
+
+
 def line(c: Dict[str, int]) -> str:
     """Return the plain closing line of counts."""
     passed = c['tests'] - c['failed'] - c['skipped']
@@ -35,14 +44,9 @@ def main(argv: List[str]) -> int:
         c = counts(argv[1])
         return 0 if c['tests'] - c['skipped'] > 0 else 1
     if argv[:1] == ['--total']:
-        total = {'tests': 0, 'failed': 0, 'skipped': 0}
-        for path in argv[1:]:
-            if os.path.exists(path):
-                for key, value in counts(path).items():
-                    total[key] += value
-        print(f'total: {line(total)}')
+        print(f'total: {line(summed([p for p in argv[1:] if os.path.exists(p)]))}')
         return 0
-    print(line(counts(argv[0])))
+    print(line(summed(argv)))
     return 0
 
 

@@ -1,9 +1,12 @@
 """Test-wide setup: every test process gets its own ROS domain, on localhost only.
 
 Tests of modules that need ROS 2 are marked `ros` (ros_needs.py), so the ROS-free leg of CI
-(Python 3.10, no ROS wheels) runs `-m "not ros"`; every other leg runs every test.
+(Python 3.10, no ROS wheels) runs `-m "not ros"`. Tests that start ROS node processes and wait
+on their discovery (test_graph_*.py, test_messages.py) are marked `graph`: the Kilted leg runs
+`-m graph`, and scripts/test_legs.sh never runs two legs' graph tests at once.
 """
 
+import fnmatch
 import importlib.util
 import os
 import sys
@@ -29,6 +32,9 @@ if HAVE_ROS:  # the ROS-free leg has neither rclpy nor domain_coordinator, nor n
 
 
 _LEFT_OUT = []
+# Modules whose tests start node processes and wait on discovery (a module may also say
+# `pytestmark = pytest.mark.graph`).
+GRAPH_MODULES = ('test_graph_*.py', 'test_messages.py')
 
 
 def pytest_ignore_collect(collection_path, config):
@@ -42,10 +48,12 @@ def pytest_ignore_collect(collection_path, config):
 
 
 def pytest_collection_modifyitems(items):
-    """Mark `ros` every test whose module needs ROS 2 (see ros_needs.needs_ros)."""
+    """Mark `ros` the tests whose module needs ROS 2 (ros_needs), `graph` GRAPH_MODULES' tests."""
     for item in items:
         if ros_needs.needs_ros(str(item.path)):
             item.add_marker(pytest.mark.ros)
+        if any(fnmatch.fnmatch(item.path.name, pattern) for pattern in GRAPH_MODULES):
+            item.add_marker(pytest.mark.graph)
 
 
 def pytest_terminal_summary(terminalreporter):
