@@ -113,7 +113,9 @@ if [ "$DISTRO" != jazzy ] || [ ${#own[@]} -gt 0 ]; then
     { print }' "${own[@]}" constraints.txt > "$PINS"
 fi
 PIP=("$VENV/bin/python" -m pip --disable-pip-version-check -q)
-INSTALL=("$UV" pip install "${UV_ARGS[@]}" --python "$VENV/bin/python")
+# --compile-bytecode, as pip does: without it every node process of the graph tests compiled
+# torch and transformers on import, and under load the gate was still importing at its timeout.
+INSTALL=("$UV" pip install "${UV_ARGS[@]}" --compile-bytecode --python "$VENV/bin/python")
 
 deps=$(digest "$REQS" requirements/uv.txt requirements/python.txt requirements/ros-distros.txt requirements/models.txt "$PINS")
 if ! fresh deps "$deps"; then
