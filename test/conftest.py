@@ -32,17 +32,29 @@ if HAVE_ROS:  # the ROS-free leg has neither rclpy nor domain_coordinator, nor n
 
 
 _LEFT_OUT = []
-# Modules whose tests start node processes and wait on discovery (a module may also say
-# `pytestmark = pytest.mark.graph`).
+# Modules whose tests start node processes and wait on discovery: marked `graph` here, and the
+# only modules a `-m graph` run imports (collecting all of them took a minute under load).
 GRAPH_MODULES = ('test_graph_*.py', 'test_messages.py')
 
 
+def is_graph_module(path: str) -> bool:
+    """Return True when the test module at `path` is one of GRAPH_MODULES."""
+    return any(fnmatch.fnmatch(os.path.basename(path), pattern) for pattern in GRAPH_MODULES)
+
+
 def pytest_ignore_collect(collection_path, config):
-    """Under `-m "not ros"` (the ROS-free leg), do not import the modules that need ROS."""
+    """Under `-m "not ros"` (the ROS-free leg), do not import the modules that need ROS.
+
+    Under `-m graph`, import only GRAPH_MODULES.
+    """
     path = str(collection_path)
-    if (config.getoption('markexpr') == 'not ros' and path.endswith('.py')
-            and os.path.basename(path).startswith('test_') and ros_needs.needs_ros(path)):
+    if not (path.endswith('.py') and os.path.basename(path).startswith('test_')):
+        return None
+    markexpr = config.getoption('markexpr')
+    if markexpr == 'not ros' and ros_needs.needs_ros(path):
         _LEFT_OUT.append(os.path.basename(path))
+        return True
+    if markexpr == 'graph' and not is_graph_module(path):
         return True
     return None
 
@@ -52,7 +64,7 @@ def pytest_collection_modifyitems(items):
     for item in items:
         if ros_needs.needs_ros(str(item.path)):
             item.add_marker(pytest.mark.ros)
-        if any(fnmatch.fnmatch(item.path.name, pattern) for pattern in GRAPH_MODULES):
+        if is_graph_module(str(item.path)):
             item.add_marker(pytest.mark.graph)
 
 

@@ -1,6 +1,5 @@
 """The CI legs (scripts/test_legs.sh): what each leg selects, and how its JUnit files count."""
 
-import fnmatch
 import os
 import subprocess
 import sys
@@ -53,7 +52,7 @@ def test_jazzy_runs_every_test_and_the_other_legs_their_markers():
 
 def test_graph_modules_exist_and_all_need_ros():
     names = sorted(os.listdir(os.path.dirname(os.path.abspath(__file__))))
-    graph = [n for n in names if any(fnmatch.fnmatch(n, p) for p in conftest.GRAPH_MODULES)]
+    graph = [n for n in names if n.startswith('test_') and conftest.is_graph_module(n)]
     assert 'test_messages.py' in graph and len(graph) > 5, graph
     # A graph module that did not need ROS would run in the py310 leg, which has no ROS.
     path = os.path.dirname(os.path.abspath(__file__))
