@@ -24,6 +24,7 @@ OBJECTS = ['ball', 'cup']
 RECEPTACLES = ['shelf', 'sink']
 REPLY = ' "shelf")\nPlan:\npick_and_place("ball", "shelf")\npick_and_place("cup", "sink")'
 SUMMARY = 'Balls on the shelf, cups in the sink.'
+PLAN_TIMEOUT = 10.0
 
 
 @pytest.fixture
@@ -71,16 +72,19 @@ def test_a_hanging_server_is_failed_within_plan_timeout_and_the_next_preference_
     try:
         server.hang()
         server.default = (200, chat_reply(REPLY), 'application/json', 0.0)
+        # 10 s, not 3: the next preference's call to this in-process server must also fit in
+        # it, and under load (fresh-clone CI, load 7-15) it took over 3 s and failed.
         graph.start('replanner', backend='openai', base_url=server.url + '/v1', model='m',
-                    plan_timeout='3.0')
+                    plan_timeout=str(PLAN_TIMEOUT))
         graph.wait_up('replanner', timeout=60)
         publish_state(graph, 0)
         graph.spin_until(lambda: 'planning' in states(graph), 60, 'planning')
         planning_at = time.monotonic()
         graph.spin_until(lambda: states(graph)[-1] == 'failed', 30, 'failed')
         took = time.monotonic() - planning_at
-        print(f'hanging server: failed {took:.2f} s after planning was seen (plan_timeout 3)')
-        assert took < 3.0 + 5.0
+        print(f'hanging server: failed {took:.2f} s after planning was seen '
+              f'(plan_timeout {PLAN_TIMEOUT})')
+        assert took < PLAN_TIMEOUT + 5.0
         assert 'plan_timeout' in graph.probe.log['status'][-1].detail
         publish_state(graph, 1)
         graph.spin_until(lambda: graph.probe.log['plan']
