@@ -1,9 +1,12 @@
 """Test-wide setup: every test process gets its own ROS domain, on localhost only.
 
 Tests of modules that need ROS 2 are marked `ros` (ros_needs.py), so the ROS-free leg of CI
-(Python 3.10, no ROS wheels) runs `-m "not ros"`; every other leg runs every test.
+(Python 3.10, no ROS wheels) runs `-m "not ros"`. Tests that start ROS node processes and wait
+on their discovery (test_graph_*.py, test_messages.py) are marked `graph`: the Kilted leg runs
+`-m graph`, and scripts/test_legs.sh never runs two legs' graph tests at once.
 """
 
+import fnmatch
 import importlib.util
 import os
 import sys
@@ -29,23 +32,40 @@ if HAVE_ROS:  # the ROS-free leg has neither rclpy nor domain_coordinator, nor n
 
 
 _LEFT_OUT = []
+# Modules whose tests start node processes and wait on discovery: marked `graph` here, and the
+# only modules a `-m graph` run imports (collecting all of them took a minute under load).
+GRAPH_MODULES = ('test_graph_*.py', 'test_messages.py')
+
+
+def is_graph_module(path: str) -> bool:
+    """Return True when the test module at `path` is one of GRAPH_MODULES."""
+    return any(fnmatch.fnmatch(os.path.basename(path), pattern) for pattern in GRAPH_MODULES)
 
 
 def pytest_ignore_collect(collection_path, config):
-    """Under `-m "not ros"` (the ROS-free leg), do not import the modules that need ROS."""
+    """Under `-m "not ros"` (the ROS-free leg), do not import the modules that need ROS.
+
+    Under `-m graph`, import only GRAPH_MODULES.
+    """
     path = str(collection_path)
-    if (config.getoption('markexpr') == 'not ros' and path.endswith('.py')
-            and os.path.basename(path).startswith('test_') and ros_needs.needs_ros(path)):
+    if not (path.endswith('.py') and os.path.basename(path).startswith('test_')):
+        return None
+    markexpr = config.getoption('markexpr')
+    if markexpr == 'not ros' and ros_needs.needs_ros(path):
         _LEFT_OUT.append(os.path.basename(path))
+        return True
+    if markexpr == 'graph' and not is_graph_module(path):
         return True
     return None
 
 
 def pytest_collection_modifyitems(items):
-    """Mark `ros` every test whose module needs ROS 2 (see ros_needs.needs_ros)."""
+    """Mark `ros` the tests whose module needs ROS 2 (ros_needs), `graph` GRAPH_MODULES' tests."""
     for item in items:
         if ros_needs.needs_ros(str(item.path)):
             item.add_marker(pytest.mark.ros)
+        if is_graph_module(str(item.path)):
+            item.add_marker(pytest.mark.graph)
 
 
 def pytest_terminal_summary(terminalreporter):
