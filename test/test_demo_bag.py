@@ -13,8 +13,12 @@ from pathlib import Path
 import subprocess
 import sys
 
+import pytest
 from rosbags.highlevel import AnyReader
 import rosenv
+
+# It runs the demo (ROS 2 node processes); rosbags, its reader, is a ROS-leg dependency.
+pytestmark = pytest.mark.ros
 
 
 def test_the_demo_run_folder_has_a_readable_bag(tmp_path):

@@ -148,8 +148,10 @@ def run_node(factory: Callable[[], Node], args: Optional[Sequence[str]], node_na
     if wants_help(args, node_name, summary, list(specs) + DIAGNOSTICS_PARAMS):
         return
     quiet_libraries()
-    # `kill -USR1 <pid>` prints every thread's stack to stderr: how a stuck node is diagnosed.
+    # `kill -USR1 <pid>` prints every thread's stack to stderr: how a stuck node is diagnosed;
+    # a crash in C (SIGSEGV, SIGABRT, ...) prints them too.
     faulthandler.register(signal.SIGUSR1, all_threads=True)
+    faulthandler.enable(all_threads=True)
     rclpy.init(args=args)
     bridge_logging({'': rclpy.logging.get_logger(node_name)})
     try:
@@ -157,7 +159,10 @@ def run_node(factory: Callable[[], Node], args: Optional[Sequence[str]], node_na
     except Exception as exc:  # noqa: BLE001 - every start-up failure is one line
         LOG.debug('start-up failed', exc_info=True)
         print(f'{node_name}: cannot start: {exc}', file=sys.stderr)
-        rclpy.try_shutdown()
+        try:
+            rclpy.try_shutdown()
+        except Exception:  # noqa: BLE001 - Kilted's shutdown also destroys the half-built node
+            LOG.debug('shutdown after a failed start', exc_info=True)
         sys.exit(EXIT_BAD_START)
     bridge_logging({'': node.get_logger()})
     spin_node(node, executor(node) if executor is not None else None)
