@@ -11,6 +11,7 @@ import faulthandler
 import logging
 import signal
 import sys
+import threading
 import time
 from typing import Callable, Optional, Sequence
 
@@ -18,6 +19,7 @@ import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
 
 from planner_pkg.core.resources import config_path
 from planner_pkg.nodes.log_bridge import bridge_logging, quiet_libraries
@@ -112,13 +114,35 @@ def stopped_by_signal(context: rclpy.context.Context, grace: float = 2.0) -> boo
 SPIN_WAKE = 0.25
 
 
-def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None) -> None:
-    """Spin `node` until Ctrl-C or an external shutdown, then clean up the portable way."""
+class StopOnSignal:
+    """SIGINT and SIGTERM ask the spin loop to stop; a second one interrupts at once.
+
+    A node run by `run_node` takes its signals itself instead of leaving them to rclpy, whose
+    handler raises KeyboardInterrupt wherever the main thread is (inside a message conversion
+    or a wait, too) and shuts the context down from its own thread while the node's threads
+    still use it. Here the handler only sets a flag; the loop sees it within `SPIN_WAKE` and
+    the node goes down in order: executor, node (its step in progress first), context.
+    """
+
+    def __init__(self) -> None:
+        self.requested = threading.Event()
+        for signum in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(signum, self._on_signal)
+
+    def _on_signal(self, signum: int, _frame) -> None:
+        if self.requested.is_set():
+            raise KeyboardInterrupt   # asked twice: stop now
+        self.requested.set()
+
+
+def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None,
+              stop: Optional[StopOnSignal] = None) -> None:
+    """Spin `node` until Ctrl-C, `stop` or an external shutdown, then clean up."""
     if executor is None:
         executor = rclpy.executors.SingleThreadedExecutor(context=node.context)
     try:
         executor.add_node(node)
-        while node.context.ok():
+        while node.context.ok() and not (stop is not None and stop.requested.is_set()):
             executor.spin_once(timeout_sec=SPIN_WAKE)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
@@ -152,20 +176,29 @@ def run_node(factory: Callable[[], Node], args: Optional[Sequence[str]], node_na
     # a crash in C (SIGSEGV, SIGABRT, ...) prints them too.
     faulthandler.register(signal.SIGUSR1, all_threads=True)
     faulthandler.enable(all_threads=True)
-    rclpy.init(args=args)
+    stop = StopOnSignal()
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     bridge_logging({'': rclpy.logging.get_logger(node_name)})
     try:
         node = factory()
+    except KeyboardInterrupt:   # asked twice while the node was being built
+        _shutdown_after_failed_start()
+        return
     except Exception as exc:  # noqa: BLE001 - every start-up failure is one line
         LOG.debug('start-up failed', exc_info=True)
         print(f'{node_name}: cannot start: {exc}', file=sys.stderr)
-        try:
-            rclpy.try_shutdown()
-        except Exception:  # noqa: BLE001 - Kilted's shutdown also destroys the half-built node
-            LOG.debug('shutdown after a failed start', exc_info=True)
+        _shutdown_after_failed_start()
         sys.exit(EXIT_BAD_START)
     bridge_logging({'': node.get_logger()})
-    spin_node(node, executor(node) if executor is not None else None)
+    spin_node(node, executor(node) if executor is not None else None, stop)
+
+
+def _shutdown_after_failed_start() -> None:
+    """Shut rclpy down; on Kilted that also destroys the half-built node, which may fail."""
+    try:
+        rclpy.try_shutdown()
+    except Exception:  # noqa: BLE001 - a half-built node's destroy_node is not ours to fix
+        LOG.debug('shutdown after a failed start', exc_info=True)
 
 
 def wants_help(args: Optional[Sequence[str]], node_name: str, summary: str,
