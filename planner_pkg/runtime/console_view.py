@@ -74,9 +74,9 @@ def plan_markdown(model: ConsoleModel) -> str:
             if old:
                 lines += ['', f'Superseded steps of revision {before.revision}: '
                           + ', '.join(f'{shown(o)} → {shown(r)}' for o, r in old)]
-            lines += ['', f'Changes of revision {revision} '
-                      + model.diff_lines(revision)[0]]
-            lines += [f'- {line}' for line in model.diff_lines(revision)[1:]]
+            head, *changes = model.diff_lines(revision)
+            lines += ['', f'Changes of revision {revision} {head}']
+            lines += [f'- {line}' for line in changes]
         return '\n'.join(lines)
 
 
