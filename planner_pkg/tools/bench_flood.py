@@ -26,7 +26,8 @@ import tempfile
 import time
 from typing import Any, Dict, List
 
-from planner_pkg.tools.bench_graph import _Probe, percentile, requests
+from planner_pkg.tools.bench_graph import percentile, requests
+from planner_pkg.tools.graph_probe import GraphProbe
 
 SUMMARY = ('Put the toys in the storage box, the books on the shelf, the cups on the tray and '
            'everything else in the bin.')
@@ -43,7 +44,7 @@ def memory_kb(pid: int) -> Dict[str, int]:
     return out
 
 
-class FloodProbe(_Probe):
+class FloodProbe(GraphProbe):
     """The benchmark's node: publishes the summary and the flood, records answers and status."""
 
     def __init__(self, domain: int) -> None:

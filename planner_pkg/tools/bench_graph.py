@@ -8,8 +8,9 @@ domain, configured by one params file: `processes` starts each node as its own p
 `ros2 run` or the launch file does); `bringup` starts the one-command graph as shipped (the
 executor as bringup's child process, the other three nodes in bringup's process, as in
 `planner-demo`); `one_process` starts all four in one process (`bringup --single-process`).
-`--mode both` runs `processes` and `bringup`, `--mode all` all three. A probe process
-measures, in each mode:
+`--mode both` runs `processes` and `bringup`, `--mode all` all three. `--with NODE` adds a
+node as its own process; in the bringup modes `--with console` lets bringup start its console
+as shipped (without it they pass `console:=false`). A probe process measures, in each mode:
 1. Feedback -> new /plan latency: it sends `--requests` distinct new requests one at a time and
    times publish -> the /plan for that preference revision.
 2. The step-to-step gap (one step's end -> the next step's start, the time the arm stands
@@ -30,14 +31,18 @@ import itertools
 import json
 import os
 import resource
+import shutil
 import signal
 import subprocess
 import sys
 import tempfile
 import time
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Sequence, Tuple
 
 import yaml
+
+from planner_pkg.nodes.companions import CONSOLE_NICE
+from planner_pkg.tools.graph_probe import GraphProbe
 
 OBJECTS = [f'{c} {k}' for c in ('red', 'blue', 'green', 'yellow', 'white', 'black') for k in
            ('toy car', 'ball', 'book', 'cup', 'block', 'sock', 'pen', 'plate', 'towel', 'shoe')]
@@ -99,6 +104,7 @@ MODES = {'processes': (('executor', ()), ('replanner', ()), ('semantic_gate', ()
          'bringup': (('bringup', ()),),
          'one_process': (('bringup', ('--single-process',)),)}
 MODE_SETS = {'both': ('processes', 'bringup'), 'all': tuple(MODES)}
+COMPANION_NICE = {'console': CONSOLE_NICE}
 
 
 def _start_graph(folder: str, domain: int, mode: str,
@@ -111,85 +117,39 @@ def _start_graph(folder: str, domain: int, mode: str,
     env.pop('ROS_LOCALHOST_ONLY', None)
     params = _params_file(folder)
     procs = []
-    for name, args in MODES[mode] + tuple((node, ()) for node in extra):
+    extra = list(extra)
+    graph = MODES[mode]
+    if mode != 'processes':
+        # bringup starts the console itself unless told not to, as shipped (its own process,
+        # at a lower CPU priority): with `--with console` on a free port, else not at all.
+        console = 'console' in extra
+        if console:
+            extra.remove('console')
+        switches = ('console:=true', f'console_port:={_free_port()}') if console else \
+            ('console:=false',)
+        graph = tuple((name, args + switches) for name, args in graph)
+    for name, args in graph + tuple((node, ()) for node in extra):
         cmd = [sys.executable, '-m', f'planner_pkg.nodes.{name}', *args, '--ros-args',
                '--params-file', params]
+        if name == 'console':
+            cmd += ['-p', f'port:={_free_port()}']
         if name == 'recorder':
             cmd += ['-p', f'output:={os.path.join(folder, f"bag_{mode}_{domain}")}']
         log = open(os.path.join(folder, f'{mode}_{name}.log'), 'w', encoding='utf-8')
+        nice = COMPANION_NICE.get(name, 0)   # as bringup and planner-demo start them
+        if nice and shutil.which('nice'):
+            cmd = ['nice', '-n', str(nice)] + cmd
         procs.append(subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT))
     return procs
 
 
-class _Probe:
-    """A node of the benchmark's own: sends requests, records plans, decisions and steps."""
+def _free_port() -> int:
+    """Return a TCP port nobody listens on now (for a console of the bench's own)."""
+    import socket
 
-    def __init__(self, domain: int) -> None:
-        from planner_msgs.msg import ActionDone, GateDecision, Plan, PlannerStatus
-        import rclpy
-        from rclpy.executors import SingleThreadedExecutor
-        from std_msgs.msg import String
-
-        from planner_pkg.nodes import common
-
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context, domain_id=domain)
-        self.node = rclpy.create_node('bench_probe', context=self.context)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
-        self.plans: List = []
-        self.decisions: List = []
-        self.done: List = []
-        self.node.create_subscription(Plan, common.TOPIC_PLAN,
-                                      lambda m: self.plans.append((time.monotonic(), m)),
-                                      common.STATE_QOS)
-        self.decision_times: List[float] = []
-        self.node.create_subscription(GateDecision, common.TOPIC_GATE, self._on_decision,
-                                      common.GATE_QOS)
-        self.node.create_subscription(ActionDone, common.TOPIC_ACTION_DONE, self.done.append,
-                                      common.ACTION_DONE_QOS)
-        self.gate_state = ''
-        self.node.create_subscription(PlannerStatus, common.TOPIC_GATE_STATUS,
-                                      lambda m: setattr(self, 'gate_state', m.state),
-                                      common.STATE_QOS)
-        self.pub = self.node.create_publisher(String, common.TOPIC_FEEDBACK,
-                                              common.FEEDBACK_QOS)
-        self.message = String
-
-    def _on_decision(self, msg) -> None:
-        self.decision_times.append(time.monotonic())
-        self.decisions.append(msg)
-
-    def spin_until(self, pred, timeout: float) -> bool:
-        """Spin until `pred()` holds or `timeout` seconds pass; return `pred()`."""
-        deadline = time.monotonic() + timeout
-        while not pred() and time.monotonic() < deadline:
-            self.executor.spin_once(timeout_sec=0.005)
-        return pred()
-
-    def plan_latency(self, text: str) -> Optional[float]:
-        """Send `text`; return ms until the plan for it arrived (None when not `new`)."""
-        seen = len(self.decisions)
-        sent = time.monotonic()
-        self.pub.publish(self.message(data=text))
-        if not self.spin_until(lambda: len(self.decisions) > seen, 10):
-            raise RuntimeError('no gate decision within 10 s')
-        decision = self.decisions[seen]
-        if decision.decision != 'new':
-            return None
-        wanted = decision.preference_revision
-        if not self.spin_until(lambda: self.plans[-1][1].preference_revision >= wanted, 10):
-            raise RuntimeError('no plan within 10 s')
-        arrived = next(t for t, m in self.plans if m.preference_revision >= wanted)
-        return (arrived - sent) * 1000.0
-
-    def close(self) -> None:
-        """Destroy the probe and its context."""
-        import rclpy
-
-        self.executor.shutdown()
-        self.node.destroy_node()
-        rclpy.try_shutdown(context=self.context)
+    with socket.socket() as sock:
+        sock.bind(('127.0.0.1', 0))
+        return sock.getsockname()[1]
 
 
 def _boundary_gaps(steps: List[tuple]) -> List[float]:
@@ -227,8 +187,10 @@ def _wait_or_kill(proc: subprocess.Popen, timeout: float):
 
 
 def run_graph(n: int, folder: str, mode: str,
-              extra: Sequence[str] = ()) -> Tuple[List[float], List[float], list]:
-    """Run the graph once as `mode` says; return plan latencies, step gaps (ms), exit codes.
+              extra: Sequence[str] = ()) -> Tuple[List[Dict[str, float]], List[float], list]:
+    """Run the graph once as `mode` says.
+
+    Return the requests' latencies (`GraphProbe.plan_latency`), the step gaps (ms), exit codes.
 
     The `extra` nodes (e.g. recorder, console) run beside it, each as its own process.
     """
@@ -236,7 +198,7 @@ def run_graph(n: int, folder: str, mode: str,
 
     with domain_coordinator.domain_id() as domain:
         procs = _start_graph(folder, domain, mode, extra)
-        probe = _Probe(domain)
+        probe = GraphProbe(domain)
         try:
             if not probe.spin_until(lambda: probe.plans
                                     and probe.pub.get_subscription_count() > 0, 90):
@@ -259,9 +221,11 @@ def run_graph(n: int, folder: str, mode: str,
 
 def mode_figures(mode: str, n: int, runs: List[tuple]) -> Dict:
     """Pool the `runs` (results of `run_graph`) of one mode into its figures."""
-    latencies = [ms for run in runs for ms in run[0]]
-    first10 = [ms for run in runs for ms in run[0][:10]]
+    latencies = [ms['plan'] for run in runs for ms in run[0]]
+    first10 = [ms['plan'] for run in runs for ms in run[0][:10]]
     gaps = [ms for run in runs for ms in run[1]]
+    parts = {part: [ms[part] for run in runs for ms in run[0]]
+             for part in ('decision', 'gate', 'replan', 'delivery')}
     return {'mode': mode, 'requests': n, 'rounds': len(runs), 'new_decisions': len(latencies),
             'plan_latency_ms_p50': round(percentile(latencies, 50), 2),
             'plan_latency_ms_p95': round(percentile(latencies, 95), 2),
@@ -271,6 +235,10 @@ def mode_figures(mode: str, n: int, runs: List[tuple]) -> Dict:
             'plan_latency_ms_p50_first10': round(percentile(first10, 50), 2),
             'plan_latency_ms_p95_first10': round(percentile(first10, 95), 2),
             'plan_latency_ms_each': [round(x, 1) for x in latencies],
+            # where it went: publish -> decision at the probe, and the plan latency split
+            # by the nodes' stamps (see GraphProbe.plan_latency)
+            **{f'{part}_ms_{q}': round(percentile(values, int(q[1:])), 2)
+               for part, values in parts.items() for q in ('p50', 'p95')},
             **_gap_figures(gaps), 'boundary_gaps_ms_each': [round(x, 2) for x in gaps],
             'exit_codes': [run[2] for run in runs]}
 
@@ -343,7 +311,9 @@ def main(argv=None) -> None:
               f'max {r["boundary_overhead_ms_max"]:.1f} ms '
               f'({r["boundary_overhead_pairs"]} pairs); '
               'feedback -> plan p50 '
-              f'{r["plan_latency_ms_p50"]:.0f} ms, p95 {r["plan_latency_ms_p95"]:.0f} ms')
+              f'{r["plan_latency_ms_p50"]:.0f} ms, p95 {r["plan_latency_ms_p95"]:.0f} ms '
+              f'(p50 gate {r["gate_ms_p50"]:.0f}, replanner {r["replan_ms_p50"]:.0f}, '
+              f'delivery {r["delivery_ms_p50"]:.0f} ms)')
     if options.demo:
         print(f'planner-demo: step-to-step gap p50 {results["demo_gap_ms_p50"]:.1f} ms, '
               f'p95 {results["demo_gap_ms_p95"]:.1f} ms, max {results["demo_gap_ms_max"]:.1f} '
