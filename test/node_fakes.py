@@ -65,6 +65,9 @@ class FakeGate:
     def warm_up(self) -> None:
         """Load nothing: the fake has no model."""
 
+    def prepare_scene(self, objects, receptacles) -> None:
+        """Prepare nothing: the fake reads names as they come."""
+
     def decide(self, text: str, preference: Preference, receptacles=()) -> FakeResult:
         clean = text.strip()
         if not clean:

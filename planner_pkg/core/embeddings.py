@@ -19,6 +19,7 @@ import numpy as np
 LOG = logging.getLogger(__name__)
 
 MODEL_ENV = 'PLANNER_EMBEDDING_MODEL'
+TRACE_ENV = 'PLANNER_ENCODER_TRACE'
 MPNET_DIR_ENV = 'PLANNER_MPNET_DIR'
 MODELS = ('minilm', 'mpnet')
 DEFAULT_MODEL = 'minilm'
@@ -117,35 +118,140 @@ class Embedder:
         self._model.eval()
         self._cache: Dict[str, np.ndarray] = {}
         self._cache_size = cache_size
-        self._lock = threading.Lock()
+        self._lock = threading.Lock()           # the cache, `_busy` and `_ahead`
+        self._busy: Dict[str, threading.Event] = {}   # text -> set once it is encoded
+        self._ahead = None                      # the thread of `encode_ahead`, once used
+        # A fast tokenizer's padding and truncation settings are state of the Rust object:
+        # two threads in it at once fail ("Already borrowed"). It takes 0.1 ms; the model
+        # runs outside this lock.
+        self._tokenizer_lock = threading.Lock()
         self.dim = int(self._model.config.hidden_size)
+        self._forward = self._eager
+        self.traced = False
+        if os.environ.get(TRACE_ENV, '1').strip() != '0':
+            self._trace()
+
+    def _eager(self, batch: Dict) -> 'torch.Tensor':  # noqa: F821 - torch is imported lazily
+        return self._model(**batch).last_hidden_state
+
+    def _trace(self) -> None:
+        """Run the encoder as a frozen TorchScript trace when it gives the same vectors.
+
+        A trace replays the same operations without transformers' Python around each layer:
+        one short request took 9.5 ms against 13.9 ms here. It is checked against the eager
+        model on texts of different lengths (padding included) and used only when every
+        number matches; otherwise, or when tracing fails, the eager model stays.
+        `PLANNER_ENCODER_TRACE=0` keeps the eager model.
+        """
+        import warnings
+
+        torch = self._torch
+        sample = ['Put the books on the shelf.', 'a', 'Put the red toy car and the socks in '
+                  'the storage box, and the mugs on the kitchen counter, please.']
+        batch = self._tokenizer(sample, padding=True, return_tensors='pt')
+        keys = list(batch.keys())
+        model = self._model
+
+        class _Positional(torch.nn.Module):  # a trace takes tensors in order, not by name
+            def __init__(self) -> None:
+                super().__init__()
+                self.model = model
+
+            def forward(self, *tensors):
+                return self.model(**dict(zip(keys, tensors))).last_hidden_state
+
+        try:
+            with warnings.catch_warnings(), torch.inference_mode(False), torch.no_grad():
+                warnings.simplefilter('ignore')
+                traced = torch.jit.freeze(torch.jit.trace(
+                    _Positional().eval(), tuple(batch[k] for k in keys), check_trace=False))
+            with torch.inference_mode():
+                same = torch.equal(traced(*(batch[k] for k in keys)), self._eager(batch))
+        except Exception as exc:  # noqa: BLE001 - the eager model is always there
+            LOG.info('encoder not traced (%s); the eager model runs', exc)
+            return
+        if not same:
+            LOG.warning('the traced encoder gave other vectors; the eager model runs')
+            return
+        self._forward = lambda b: traced(*(b[k] for k in keys))
+        self.traced = True
 
     def _encode_batch(self, texts: List[str]) -> np.ndarray:
         torch = self._torch
-        batch = self._tokenizer(texts, padding=True, truncation=True, max_length=128,
-                                return_tensors='pt')
+        with self._tokenizer_lock:
+            batch = self._tokenizer(texts, padding=True, truncation=True, max_length=128,
+                                    return_tensors='pt')
         with torch.inference_mode():
-            hidden = self._model(**batch).last_hidden_state
+            hidden = self._forward(batch)
         mask = batch['attention_mask'].unsqueeze(-1).to(hidden.dtype)
         pooled = (hidden * mask).sum(dim=1) / mask.sum(dim=1).clamp(min=1e-9)
         pooled = torch.nn.functional.normalize(pooled, p=2, dim=1)
         return pooled.numpy().astype(np.float32)
 
     def encode(self, texts: Iterable[str], batch_size: int = 64) -> np.ndarray:
-        """Return an (n, dim) array of unit vectors, one row per text, in order."""
+        """Return an (n, dim) array of unit vectors, one row per text, in order.
+
+        Threads may call it at once: each text is encoded once (a text another thread is
+        encoding is waited for, not encoded again) and the forward passes of different
+        threads run side by side, torch releasing the GIL, so a text encoded ahead of need
+        on another thread (`encode_ahead`) is ready, or nearly, when it is asked for.
+        """
         texts = list(texts)
         with self._lock:
             # Sorted by length so each batch pads to similar lengths, not to its longest text.
-            missing = sorted({t for t in texts if t not in self._cache}, key=lambda t: (len(t), t))
-            for start in range(0, len(missing), batch_size):
-                chunk = missing[start:start + batch_size]
-                for text, vec in zip(chunk, self._encode_batch(chunk)):
-                    if len(self._cache) >= self._cache_size:
-                        self._cache.pop(next(iter(self._cache)))
-                    self._cache[text] = vec
-            if not texts:
-                return np.zeros((0, self.dim), dtype=np.float32)
-            return np.stack([self._cache[t] for t in texts])
+            mine = sorted({t for t in texts if t not in self._cache and t not in self._busy},
+                          key=lambda t: (len(t), t))
+            theirs = {self._busy[t] for t in texts if t in self._busy}
+            done = threading.Event()
+            for text in mine:
+                self._busy[text] = done
+        got: Dict[str, np.ndarray] = {}
+        try:
+            for start in range(0, len(mine), batch_size):
+                chunk = mine[start:start + batch_size]
+                got.update(zip(chunk, self._encode_batch(chunk)))
+        finally:
+            with self._lock:
+                for text in mine:
+                    self._busy.pop(text, None)
+                    if text in got:
+                        if len(self._cache) >= self._cache_size:
+                            self._cache.pop(next(iter(self._cache)))
+                        self._cache[text] = got[text]
+            done.set()
+        for event in theirs:
+            event.wait()
+        with self._lock:
+            got.update((t, self._cache[t]) for t in texts if t not in got and t in self._cache)
+        lost = sorted({t for t in texts if t not in got})
+        if lost:  # another thread's encoding of them failed: encode them here
+            got.update(zip(lost, self._encode_batch(lost)))
+        if not texts:
+            return np.zeros((0, self.dim), dtype=np.float32)
+        return np.stack([got[t] for t in texts])
+
+    def encode_ahead(self, texts: Iterable[str]) -> None:
+        """Start encoding `texts` on a background thread; return at once.
+
+        For a text a caller will very likely ask for soon (the request just received, the
+        scene's names): its forward pass overlaps the caller's other work on a second core.
+        """
+        texts = [t for t in texts if t]
+        with self._lock:
+            if not any(t not in self._cache and t not in self._busy for t in texts):
+                return
+            if self._ahead is None:
+                from concurrent.futures import ThreadPoolExecutor
+
+                self._ahead = ThreadPoolExecutor(max_workers=1, thread_name_prefix='encode-ahead')
+            ahead = self._ahead
+        ahead.submit(self._encode_quietly, texts)
+
+    def _encode_quietly(self, texts: List[str]) -> None:
+        try:
+            self.encode(texts)
+        except Exception:  # noqa: BLE001 - the caller encodes them itself when it needs them
+            LOG.warning('encoding ahead failed', exc_info=True)
 
     def similarity(self, a: Sequence[str], b: Sequence[str]) -> np.ndarray:
         """Return the (len(a), len(b)) cosine-similarity matrix."""

@@ -82,6 +82,9 @@ class Gate(Protocol):
     def warm_up(self) -> None:
         """Load models now rather than on the first request."""
 
+    def prepare_scene(self, objects: Sequence[str], receptacles: Sequence[str]) -> None:
+        """Get ready for requests about this scene (work done now, not per request)."""
+
 
 class SkillOutcome(Protocol):
     """What one pick-and-place returned: never raised, always reported."""

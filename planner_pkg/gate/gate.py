@@ -118,6 +118,15 @@ class SemanticGate:
         self._parse(normalize(text).text, ())  # loads the English pipeline too
         warm_up_language()
 
+    def prepare_scene(self, objects: Sequence[str], receptacles: Sequence[str]) -> None:
+        """Encode the scene's names ahead, on another thread: requests name them."""
+        self._encode_ahead(list(objects) + list(receptacles))
+
+    def _encode_ahead(self, texts: Sequence[str]) -> None:
+        ahead = getattr(self.embedder, 'encode_ahead', None)
+        if ahead is not None:   # an embedder without it encodes when asked
+            ahead(texts)
+
     # -- input checks -------------------------------------------------------------------
     def _check_input(self, text: object) -> Tuple[Optional[GateResult], str, List[str]]:
         if not isinstance(text, str):
@@ -248,6 +257,12 @@ class SemanticGate:
         th = self.config.thresholds
         sim = self._vectors
         sim.missing = set()
+        # The accepted texts' phrases were fetched when they were decided: fetch the new
+        # request's now, so the first round usually finds every vector it looks up (each
+        # round compares with the whole history; the loop below still fetches what is left).
+        sim.fetch([cleaned] + [t for a in request.assignments
+                               for t in [a.receptacle_text] + [i.text for i in a.items]]
+                  + [i.text for i in request.loose])
         for _ in range(4):
             cosines = [sim(cleaned, h) for h in history]
             out = []

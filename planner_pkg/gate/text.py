@@ -37,7 +37,24 @@ _INSTRUCTION_RE = re.compile('|'.join(f'(?:{p})' for p in _INSTRUCTION_PATTERNS)
 
 
 def strip_controls(text: str) -> str:
-    """Return `text` without control or format characters (and ANSI escapes), spaces kept."""
+    """Return `text` without control or format characters (and ANSI escapes), spaces kept.
+
+    The gate cleans every accepted text again at each decision: short texts are remembered.
+    """
+    if len(text) <= _CACHED_CHARS:
+        return _strip_controls_cached(text)
+    return _strip_controls(text)
+
+
+_CACHED_CHARS = 2000   # longer texts (a huge request is refused anyway) are not kept
+
+
+@functools.lru_cache(maxsize=4096)
+def _strip_controls_cached(text: str) -> str:
+    return _strip_controls(text)
+
+
+def _strip_controls(text: str) -> str:
     out = []
     for ch in _ANSI_RE.sub('', text):
         if ch in _WHITESPACE_CONTROLS:

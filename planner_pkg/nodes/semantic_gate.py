@@ -150,6 +150,7 @@ class SemanticGateNode(Node):
             self._have_preference.set()
         self.seen_revision = -1                 # the newest revision seen on /preference
         self.receptacles: List[str] = []
+        self.objects: List[str] = []
         self._preference_pub = self.create_publisher(PreferenceMsg, TOPIC_PREFERENCE,
                                                      STATE_QOS)
         self._decision_pub = self.create_publisher(GateDecision, TOPIC_GATE, GATE_QOS)
@@ -233,7 +234,11 @@ class SemanticGateNode(Node):
 
     def _on_scene(self, msg: SceneMsg) -> None:
         with self._lock:
-            self.receptacles = list(msg.receptacles)
+            changed = (list(msg.receptacles), list(msg.objects)) != (self.receptacles,
+                                                                     self.objects)
+            self.receptacles, self.objects = list(msg.receptacles), list(msg.objects)
+        if changed:
+            self.gate.prepare_scene(self.objects, self.receptacles)
 
     def _on_feedback(self, msg: String) -> None:
         """Give the request an id and take it."""
