@@ -1,8 +1,9 @@
 """submit_request and get_plan in process: the caller's own verdict by id, its plan or failure.
 
 The gate (a fake decision) and the replanner (a keyword planner, or one that fails) spin on a
-MultiThreadedExecutor in a background thread, as `semantic_gate` does on its own; the test
-calls the services from a probe node on the same executor and waits on the futures.
+SingleThreadedExecutor in a background thread, as `semantic_gate` and `bringup` do (the
+service itself runs on the gate's own requests node and executor); the test calls the
+services from a probe node on the same executor and waits on the futures.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from planner_msgs.msg import Scene as SceneMsg
 from planner_msgs.srv import GetPlan, SubmitRequest
 import pytest
 import rclpy
-from rclpy.executors import MultiThreadedExecutor, SingleThreadedExecutor
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 
 from planner_pkg.nodes.common import (
@@ -44,7 +45,7 @@ class FailingPlanner(KeywordPlanner):
 
 
 class Services:
-    """Gate + replanner + probe on one MultiThreadedExecutor spun in a thread."""
+    """Gate + replanner + probe on one SingleThreadedExecutor spun in a thread."""
 
     def __init__(self, context, gate, planner=None, probe_apart=False, **gate_params) -> None:
         params = {'preference_wait': 0.0, **gate_params}
@@ -60,8 +61,7 @@ class Services:
         self.scene = self.probe.create_publisher(SceneMsg, TOPIC_SCENE, STATE_QOS)
         self.submit = self.probe.create_client(SubmitRequest, SERVICE_SUBMIT)
         self.get_plan = self.probe.create_client(GetPlan, SERVICE_GET_PLAN)
-        self.executor = MultiThreadedExecutor(num_threads=self.gate.desk.threads + 2,
-                                              context=context)
+        self.executor = SingleThreadedExecutor(context=context)
         # apart: the probe spins on its own thread, so it hears the gate's last answers while
         # the gate's executor is being shut down
         self.probe_executor = SingleThreadedExecutor(context=context) if probe_apart else None

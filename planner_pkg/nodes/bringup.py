@@ -7,7 +7,7 @@ file, so `bringup --ros-args --params-file my.yaml` (keyed by node name) overrid
 `bringup record:=true` also records every topic into runs/rec-<timestamp>/bag (the recorder
 in a process of its own, closed on Ctrl-C); off by default.
 
-The summarizer, semantic gate and replanner share this process (one MultiThreadedExecutor);
+The summarizer, semantic gate and replanner share this process (one SingleThreadedExecutor);
 the executor, which owns the world and runs the arm, is a child process started with the same
 ROS arguments (`child.NodeProcess`), so no other node's Python work holds up its steps (the
 GIL; see `planner_pkg.nodes.child`). If the executor process ends, bringup stops with its exit
@@ -21,7 +21,7 @@ import sys
 from typing import Dict, List, Optional, Sequence, Tuple
 
 import rclpy
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 
 from planner_pkg.nodes.child import NodeProcess, ros_args_only
@@ -29,6 +29,7 @@ from planner_pkg.nodes.common import (
     EXIT_BAD_START,
     SPIN_WAKE,
     default_params_file,
+    freeze_heap,
     stopped_by_signal,
     wants_help,
 )
@@ -39,7 +40,6 @@ from planner_pkg.nodes.companions import (
     stop_console,
     take_companions,
 )
-from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import bridge_logging, quiet_libraries
 from planner_pkg.nodes.recorder import default_output
 
@@ -104,7 +104,7 @@ def start_executor(ros_args: Sequence[str]) -> NodeProcess:
     return NodeProcess(EXECUTOR_MODULE, ros_args_only(ros_args)).start()
 
 
-def spin_graph(executor: MultiThreadedExecutor, child: Optional[NodeProcess]) -> Optional[int]:
+def spin_graph(executor: SingleThreadedExecutor, child: Optional[NodeProcess]) -> Optional[int]:
     """Spin until shutdown, Ctrl-C or the end of `child`; return its exit code if it ended."""
     while executor.context.ok():
         if child is not None and not child.alive:
@@ -131,7 +131,7 @@ def child_ended(code: int, program: str = 'bringup') -> SystemExit:
 def main(args=None) -> None:
     """Run the whole graph until Ctrl-C: three nodes here, the executor as a child."""
     if wants_help(args, 'bringup', 'the summarizer, semantic_gate and replanner in one '
-                  'process (MultiThreadedExecutor), the executor as its own child process, '
+                  'process (SingleThreadedExecutor), the executor as its own child process, '
                   'configured by config/planner.yaml (--single-process: all four in one), '
                   'and the web console in a process of its own (console:=false: without it; '
                   'console_port:=N, default 8080); record:=true also records every topic '
@@ -150,7 +150,7 @@ def main(args=None) -> None:
     bridge_logging({'': rclpy.logging.get_logger('bringup')})
     child = None if single else start_executor(ros_args)
     nodes: Dict[str, Node] = {}
-    executor = MultiThreadedExecutor(num_threads=4 + SERVICE_THREADS)
+    executor = SingleThreadedExecutor()   # no callback blocks (see gate_requests)
     console = None
     ended: Optional[int] = None
     try:
@@ -161,6 +161,7 @@ def main(args=None) -> None:
             raise SystemExit(EXIT_BAD_START) from None
         for node in nodes.values():
             executor.add_node(node)
+        freeze_heap()
         if wanted.console:
             console = start_console(argv, wanted.port)
         where = 'in this process' if single else f'as process {child.pid}'

@@ -8,6 +8,7 @@ still receives the current state.
 from __future__ import annotations
 
 import faulthandler
+import gc
 import logging
 import signal
 import sys
@@ -157,6 +158,21 @@ def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None,
         rclpy.try_shutdown()
 
 
+def freeze_heap() -> int:
+    """Collect once, then move every object alive now out of the collector's sight.
+
+    Call it when a process has loaded what it keeps for its lifetime (modules, models, the
+    world). A full collection walks every tracked object: with torch, transformers and
+    spaCy loaded that is about 475,000 objects and took 0.5 s here, a pause that lands on
+    whichever request or step is running when the collector decides to (one in about 40
+    gate decisions). Frozen objects are never walked again, so later collections only
+    see what was allocated since. Returns how many objects were frozen.
+    """
+    gc.collect()
+    gc.freeze()
+    return gc.get_freeze_count()
+
+
 def run_node(factory: Callable[[], Node], args: Optional[Sequence[str]], node_name: str,
              summary: str, specs: Sequence[ParamSpec] = (),
              executor: Optional[Callable[[Node], rclpy.executors.Executor]] = None) -> None:
@@ -190,6 +206,7 @@ def run_node(factory: Callable[[], Node], args: Optional[Sequence[str]], node_na
         _shutdown_after_failed_start()
         sys.exit(EXIT_BAD_START)
     bridge_logging({'': node.get_logger()})
+    freeze_heap()
     spin_node(node, executor(node) if executor is not None else None, stop)
 
 

@@ -8,10 +8,14 @@ waits for its decision on a ticket the gate's answer resolves. For a `new` reque
 waits, bounded, for the /plan of the preference revision it made, or for a `failed`
 /planner_status for it (`planner_pkg.runtime.plan_watch`).
 
-The service callbacks block, so they run in their own reentrant callback group and the gate
-spins on a MultiThreadedExecutor with `service_concurrency` + 2 threads; at most
-`service_concurrency` calls are in progress at once, and one more is answered
-`rejected`/`overloaded` at once, so the subscriptions always have threads left.
+The service callbacks block, so the desk serves them from a node of its own,
+`<gate name>_requests` (same namespace and context), spun by a MultiThreadedExecutor with
+`service_concurrency` + 2 threads on a thread of its own; at most `service_concurrency`
+calls are in progress at once, and one more is answered `rejected`/`overloaded` at once.
+The gate itself then spins on a SingleThreadedExecutor: rclpy's MultiThreadedExecutor
+delivered /user_feedback to the gate 100 ms to 2 s late now and then (measured with the
+graph bench: p95 of publish -> the gate's callback 260 ms with it, 3 ms without; the same
+as ros2/rclpy issue 1452), and the service is what needed it.
 """
 
 from __future__ import annotations
@@ -25,6 +29,7 @@ from planner_msgs.msg import GateDecision, PlannerStatus
 from planner_msgs.msg import Plan as PlanMsg
 from planner_msgs.srv import SubmitRequest
 from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 
 from planner_pkg.nodes.common import SERVICE_SUBMIT, STATE_QOS, TOPIC_PLAN, TOPIC_STATUS
@@ -34,8 +39,7 @@ from planner_pkg.runtime.request_ids import RequestIds
 
 __all__ = ['Pending', 'RequestDesk', 'SERVICE_PARAMS', 'SERVICE_THREADS']
 
-# Threads one-process graphs (bringup, planner-demo) add to their executor for the gate's
-# calls in progress: the default of service_concurrency.
+# submit_request calls in progress at most, by default (service_concurrency).
 SERVICE_THREADS = 8
 
 SERVICE_PARAMS = [
@@ -46,9 +50,7 @@ SERVICE_PARAMS = [
               'decision (model load included); then it is answered rejected/overloaded and '
               'shed when the worker reaches it.', low=1.0, high=3600.0),
     ParamSpec('service_concurrency', SERVICE_THREADS, 'submit_request calls in progress at '
-              'most; one more is answered rejected/overloaded at once. In one process '
-              '(bringup, planner-demo) keep it at most its default: the shared executor has '
-              'that many threads for it.', low=1, high=256),
+              'most; one more is answered rejected/overloaded at once.', low=1, high=256),
 ]
 
 
@@ -72,7 +74,7 @@ class RequestDesk:
 
     def __init__(self, node: Node, params: dict, take: Callable[[Pending], None],
                  shed: Callable[[Pending, str], None]) -> None:
-        self._node = node
+        self._log = node.get_logger()
         self._params = params
         self._take = take
         self._shed = shed
@@ -85,8 +87,26 @@ class RequestDesk:
         self.threads = int(params['service_concurrency']) + 2
         node.create_subscription(PlanMsg, TOPIC_PLAN, self._on_plan, STATE_QOS)
         node.create_subscription(PlannerStatus, TOPIC_STATUS, self._on_status, STATE_QOS)
-        node.create_service(SubmitRequest, SERVICE_SUBMIT, self._on_submit,
-                            callback_group=ReentrantCallbackGroup())
+        # The service's own node: its blocking callbacks never hold up the gate's executor.
+        # Nothing else is on it: rclpy's MultiThreadedExecutor, while it hands a callback to
+        # a thread the GIL keeps waiting, submits that callback again and again, which slows
+        # every thread of the process (see the module docstring).
+        self._node = Node(f'{node.get_name()}_requests', namespace=node.get_namespace(),
+                          context=node.context)
+        self._node.create_service(SubmitRequest, SERVICE_SUBMIT, self._on_submit,
+                                  callback_group=ReentrantCallbackGroup())
+        self._executor = MultiThreadedExecutor(num_threads=self.threads, context=node.context)
+        self._executor.add_node(self._node)
+        self._spinner = threading.Thread(target=self._spin, name=f'{node.get_name()}-requests',
+                                         daemon=True)
+        self._spinner.start()
+
+    def _spin(self) -> None:
+        try:
+            self._executor.spin()
+        except Exception:  # noqa: BLE001 - the context going down ends the spin
+            if self._node.context.ok():
+                raise
 
     def pending(self, text: str) -> Pending:
         """Return `text` as a request with a fresh id, arriving now."""
@@ -109,10 +129,16 @@ class RequestDesk:
             return ticket is not None and ticket.abandoned
 
     def close(self, timeout: float = 2.0) -> None:
-        """Wake the calls waiting for a plan (shutdown); give them `timeout` s to answer."""
+        """Wake the calls waiting for a plan (shutdown); give them `timeout` s to answer.
+
+        Then stop the service's executor and destroy its node.
+        """
         self.watch.close()
         with self._calls_done:
             self._calls_done.wait_for(lambda: self._calls == 0, timeout)
+        self._executor.shutdown(timeout_sec=timeout)
+        self._spinner.join(timeout)
+        self._node.destroy_node()
 
     def _on_plan(self, msg: PlanMsg) -> None:
         self.watch.saw_plan(msg.revision, msg.preference_revision)
@@ -162,8 +188,8 @@ class RequestDesk:
                 if ticket.decision is not None:
                     return ticket.decision
                 ticket.abandoned = True      # the worker sheds it when it gets there
-            self._node.get_logger().warning(f'request {item.request_id} not decided within '
-                                            f'decision_wait {wait:g} s: answered overloaded')
+            self._log.warning(f'request {item.request_id} not decided within '
+                              f'decision_wait {wait:g} s: answered overloaded')
             return _overloaded(item)
         finally:
             with self._lock:

@@ -33,7 +33,6 @@ from typing import Any, List, Optional
 from planner_msgs.msg import GateDecision, PlannerStatus
 from planner_msgs.msg import Preference as PreferenceMsg
 from planner_msgs.msg import Scene as SceneMsg
-from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
@@ -54,6 +53,7 @@ from planner_pkg.nodes.common import (
     TOPIC_GATE_STATUS,
     TOPIC_PREFERENCE,
     TOPIC_SCENE,
+    freeze_heap,
     run_node,
 )
 from planner_pkg.nodes.conversions import (
@@ -179,6 +179,7 @@ class SemanticGateNode(Node):
         """Load the models (with `warm_up`), then wait a while for a first preference."""
         if self.params['warm_up']:
             self._warm_up()
+            freeze_heap()   # the models stay for the node's life: out of the collector's way
         if not self._have_preference.wait(timeout=self.params['preference_wait']):
             self.get_logger().warning(
                 f'no /preference within {self.params["preference_wait"]:g} s: deciding '
@@ -362,9 +363,10 @@ class SemanticGateNode(Node):
 
 def main(args=None) -> None:
     """Run the semantic gate node until Ctrl-C."""
+    # The node's callbacks never block (the submit_request service has its own node and
+    # executor, `gate_requests`): rclpy's single-threaded executor, which delivers promptly.
     run_node(SemanticGateNode, args, NODE_NAME,
-             'gate /user_feedback into /gate_decision and /preference', PARAMS,
-             executor=lambda node: MultiThreadedExecutor(num_threads=node.desk.threads))
+             'gate /user_feedback into /gate_decision and /preference', PARAMS)
 
 
 if __name__ == '__main__':

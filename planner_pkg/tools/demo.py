@@ -1,6 +1,6 @@
 """`planner-demo`: the offline closed loop end to end, with a scripted user.
 
-The summarizer, semantic gate and replanner run in this process on a MultiThreadedExecutor
+The summarizer, semantic gate and replanner run in this process on a SingleThreadedExecutor
 (the embedding backend, no network); the executor, which owns the PyBullet world, runs as a
 child process, as in `bringup` (planner_pkg.nodes.child says why). The executor loads the
 default scene, the summarizer generalises the example placements, the arm tidies, and a
@@ -33,7 +33,7 @@ from planner_msgs.msg import Plan as PlanMsg
 from planner_msgs.msg import Preference as PreferenceMsg
 from planner_msgs.msg import Scene as SceneMsg
 import rclpy
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from std_msgs.msg import String
 
@@ -58,6 +58,7 @@ from planner_pkg.nodes.common import (
     TOPIC_PREFERENCE,
     TOPIC_SCENE,
     TOPIC_STATUS,
+    freeze_heap,
 )
 from planner_pkg.nodes.companions import (
     finish_recording,
@@ -66,7 +67,6 @@ from planner_pkg.nodes.companions import (
     stop_console,
 )
 from planner_pkg.nodes.conversions import steps_of
-from planner_pkg.nodes.gate_requests import SERVICE_THREADS
 from planner_pkg.nodes.log_bridge import quiet_libraries
 from planner_pkg.runtime.plan_diff import (
     acceptable,
@@ -277,7 +277,7 @@ def _start_console(argv: List[str], port: int, folder: str) -> NodeProcess:
 
 
 def _carry_out(options, run: DemoRun, user: 'DemoUser', nodes: Dict[str, Node],
-               executor: MultiThreadedExecutor, arm: NodeProcess, started: float) -> int:
+               executor: SingleThreadedExecutor, arm: NodeProcess, started: float) -> int:
     """Run the script (or, with --interactive, the graph until Ctrl-C); return the exit code."""
     if options.interactive:
         print('interactive: the graph runs until Ctrl-C; try  say "put the toys on the '
@@ -306,7 +306,7 @@ def main(args=None) -> None:
         if options.companions.record else None
     rclpy.init(args=run.ros_args)
     arm = start_executor(run.ros_args)
-    executor = MultiThreadedExecutor(num_threads=4 + SERVICE_THREADS)
+    executor = SingleThreadedExecutor()   # no callback blocks (see gate_requests)
     nodes: Dict[str, Node] = {}
     code = 1
     spinner: Optional[threading.Thread] = None
@@ -317,6 +317,7 @@ def main(args=None) -> None:
         nodes = build_nodes(include=SHARED)
         for node in nodes.values():
             executor.add_node(node)
+        freeze_heap()
         if options.companions.console:
             console = _start_console(options.ros_argv, options.companions.port, run.folder)
         if not options.interactive:
