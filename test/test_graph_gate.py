@@ -52,6 +52,12 @@ def start_gate(graph, **params: str) -> None:  # noqa: F811 (fixture name)
     graph.start('semantic_gate', **params)
 
 
+# The gate loads torch, MiniLM and spaCy and warms them up: 6 s on an idle 2-core machine, 31 s
+# measured with two busy loops beside the test legs, and a 90 s bound was once exceeded there.
+# A bound, not a sleep: an idle machine goes on as soon as the gate says ready.
+READY_WAIT = 240
+
+
 def wait_ready(graph, since: int = 0) -> None:  # noqa: F811
     """Wait for `ready` on /gate_status after index `since`.
 
@@ -64,7 +70,7 @@ def wait_ready(graph, since: int = 0) -> None:  # noqa: F811
             states = states[states.index('starting'):] if 'starting' in states else []
         return 'ready' in states
 
-    graph.spin_until(ready, 90, 'the gate to say ready on /gate_status')
+    graph.spin_until(ready, READY_WAIT, 'the gate to say ready on /gate_status')
 
 
 def kill_gate(graph) -> None:  # noqa: F811

@@ -12,10 +12,12 @@ The service callbacks block, so the desk serves them from a node of its own,
 `<gate name>_requests` (same namespace and context), spun by a MultiThreadedExecutor with
 `service_concurrency` + 2 threads on a thread of its own; at most `service_concurrency`
 calls are in progress at once, and one more is answered `rejected`/`overloaded` at once.
-The gate itself then spins on a SingleThreadedExecutor: rclpy's MultiThreadedExecutor
-delivered /user_feedback to the gate 100 ms to 2 s late now and then (measured with the
-graph bench: p95 of publish -> the gate's callback 260 ms with it, 3 ms without; the same
-as ros2/rclpy issue 1452), and the service is what needed it.
+The gate itself then spins on a SingleThreadedExecutor: with rclpy's MultiThreadedExecutor
+/user_feedback reached the gate's callback 100 ms to 2 s late now and then (graph bench,
+60 requests: publish -> callback p90 49 ms, max 489 ms; with the gate on a single thread,
+max 5 ms), and the service is what needed it. Its loop re-offers every task not yet
+running, so while a pool thread waits for the GIL it spins holding the GIL (compare
+ros2/rclpy issue 1452, "Performance issues with MultiThreadedExecutor").
 """
 
 from __future__ import annotations
