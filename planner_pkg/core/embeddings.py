@@ -160,6 +160,10 @@ class Embedder:
             def forward(self, *tensors):
                 return self.model(**dict(zip(keys, tensors))).last_hidden_state
 
+        from transformers.utils import logging as hf_logging
+
+        verbosity = hf_logging.get_verbosity()
+        hf_logging.set_verbosity_error()   # tracing reads attributes that warn (loss_type)
         try:
             with warnings.catch_warnings(), torch.inference_mode(False), torch.no_grad():
                 warnings.simplefilter('ignore')
@@ -170,6 +174,8 @@ class Embedder:
         except Exception as exc:  # noqa: BLE001 - the eager model is always there
             LOG.info('encoder not traced (%s); the eager model runs', exc)
             return
+        finally:
+            hf_logging.set_verbosity(verbosity)
         if not same:
             LOG.warning('the traced encoder gave other vectors; the eager model runs')
             return
