@@ -18,6 +18,7 @@ nearer chit-chat than objects ("..., if that makes sense") is not an item.
 from __future__ import annotations
 
 from dataclasses import dataclass
+import functools
 from typing import Callable, Dict, FrozenSet, List, Optional, Sequence, Tuple
 
 from planner_pkg.gate.items import Item
@@ -278,12 +279,19 @@ def _moved(items: Sequence[Item], key: Tuple[Key, bool],
 def _matcher(parses: Sequence[Request], sim: Similarity, th: Thresholds, lexicon: Lexicon,
              scene: Sequence[str]) -> ReceptacleMatcher:
     """Return a matcher anchored on the scene's names, else on the parses' own phrases."""
-    if scene:
-        anchors = [(receptacle_stems(r.split()), r) for r in scene]
-    else:
-        anchors = [(receptacle_stems(a.receptacle), a.receptacle_text)
-                   for parse in parses for a in parse.assignments]
-    return ReceptacleMatcher(anchors, lexicon, sim, th.receptacle, bool(scene))
+    if scene:  # one per scene: a decision compares with every accepted text against it
+        return _scene_matcher(tuple(scene), lexicon, sim, th.receptacle)
+    anchors = [(receptacle_stems(a.receptacle), a.receptacle_text)
+               for parse in parses for a in parse.assignments]
+    return ReceptacleMatcher(anchors, lexicon, sim, th.receptacle, False)
+
+
+@functools.lru_cache(maxsize=8)
+def _scene_matcher(scene: Tuple[str, ...], lexicon: Lexicon, sim: Similarity,
+                   threshold: float) -> ReceptacleMatcher:
+    """Return the matcher of a scene (it keeps no state but its anchors, folded once)."""
+    anchors = [(receptacle_stems(r.split()), r) for r in scene]
+    return ReceptacleMatcher(anchors, lexicon, sim, threshold, True)
 
 
 def overridden(request: Request, later: Sequence[Request], sim: Similarity, th: Thresholds,

@@ -206,6 +206,9 @@ class SemanticGate:
         rejected, cleaned, flags = self._check_input(text)
         if rejected is not None:
             return rejected
+        # Most requests read as they were typed: their text's vector, needed once the text is
+        # read, is encoded on another core meanwhile (the traced encoder runs without the GIL).
+        self._encode_ahead([cleaned])
         receptacles = tuple(receptacles)
         rejected = self._check_language(cleaned, receptacles, flags)
         if rejected is not None:
