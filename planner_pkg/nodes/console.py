@@ -310,7 +310,15 @@ class ConsoleNode(Node):
             self._dirty.set()
 
     def destroy_node(self) -> None:
-        """Stop the web server, then the node."""
+        """Stop the web server, cancel the calls still waiting for the gate, then the node.
+
+        A call left pending while its client is destroyed fails with "cannot use
+        Destroyable" in a task nobody reads, and rclpy prints it at exit.
+        """
+        with self._lock:
+            pending, self._pending = list(self._pending.values()), {}
+        for future, _ in pending:
+            future.cancel()
         try:
             self.server.stop()
         finally:
