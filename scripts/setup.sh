@@ -156,14 +156,15 @@ if [ "$DISTRO" != none ] && { ! fresh msgs "$msgs" || [ ! -d "$VENV/share/planne
 fi
 
 # tf2_msgs has no wheel on PyPI: build its TFMessage (the upstream definition) the same way,
-# unless the environment already has a tf2_msgs of its own (a sourced distro).
+# unless the environment already gives this venv's Python a tf2_msgs of its own (a sourced
+# distro of the same Python). A prefix on AMENT_PREFIX_PATH that has one is not enough: a
+# sourced distro for another Python, or another venv's prefix, has one this Python cannot
+# import (seen: a Kilted venv set up from a shell with the Jazzy venv active).
 tf2_elsewhere() {
-  local p prefixes
-  IFS=: read -ra prefixes <<< "${AMENT_PREFIX_PATH:-}"
-  for p in "${prefixes[@]}"; do
-    [ "$p" != "$VENV" ] && [ -f "$p/share/tf2_msgs/package.xml" ] && return 0
-  done
-  return 1
+  local found
+  found=$(cd / && "$VENV/bin/python" -c 'import tf2_msgs.msg; print(tf2_msgs.__file__)' \
+    2>/dev/null) || return 1
+  [ -n "$found" ] && [ "${found#"$VENV"/}" = "$found" ]
 }
 tf2=$(digest tf2_defs/CMakeLists.txt tf2_defs/package.xml tf2_defs/msg/*.msg)
 if [ "$DISTRO" != none ] && tf2_elsewhere; then
