@@ -176,9 +176,12 @@ def test_the_gate_warns_while_loading_and_when_its_queue_overflows(ros):
         listener.latest.get('semantic_gate: queue')
     assert listener.values('semantic_gate: queue')['depth'] == '2'
     gate.loaded.set()
+    # OK comes below the warning share (1 of 2 is OK): the held requests are then still
+    # being decided, so the report with none waiting may come one period later.
     assert spin_until(lambda: listener.level('semantic_gate: models') == 'OK'
-                      and listener.level('semantic_gate: queue') == 'OK')
-    assert listener.values('semantic_gate: queue')['depth'] == '0'
+                      and listener.level('semantic_gate: queue') == 'OK'
+                      and listener.values('semantic_gate: queue')['depth'] == '0'), \
+        listener.latest.get('semantic_gate: queue')
 
 
 def test_an_executor_whose_last_step_failed_warns_and_counts_it(ros):

@@ -93,6 +93,7 @@ PARAMS = [
 ] + SERVICE_PARAMS + state_params('the preference history: semantic_gate.sqlite3')
 
 NEW, REJECTED, OVERLOADED = 'new', 'rejected', 'overloaded'
+STOP_WAIT = 60.0   # seconds destroy_node waits for the worker (a model load under load: 31 s)
 
 
 @dataclass
@@ -350,8 +351,14 @@ class SemanticGateNode(Node):
         return response
 
     def destroy_node(self) -> None:
-        """Stop the worker; answer what it never reached (`shutting_down`); close the store."""
-        for item in self.queue.stop(timeout=5.0):
+        """Stop the worker; answer what it never reached (`shutting_down`); close the store.
+
+        A worker still loading the models is waited for (up to `STOP_WAIT` s): a process that
+        exits while a thread of its is inside torch can abort ("terminate called without an
+        active exception", seen once when bringup stopped during the gate's warm-up).
+        """
+        self._have_preference.set()   # a warm-up waiting for the first preference goes on
+        for item in self.queue.stop(timeout=STOP_WAIT):
             self._answer(Verdict(REJECTED, 'shutting_down', strip_controls(item.text)[:500]), 0,
                          item.request_id)
         self.desk.close()
