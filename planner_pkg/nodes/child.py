@@ -33,6 +33,11 @@ import planner_pkg
 PR_SET_PDEATHSIG = 1
 
 
+def niced(cmd: List[str], nice: int) -> List[str]:
+    """Return `cmd` run at CPU priority `nice` (as it is where `nice` is missing, or for 0)."""
+    return ['nice', '-n', str(nice)] + cmd if nice and shutil.which('nice') else cmd
+
+
 def ros_args_only(argv: Sequence[str]) -> List[str]:
     """Return the ROS arguments of `argv`: every `--ros-args ... [--]` block, in order."""
     out: List[str] = []
@@ -74,9 +79,8 @@ class NodeProcess:
             # A source tree (a checkout, a worktree under test) comes first for the child too.
             paths = [p for p in env.get('PYTHONPATH', '').split(os.pathsep) if p]
             env['PYTHONPATH'] = os.pathsep.join([root] + paths)
-        cmd = [sys.executable, '-m', 'planner_pkg.nodes.child', str(os.getpid()), self.module]
-        if self.nice and shutil.which('nice'):
-            cmd = ['nice', '-n', str(self.nice)] + cmd
+        cmd = niced([sys.executable, '-m', 'planner_pkg.nodes.child', str(os.getpid()),
+                     self.module], self.nice)
         self.proc = subprocess.Popen(cmd + self.ros_args, env=env, start_new_session=True,
                                      stdout=self.output, stderr=subprocess.STDOUT
                                      if self.output is not None else None)

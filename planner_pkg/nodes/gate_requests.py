@@ -86,7 +86,6 @@ class RequestDesk:
         self._tickets: Dict[str, _Ticket] = {}
         self._calls = 0                          # submit_request calls in progress
         self._calls_done = threading.Condition()
-        self.threads = int(params['service_concurrency']) + 2
         node.create_subscription(PlanMsg, TOPIC_PLAN, self._on_plan, STATE_QOS)
         node.create_subscription(PlannerStatus, TOPIC_STATUS, self._on_status, STATE_QOS)
         # The service's own node: its blocking callbacks never hold up the gate's executor.
@@ -97,7 +96,8 @@ class RequestDesk:
                           context=node.context)
         self._node.create_service(SubmitRequest, SERVICE_SUBMIT, self._on_submit,
                                   callback_group=ReentrantCallbackGroup())
-        self._executor = MultiThreadedExecutor(num_threads=self.threads, context=node.context)
+        self._executor = MultiThreadedExecutor(
+            num_threads=int(params['service_concurrency']) + 2, context=node.context)
         self._executor.add_node(self._node)
         self._spinner = threading.Thread(target=self._spin, name=f'{node.get_name()}-requests',
                                          daemon=True)

@@ -31,7 +31,6 @@ import itertools
 import json
 import os
 import resource
-import shutil
 import signal
 import subprocess
 import sys
@@ -41,6 +40,7 @@ from typing import Dict, List, Sequence, Tuple
 
 import yaml
 
+from planner_pkg.nodes.child import niced
 from planner_pkg.nodes.companions import CONSOLE_NICE
 from planner_pkg.tools.graph_probe import GraphProbe
 
@@ -136,9 +136,7 @@ def _start_graph(folder: str, domain: int, mode: str,
         if name == 'recorder':
             cmd += ['-p', f'output:={os.path.join(folder, f"bag_{mode}_{domain}")}']
         log = open(os.path.join(folder, f'{mode}_{name}.log'), 'w', encoding='utf-8')
-        nice = COMPANION_NICE.get(name, 0)   # as bringup and planner-demo start them
-        if nice and shutil.which('nice'):
-            cmd = ['nice', '-n', str(nice)] + cmd
+        cmd = niced(cmd, COMPANION_NICE.get(name, 0))   # as bringup and planner-demo do
         procs.append(subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT))
     return procs
 
