@@ -3,7 +3,7 @@
 from typing import Dict, Sequence, Tuple
 
 from planner_pkg.core.data import load_scenarios
-from planner_pkg.core.offline.clauses import read_preference
+from planner_pkg.core.language.clauses import read_preference
 from planner_pkg.core.types import Placement, Preference, Scene
 from planner_pkg.evaluation.runner import run_dynamic
 

@@ -7,8 +7,9 @@ decides `rephrase`, the planner moves none. A disagreement means the two readers
 the request differently (one replans for nothing, or the other ignores the user).
 
 The agreement is measured over all the sets and held to a floor; the disagreements are
-listed in the failure message. The two readers are still two (the language issue merges
-them), so the floor is what they reach today, not 1.0.
+listed in the failure message. The planner plans from the rules the gate carries (read by
+the shared reader); the gate still decides with its own reader, so the floor is what they
+reach today, not 1.0.
 """
 
 from dataclasses import replace
@@ -18,6 +19,7 @@ import pytest
 from rosenv import REPO
 
 from planner_pkg.core.data import dataset_path, load_scenarios
+from planner_pkg.core.language.rules import preference_rules_of
 from planner_pkg.core.offline import OfflinePlanner
 from planner_pkg.core.types import Preference, Scene
 from planner_pkg.evaluation.runner import make_preference
@@ -41,10 +43,17 @@ def outcomes():
             before = planner.plan(scene, original).as_dict()
             for text in (scenario.updated_annotator_notes, reworded(scenario.annotator_notes)):
                 verdict = gate.decide(text, original, scenario.receptacles).decision
-                after = planner.plan(scene, original.with_update(text)).as_dict()
+                after = planner.plan(scene, accepted(original, text, scene)).as_dict()
                 moved = sorted(o for o in before if after.get(o) != before[o])
                 rows.append((os.path.basename(path), scenario.index, text, verdict, moved))
     return rows
+
+
+def accepted(preference, text, scene):
+    """Return the next revision as the gate publishes it: the history read once into rules."""
+    nxt = preference.with_update(text)
+    nxt.rules = preference_rules_of(nxt, scene.receptacles, scene.objects)
+    return nxt
 
 
 def test_the_gate_and_the_planner_agree_on_what_changes(outcomes):
@@ -84,7 +93,8 @@ def test_a_receptacle_synonym_changes_the_gate_and_the_plan_alike(request_text, 
     gate = SemanticGate(replace(default_config(), rate_limit=0))
     planner = OfflinePlanner()
     assert gate.decide(request_text, BASE, SCENE.receptacles).decision == 'new'
-    plan = planner.plan(SCENE, BASE.with_update(request_text))
-    placed = plan.as_dict()
-    assert {o: placed[o] for o in objects} == {o: receptacle for o in objects}
-    assert 'read_scene_name' in [r.kind for r in plan.diagnostics.repairs]
+    from_texts = planner.plan(SCENE, BASE.with_update(request_text))
+    assert 'read_scene_name' in [r.kind for r in from_texts.diagnostics.repairs]
+    for plan in (from_texts, planner.plan(SCENE, accepted(BASE, request_text, SCENE))):
+        placed = plan.as_dict()
+        assert {o: placed[o] for o in objects} == {o: receptacle for o in objects}

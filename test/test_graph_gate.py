@@ -14,12 +14,12 @@ import sys
 import time
 from typing import Dict, List
 
-from planner_msgs.msg import PlannerStatus
+from planner_msgs.msg import PlannerStatus, Scene
 from planner_msgs.msg import Preference as PreferenceMsg
 from planner_msgs.srv import SubmitRequest
 import rosenv
 from std_msgs.msg import String
-from test_graph_loop import SUMMARY, graph  # noqa: F401 (fixture)
+from test_graph_loop import OBJECTS, RECEPTACLES, SUMMARY, graph  # noqa: F401 (fixture)
 
 from planner_pkg.core.types import Preference
 from planner_pkg.nodes.common import (
@@ -27,6 +27,7 @@ from planner_pkg.nodes.common import (
     STATE_QOS,
     TOPIC_GATE_STATUS,
     TOPIC_PREFERENCE,
+    TOPIC_SCENE,
 )
 from planner_pkg.nodes.conversions import preference_to_msg
 
@@ -49,6 +50,9 @@ def start_gate(graph, **params: str) -> None:  # noqa: F811 (fixture name)
         graph.summary = graph.probe.create_publisher(PreferenceMsg, TOPIC_PREFERENCE,
                                                      STATE_QOS)
         graph.summary.publish(preference_to_msg(Preference(SUMMARY, history=[SUMMARY])))
+        # The scene the executor would publish: the gate grounds the rules it reads to it.
+        graph.scene = graph.probe.create_publisher(Scene, TOPIC_SCENE, STATE_QOS)
+        graph.scene.publish(Scene(objects=OBJECTS, receptacles=RECEPTACLES))
     graph.start('semantic_gate', **params)
 
 

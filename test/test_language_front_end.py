@@ -179,7 +179,7 @@ def test_an_unquoted_yaml_boolean_in_a_lexicon_is_an_error(tmp_path):
     ('books', 'book'), ('news', 'news'), ('dress', 'dress'),
 ])
 def test_both_readers_fold_plurals_the_same_way(word, lemma):
-    from planner_pkg.core.offline.words import singular
+    from planner_pkg.core.language.words import singular
     from planner_pkg.gate.text import stem
 
     assert singular(word) == lemma

@@ -1,8 +1,8 @@
 """Tests of the offline planner's preference reader (no model needed)."""
 
-from planner_pkg.core.offline.clauses import read_preference
-from planner_pkg.core.offline.mentions import find_mentions
-from planner_pkg.core.offline.words import mentions_object, tokenize
+from planner_pkg.core.language.clauses import read_preference
+from planner_pkg.core.language.mentions import find_mentions
+from planner_pkg.core.language.words import mentions_object, tokenize
 
 
 def rules_of(text, receptacles):

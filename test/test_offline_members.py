@@ -2,9 +2,9 @@
 
 import pytest
 
+from planner_pkg.core.language.vocabulary import load_vocabulary
 from planner_pkg.core.offline import OfflinePlanner, offline_summary
 from planner_pkg.core.offline.concepts import category_members
-from planner_pkg.core.offline.vocabulary import load_vocabulary
 from planner_pkg.core.types import Placement, Preference, Scene
 
 

@@ -5,11 +5,11 @@ import os
 from offline_helpers import dynamic_by_kind, final_places, rules_of
 import pytest
 
+from planner_pkg.core.language.clauses import read_preference
+from planner_pkg.core.language.words import singular
 from planner_pkg.core.offline import OfflinePlanner
 from planner_pkg.core.offline.attributes import rule_poles
-from planner_pkg.core.offline.clauses import read_preference
 from planner_pkg.core.offline.updates import _names_head
-from planner_pkg.core.offline.words import singular
 
 UNSEEN = os.path.join(os.path.dirname(__file__), 'data', 'dynamic_unseen3.yml')
 

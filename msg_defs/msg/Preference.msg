@@ -13,7 +13,7 @@ string[] history
 # Example placements the summary was made from (parallel arrays), for nearest-neighbour use.
 string[] example_objects
 string[] example_receptacles
-# The effective rules of the history (later requests override earlier ones where they speak
-# about the same items), each with the revision and the words it came from. Filled by the
-# semantic gate; empty on the summarizer's revision 0.
+# The rules of the history, oldest first, each with the revision and the words it came from;
+# those later requests override are marked in_force=false (the rest is the effective
+# preference). Filled by the semantic gate; empty on the summarizer's revision 0.
 PreferenceRule[] rules

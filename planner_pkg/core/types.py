@@ -96,11 +96,15 @@ class SentencePair:
 
 @dataclass(frozen=True)
 class PreferenceRule:
-    """One effective rule of a preference: where a group of objects goes, or must not go.
+    """One rule of a preference: where a group of objects goes, or must not go.
 
     `revision` is the preference revision whose text stated it (0: the summary), `text` that
     accepted text as the user gave it, `span` the words the rule was read from (after the
-    speech and chat front end).
+    speech and chat front end). `scope` says which objects it covers: 'plain' (those `items`
+    name), 'other' ("other toys": those no more specific rule takes), 'else' ("everything
+    else"), 'non' ("anything that isn't a toy") or 'swap' (the groups of the receptacles in
+    `items` change places). `like` stands for the receptacle when the text only refers to one
+    ("where the plates go"). `in_force` is False once later rules have overridden it whole.
     """
 
     revision: int
@@ -110,6 +114,11 @@ class PreferenceRule:
     receptacle: str
     relation: str = 'at'  # 'at' (in/on/at), 'under', 'near', 'behind', 'front', 'above'
     negated: bool = False
+    scope: str = 'plain'
+    category: str = ''
+    examples: Tuple[str, ...] = ()
+    like: str = ''
+    in_force: bool = True
 
 
 @dataclass

@@ -18,6 +18,7 @@ import random
 import time
 from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
 
+from planner_pkg.core.language.rules import preference_rules_of
 from planner_pkg.core.llm import LLM, LLMError
 from planner_pkg.core.prompts import calls, load_template, quote_list
 from planner_pkg.core.replies import parse_plan
@@ -151,6 +152,9 @@ def run_dynamic(scenarios: Sequence[Scenario], planner, seed: int = 0,
         k = interrupt_after(scenario, seed)
         placed = {s.object_name: s.receptacle for s in first.steps[:k]}
         updated = original.with_update(scenario.updated_annotator_notes or '')
+        # What the gate publishes with an accepted request: the history read once into rules.
+        updated.rules = preference_rules_of(updated, scenario.receptacles,
+                                            scenario.unseen_objects)
         remaining = [o for o in scenario.unseen_objects if o not in placed]
         second = planner.plan(Scene.of(remaining, scenario.receptacles), updated, placed=placed)
         final = dict(placed)

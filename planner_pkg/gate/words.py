@@ -9,6 +9,7 @@ placement verbs in all their forms, filler and discourse words: what `items`, `m
 from __future__ import annotations
 
 from planner_pkg.core.language.lexicon import lexicon_data
+from planner_pkg.core.language.words import FRONT, RELATIONS  # noqa: F401 (one table)
 from planner_pkg.gate.text import stem
 
 _CLASSES = lexicon_data()['gate_reader']
@@ -65,10 +66,6 @@ DISMISSIVE = frozenset(_CLASSES['dismissive'])
 # Words before a modal 'can' ("you can put ..."); elsewhere 'can' is the noun.
 MODAL_SUBJECTS = frozenset(_CLASSES['modal_subjects'])
 EVERYTHING = frozenset(_CLASSES['everything'])
-# Spatial relation of a receptacle mention: in/on/into/at are one relation (tidying speech uses
-# them interchangeably); under, beside, behind, in front of and above are distinct placements.
-RELATIONS = dict(_CLASSES['relations'])
-FRONT = tuple(_CLASSES['front'])
 # Nouns after 'by' that do not name a place ("sort them by colour").
 NOT_PLACES = frozenset(_CLASSES['not_places'])
 GENERIC_HEAD = 'item'

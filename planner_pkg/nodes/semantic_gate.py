@@ -13,7 +13,7 @@ caller with its own verdict and id and, for a new request, the plan it produced.
 
 Only a `new` request makes the next /preference revision (the merged history: old rules hold
 where the new request is silent), with the effective rules read from it
-(`planner_pkg.gate.rules`). Every revision is committed to the household's state database
+(`planner_pkg.core.language.rules`). Every revision is committed to the household's state database
 (`planner_pkg.runtime.preference_store`) before it is published; on restart the gate
 restores the full history and reconciles with the latched /preference (the highest revision
 wins). The services /reset_preference (back to the example summary, recorded) and
@@ -38,9 +38,9 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 from planner_pkg.core.embeddings import minilm_path, shared_embedder
+from planner_pkg.core.language.rules import preference_rules_of
 from planner_pkg.core.protocols import Gate
 from planner_pkg.core.types import Preference
-from planner_pkg.gate.rules import effective_rules
 from planner_pkg.gate.text import strip_controls
 from planner_pkg.nodes.common import (
     FEEDBACK_QOS,
@@ -301,8 +301,7 @@ class SemanticGateNode(Node):
 
     def _commit(self, nxt: Preference, kind: str, text: str, receptacles: List[str]) -> None:
         """Read `nxt`'s rules, record it (durable first), adopt and publish it."""
-        nxt.rules = effective_rules(nxt.history, receptacles,
-                                    first_revision=max(0, nxt.revision - len(nxt.history) + 1))
+        nxt.rules = preference_rules_of(nxt, receptacles, self.objects)
         self.store.record(nxt, kind, text)
         self.preference = nxt
         self._publish(self._preference_pub, preference_to_msg(nxt))

@@ -71,7 +71,9 @@ def _rules_json(rules: Sequence[PreferenceRule]) -> str:
 
 
 def _rules_from(text: str) -> List[PreferenceRule]:
-    return [PreferenceRule(**dict(row, items=tuple(row['items']))) for row in json.loads(text)]
+    return [PreferenceRule(**dict(row, items=tuple(row['items']),
+                                  examples=tuple(row.get('examples', ()))))
+            for row in json.loads(text)]
 
 
 def _examples_json(examples: Sequence[Placement]) -> str:

@@ -94,6 +94,12 @@ negations: [not, never, "no", avoid, stop, "don't", dont, "doesn't", doesnt, "sh
   shouldnt, "mustn't", "can't", cannot, "aren't", "isn't", "won't"]
 # Negative pronouns: a negation to the gate ("nothing goes on the stove"), while the offline
 # reader takes a clause about nothing as no rule at all ("so nothing spills on the shelf").
+# The spatial relation a preposition before a receptacle names: in/on/into/at are one
+# relation (tidying speech uses them interchangeably); under, beside, behind, in front of and
+# above are distinct placements. Every reader takes them from here.
+relations: {under: under, underneath: under, beneath: under, below: under, beside: near, near:
+    near, by: near, next: near, close: near, behind: behind, above: above}
+front: [in, front, of]
 negative_pronouns: [nothing, none, nowhere]
 
 # ============================================================ objects and their kinds
@@ -785,6 +791,8 @@ offline_reader:
   pronouns: [em, it, one, ones, that, them, these, they, this, those]
   # words that open a list of named examples ("like the box cutter")
   example_markers: [e, "e.g", eg, especially, including, like, namely]
+  # words after which "like" is the verb, not a list of examples ("i'd like them in ...")
+  like_as_verb_after: [i, "i'd", would, we, "we'd", you, really, also, just, "not"]
   # phrases that ask to swap two groups
   swap_cues: [swap, switch, "other way around", "the other way", backwards, reverse, opposite,
     flip, interchange, "trade places"]
@@ -841,9 +849,6 @@ gate_reader:
   dismissive: [anyhow, whatever, whichever]
   modal_subjects: [he, i, it, one, she, that, they, we, which, who, you]
   everything: [anything, everything, something, whatever]
-  relations: {under: under, underneath: under, beneath: under, below: under, beside: near, near:
-    near, by: near, next: near, close: near, behind: behind, above: above}
-  front: [in, front, of]
   not_places: [accident, brand, category, color, colour, date, day, default, hand, height, kind,
     length, mistake, name, owner, person, room, shape, size, type, week, weight]
   # generated verb forms that are mostly nouns or other words

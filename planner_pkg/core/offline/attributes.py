@@ -11,10 +11,10 @@ from typing import Dict, Sequence
 
 import numpy as np
 
-from planner_pkg.core.offline.clauses import Rule
+from planner_pkg.core.language.clauses import Rule
+from planner_pkg.core.language.vocabulary import AttributePole, load_vocabulary
+from planner_pkg.core.language.words import tokenize
 from planner_pkg.core.offline.context import Context, Options
-from planner_pkg.core.offline.vocabulary import AttributePole, load_vocabulary
-from planner_pkg.core.offline.words import tokenize
 
 
 def rule_poles(rule: Rule) -> Dict[str, AttributePole]:

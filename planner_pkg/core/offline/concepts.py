@@ -12,9 +12,9 @@ from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
+from planner_pkg.core.language.vocabulary import load_vocabulary
+from planner_pkg.core.language.words import mentions_object, singular, tokenize
 from planner_pkg.core.offline.context import Context, Options, encode
-from planner_pkg.core.offline.vocabulary import load_vocabulary
-from planner_pkg.core.offline.words import mentions_object, singular, tokenize
 
 
 def category_members(phrase: str, with_modifier: bool = True) -> Tuple[str, ...]:

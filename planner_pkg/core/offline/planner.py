@@ -1,7 +1,8 @@
 """The `embedding` planner: places objects with MiniLM sentence embeddings, no generative model.
 
 Evidence, combined per object and receptacle (`scoring`):
-- the rules read from the preference text (`clauses.read_preference`), each scored by the
+- the rules of the preference (`Preference.rules` as the gate read them, else the texts read
+  with `core.language.parse`, the same reader), each scored by the
   cosine between the object name and the rule's category phrase, with "other X" rules yielding
   to more specific ones, "everything else" a fixed default, "non-X" an exclusion, and attribute
   axes (colour, cleanliness, size, weight, material, ...) decided by the object's own cue words
@@ -25,14 +26,15 @@ from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 import numpy as np
 
 from planner_pkg.core.errors import check_cancel
-from planner_pkg.core.language import Normalized, normalize
+from planner_pkg.core.language.clauses import Reading
+from planner_pkg.core.language.parse import ParsedRequest, parse
+from planner_pkg.core.language.rules import readings_from_rules
+from planner_pkg.core.language.vocabulary import load_vocabulary
 from planner_pkg.core.offline.attributes import strip_poles
-from planner_pkg.core.offline.clauses import Reading, read_preference
 from planner_pkg.core.offline.concepts import category_members, sibling_members
 from planner_pkg.core.offline.context import Context, Options, encode
 from planner_pkg.core.offline.scoring import score
 from planner_pkg.core.offline.updates import apply_update, follow_references
-from planner_pkg.core.offline.vocabulary import load_vocabulary
 from planner_pkg.core.types import Placement, Plan, PlanDiagnostics, Preference, Scene
 
 LOG = logging.getLogger(__name__)
@@ -72,10 +74,13 @@ class OfflinePlanner:
         objects = [o for o in scene.objects if o not in placed]
         if len(objects) != len(scene.objects):
             diagnostics.add('dropped_duplicate', 'objects already placed were not planned again')
-        for norm in _normalized(preference, receptacles, objects + list(placed)):
-            for rewrite in norm.rewrites:
+        if readings_from_rules(preference, receptacles) is not None:
+            diagnostics.add('rules_carried', f'planned from the {len(preference.rules)} rules '
+                            'read at the gate (/preference), the texts not read again')
+        for parsed in _parsed(preference, receptacles, objects + list(placed)):
+            for rewrite in parsed.rewrites:
                 diagnostics.add(f'read_{rewrite.kind}', f'{rewrite.before!r} -> '
-                                f'{rewrite.after!r} in {norm.original!r}')
+                                f'{rewrite.after!r} in {parsed.text!r}')
         choice = self.assign(objects + list(placed), receptacles, preference, cancel,
                              avoid=scene.avoid)
         for obj, rec in scene.avoid:
@@ -101,8 +106,9 @@ class OfflinePlanner:
             return {}
         if not receptacles:
             raise ValueError('the scene has no receptacles')
-        history = [n.text for n in _normalized(preference, receptacles, objects)]
-        readings = [read_preference(t, receptacles, k) for k, t in enumerate(history)]
+        readings = readings_from_rules(preference, receptacles) or [
+            parsed.reading(k)
+            for k, parsed in enumerate(_parsed(preference, receptacles, objects))]
         examples = [e for e in preference.examples if e.receptacle in receptacles]
         check_cancel(cancel)
         ctx = self._embed(objects, receptacles, readings, examples)
@@ -173,8 +179,10 @@ def _next_best(row: int, receptacles: Sequence[str], scores, banned) -> str:
     return allowed[0] if allowed else receptacles[int(order[0])]
 
 
-def _normalized(preference: Preference, receptacles: Sequence[str],
-                objects: Sequence[str]) -> List[Normalized]:
-    """Return the preference texts as the speech and chat front end reads them."""
+def _parsed(preference: Preference, receptacles: Sequence[str],
+            objects: Sequence[str]) -> List[ParsedRequest]:
+    """Return the preference texts as the language layer reads them (when no rules came)."""
+    if readings_from_rules(preference, receptacles) is not None:
+        return []
     history = list(preference.history) or ([preference.text] if preference.text else [])
-    return [normalize(text, receptacles, objects) for text in history]
+    return [parse(text, receptacles, objects) for text in history]

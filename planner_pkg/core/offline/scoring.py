@@ -12,6 +12,8 @@ from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
+from planner_pkg.core.language.clauses import Reading, Rule
+from planner_pkg.core.language.vocabulary import AttributePole, load_vocabulary
 from planner_pkg.core.offline.attributes import (
     active_axes,
     affinity,
@@ -19,10 +21,8 @@ from planner_pkg.core.offline.attributes import (
     rule_poles,
     strip_poles,
 )
-from planner_pkg.core.offline.clauses import Reading, Rule
 from planner_pkg.core.offline.concepts import concepts
 from planner_pkg.core.offline.context import Context
-from planner_pkg.core.offline.vocabulary import AttributePole, load_vocabulary
 
 
 def score(objects, receptacles, reading: Reading, examples, ctx: Context, embedder):

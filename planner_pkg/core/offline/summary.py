@@ -15,10 +15,10 @@ from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
+from planner_pkg.core.language.vocabulary import load_vocabulary
+from planner_pkg.core.language.words import singular, tokenize
 from planner_pkg.core.offline.concepts import concepts
 from planner_pkg.core.offline.context import Options
-from planner_pkg.core.offline.vocabulary import load_vocabulary
-from planner_pkg.core.offline.words import singular, tokenize
 from planner_pkg.core.types import Placement
 
 

@@ -12,13 +12,13 @@ from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
+from planner_pkg.core.language.clauses import Reading, Rule
+from planner_pkg.core.language.vocabulary import load_vocabulary
+from planner_pkg.core.language.words import mentions_object, name_tokens, tokenize
 from planner_pkg.core.offline.attributes import has_poles, poles_conflict
-from planner_pkg.core.offline.clauses import Reading, Rule
 from planner_pkg.core.offline.concepts import member_index, sibling_members
 from planner_pkg.core.offline.context import Context
 from planner_pkg.core.offline.scoring import rule_score
-from planner_pkg.core.offline.vocabulary import load_vocabulary
-from planner_pkg.core.offline.words import mentions_object, name_tokens, tokenize
 
 # object -> (strength, rule) of the strongest claim an update's rules lay on it
 Claims = Dict[str, Tuple[float, Rule]]

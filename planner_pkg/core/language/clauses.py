@@ -14,22 +14,24 @@ No model is needed here: this is a small, general reader of English tidying requ
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Dict, FrozenSet, List, Optional, Sequence, Tuple
+from typing import FrozenSet, List, Optional, Sequence, Tuple
 
-from planner_pkg.core.offline.mentions import find_mentions, skip_back
-from planner_pkg.core.offline.vocabulary import load_vocabulary
-from planner_pkg.core.offline.words import (
+from planner_pkg.core.language.examples import example_names, is_example_list, split_examples
+from planner_pkg.core.language.mentions import find_mentions, skip_back
+from planner_pkg.core.language.vocabulary import load_vocabulary
+from planner_pkg.core.language.words import (
     DETERMINERS,
     DISCOURSE_BREAK,
     ELLIPSIS_ENDS,
     ELSE_WORDS,
-    EXAMPLE_MARKERS,
     EXCEPT_WORDS,
+    FRONT,
     MODALS,
     NEGATIONS,
     PART_BREAK,
     PRO_FORMS,
     PRONOUNS,
+    RELATIONS,
     SENTENCE_END,
     SWAP_CUES,
     content_words,
@@ -49,6 +51,8 @@ class Rule:
     examples: List[str] = field(default_factory=list)
     source: int = 0  # index of the text in the preference history
     like: str = ''  # set instead of a receptacle: "with the same place as <like>"
+    relation: str = 'at'  # 'at' (in/on/at), 'under', 'near', 'behind', 'front', 'above'
+    span: str = ''  # the words of the text the rule was read from
 
     @property
     def phrases(self) -> List[str]:
@@ -82,9 +86,12 @@ def read_preference(text: str, receptacles: Sequence[str], source: int = 0) -> R
                 segment = segment[k + 1:]
                 break
         rule = _read_clause(segment, mention.receptacle, previous_category, source)
+        window = (previous_end, mention.end)
         previous_end = mention.end
         if rule is None:
             continue
+        rule.relation = _relation(tokens, prep)
+        rule.span = _span(tokens, window, rule)
         if mention.like:
             noun = _head_noun(rule)
             rule.like = ' '.join(noun if w in ELLIPSIS_ENDS else w
@@ -96,6 +103,25 @@ def read_preference(text: str, receptacles: Sequence[str], source: int = 0) -> R
     swap = any(cue in ' '.join(tokens) for cue in SWAP_CUES)
     swap_receptacles = [m.receptacle for m in mentions if m.receptacle]
     return Reading(rules, swap, swap_receptacles)
+
+
+def _relation(tokens: Sequence[str], prep: int) -> str:
+    """Return the spatial relation the preposition at `prep` names ('at' for in/on/to)."""
+    if prep < 0:
+        return 'at'
+    if tuple(tokens[max(0, prep - len(FRONT) + 1):prep + 1]) == FRONT:
+        return 'front'
+    return RELATIONS.get(tokens[prep], RELATIONS.get(tokens[prep - 1], 'at')
+                         if prep and tokens[prep] in ('to', 'of') else 'at')
+
+
+def _span(tokens: Sequence[str], window: Tuple[int, int], rule: Rule) -> str:
+    """Return the words of `window` from the first word of the rule's objects on."""
+    start, end = window
+    words = {w for p in rule.phrases for w in p.split()}
+    first = next((k for k in range(start, end) if tokens[k] in words), start)
+    out = [t for t in tokens[first:end] if t not in SENTENCE_END]
+    return ' '.join(out).replace(' ,', ',').strip(' ,;:')
 
 
 def _split_parts(segment: Sequence[str]) -> List[List[str]]:
@@ -158,10 +184,10 @@ def _pick_part(parts: Sequence[List[str]], examples: List[str]
     chosen: Optional[List[str]] = None
     verb_part: Optional[List[str]] = None
     for part in reversed(parts):
-        if _is_example_list(part):
-            examples.extend(_example_names(part))
+        if is_example_list(part):
+            examples.extend(example_names(part))
             continue
-        part, named = _split_examples(part)
+        part, named = split_examples(part)
         examples.extend(named)
         content = content_words(part)
         if not content:
@@ -342,49 +368,3 @@ def _leading_attributes(group: Sequence[str], adjectives: FrozenSet[str]) -> Lis
     while k < len(group) - 1 and group[k] in adjectives:
         k += 1
     return list(group[:k])
-
-
-def _is_example_list(part: Sequence[str]) -> bool:
-    return part[0] in EXAMPLE_MARKERS or list(part[:2]) in (['such', 'as'], ['for', 'example'])
-
-
-def _split_examples(part: List[str]) -> Tuple[List[str], List[str]]:
-    """Split "small snow gear like gloves" into the category and its named examples."""
-    for k in range(1, len(part)):
-        if part[k] in EXAMPLE_MARKERS or part[k:k + 2] == ['such', 'as']:
-            if part[k] == 'like' and part[k - 1] in {'i', "i'd", 'would', 'we', "we'd", 'you',
-                                                     'really', 'also', 'just', 'not'}:
-                continue
-            return part[:k], _example_names(part[k:])
-    return part, []
-
-
-def _example_names(part: Sequence[str]) -> List[str]:
-    words = list(part)
-    if words[:2] in (['such', 'as'], ['for', 'example']):
-        words = words[2:]
-    else:
-        words = words[1:]
-    names, current = [], []
-    fillers = load_vocabulary().fillers
-    for word in words:
-        if word in fillers:
-            continue
-        if word in ('and', 'or') or word in DETERMINERS:
-            if current:
-                names.append(' '.join(current))
-                current = []
-            continue
-        current.append(word)
-    if current:
-        names.append(' '.join(current))
-    return names
-
-
-def receptacle_groups(rules: Sequence[Rule]) -> Dict[str, List[Rule]]:
-    """Return the positive rules of each receptacle."""
-    out: Dict[str, List[Rule]] = {}
-    for rule in rules:
-        if not rule.negative:
-            out.setdefault(rule.receptacle, []).append(rule)
-    return out

@@ -10,8 +10,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Dict, List, Sequence, Set, Tuple
 
-from planner_pkg.core.offline.vocabulary import load_vocabulary
-from planner_pkg.core.offline.words import (
+from planner_pkg.core.language.vocabulary import load_vocabulary
+from planner_pkg.core.language.words import (
     DETERMINERS,
     ELLIPSIS_ENDS,
     LOCATOR_PREPS,

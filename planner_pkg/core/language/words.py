@@ -11,7 +11,7 @@ from typing import List, Sequence
 
 from planner_pkg.core.language.lexicon import lexicon_data
 from planner_pkg.core.language.morphology import noun_lemma
-from planner_pkg.core.offline.vocabulary import load_vocabulary
+from planner_pkg.core.language.vocabulary import load_vocabulary
 
 _TOKEN = re.compile(r"[a-z0-9]+(?:['’\-][a-z0-9]+)*|[,;:.!?()]")
 _ARROW = re.compile(r'\s*(?:-+>|=+>|→|⇒)\s*')
@@ -35,6 +35,9 @@ MODALS = frozenset(_CLASSES['modals'])
 # "the pencil case, which is inside the backpack": the backpack only locates the case.
 RELATIVE_WORDS = frozenset(_CLASSES['relative_words'])
 ELLIPSIS_ENDS = frozenset(_CLASSES['ellipsis_ends'])
+# The spatial relation a preposition names ("under the bed"), and the words of "in front of".
+RELATIONS = dict(lexicon_data()['relations'])
+FRONT = tuple(lexicon_data()['front'])
 
 
 def tokenize(text: str) -> List[str]:

@@ -1,4 +1,7 @@
-"""The effective rules the gate publishes on /preference (parse once, carry the result)."""
+"""The rules the gate publishes on /preference: each text read once, the result carried.
+
+The offline planner plans from them (test_offline_planner covers the plans themselves).
+"""
 
 
 from planner_msgs.msg import Preference as PreferenceMsg
@@ -8,9 +11,9 @@ from rclpy.executors import SingleThreadedExecutor
 import rosenv
 from std_msgs.msg import String
 
+from planner_pkg.core.language.rules import history_rules, in_force, rules_of
 from planner_pkg.core.types import Preference, PreferenceRule
 from planner_pkg.gate import SemanticGate
-from planner_pkg.gate.rules import effective_rules, rules_of
 from planner_pkg.nodes.common import (
     FEEDBACK_QOS,
     STATE_QOS,
@@ -35,22 +38,47 @@ def test_each_clause_is_a_rule_grounded_to_the_scene_with_its_span():
                             (0, ('balls', 'books'), 'shelf', False),
                             (0, ('fruit',), 'fruit bowl', False)]
     assert rules[1].span == 'balls and books on the shelf' and rules[1].text == SUMMARY
+    assert rules[1].category == 'balls and books' and all(r.in_force for r in rules)
 
 
-def test_a_later_request_overrides_the_items_it_names_and_keeps_the_rest():
-    history = [SUMMARY, 'Actually, the books go in the storage box.']
-    assert table(effective_rules(history, SCENE)) == [
-        (0, ('toys',), 'storage box', False), (0, ('balls',), 'shelf', False),
-        (0, ('fruit',), 'fruit bowl', False), (1, ('books',), 'storage box', False)]
+def test_a_later_request_overrides_a_rule_only_once_every_item_of_it_moved():
+    history = [SUMMARY, 'Actually, the books go in the storage box.',
+               'Actually, the toys go on the shelf.']
+    rules = history_rules(history, SCENE)
+    assert table(in_force(rules)) == [
+        (0, ('balls', 'books'), 'shelf', False), (0, ('fruit',), 'fruit bowl', False),
+        (1, ('books',), 'storage box', False), (2, ('toys',), 'shelf', False)]
+    assert [r.in_force for r in rules if r.revision == 0] == [False, True, True]
 
 
-def test_a_negation_removes_only_the_placement_it_denies():
+def test_a_negation_overrides_only_the_placement_it_denies():
     history = [SUMMARY, 'Do not put the fruit in the storage box.',
                'The fruit should not go in the fruit bowl.']
-    rules = table(effective_rules(history, SCENE))
+    rules = table(in_force(history_rules(history, SCENE)))
     assert (1, ('fruit',), 'storage box', True) in rules
     assert (2, ('fruit',), 'fruit bowl', True) in rules
     assert (0, ('fruit',), 'fruit bowl', False) not in rules
+    back = history + ['Fine, the fruit can go in the storage box after all.']
+    assert (1, ('fruit',), 'storage box', True) not in table(in_force(history_rules(back, SCENE)))
+
+
+def test_scope_references_and_swaps_are_carried_not_left_in_the_text():
+    history = [SUMMARY, 'Everything else goes in the recycling bin.',
+               'Put the apple where the toys go.', 'Swap the shelf and the storage box.']
+    rules = history_rules(history, SCENE, first_revision=4)
+    by_revision = {r.revision: r for r in rules if r.revision > 4}
+    assert (by_revision[5].scope, by_revision[5].receptacle) == ('else', 'recycling bin')
+    assert (by_revision[6].items, by_revision[6].like, by_revision[6].receptacle) == (
+        ('apple',), 'toys', '')
+    assert (by_revision[7].scope, by_revision[7].items) == ('swap', ('shelf', 'storage box'))
+    assert all(' Then the user said' not in r.span for r in rules)
+
+
+def test_spatial_relations_come_from_the_preposition():
+    rules = rules_of('Keep the shoes under the bed and the lamp next to the sofa.', 0,
+                     ['bed', 'sofa'])
+    assert [(r.items, r.relation) for r in rules] == [(('shoes',), 'under'),
+                                                      (('lamp',), 'near')]
 
 
 def test_rules_are_read_after_the_speech_front_end():
@@ -60,10 +88,12 @@ def test_rules_are_read_after_the_speech_front_end():
 
 
 def test_rules_survive_the_message_round_trip():
-    rule = PreferenceRule(2, 'Books on the shelf.', 'Books on the shelf', ('books',), 'shelf')
+    rules = [PreferenceRule(2, 'Books on the shelf.', 'Books on the shelf', ('books',), 'shelf',
+                            'under', True, 'other', 'books', ('atlas',), '', False),
+             PreferenceRule(2, 'Swap them.', 'Swap them.', ('shelf', 'bin'), '', scope='swap')]
     preference = Preference('Books on the shelf.', revision=2, history=['a', 'b', 'c'],
-                            rules=[rule])
-    assert preference_from_msg(preference_to_msg(preference)).rules == [rule]
+                            rules=rules)
+    assert preference_from_msg(preference_to_msg(preference)).rules == rules
 
 
 def test_the_gate_node_publishes_the_effective_rules_with_a_new_preference(context):
@@ -90,7 +120,8 @@ def test_the_gate_node_publishes_the_effective_rules_with_a_new_preference(conte
         assert spin_until(lambda: any(m.revision == 1 for m in received))
         latest = preference_from_msg([m for m in received if m.revision == 1][-1])
         assert (1, ('books',), 'storage box', False) in table(latest.rules)
-        assert (0, ('toys',), 'storage box', False) in table(latest.rules)
+        assert (0, ('toys',), 'storage box', False) in table(in_force(latest.rules))
+        assert latest.rules == history_rules(latest.history, SCENE, ['teddy bear', 'novel'])
     finally:
         executor.shutdown()
         probe.destroy_node()

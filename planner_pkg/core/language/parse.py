@@ -1,0 +1,76 @@
+"""One reading of a request, shared by every consumer: `parse(text, receptacles, objects)`.
+
+The speech and chat front end (`normalize`) turns the text into the plain request it makes;
+the reader (`clauses.read_preference`) turns that into typed clauses grounded to the scene's
+receptacles: the objects with their modifiers, negation, the receptacle and its spatial
+relation, the scope ("other", "everything else", "non-X"), named examples and references back
+("where the plates go"). The gate reads an accepted request once with it, carries the result
+as `PreferenceRule`s on /preference, and the offline planner plans from those rules.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+import functools
+from typing import List, Sequence, Tuple
+
+from planner_pkg.core.language.clauses import Reading, Rule, read_preference
+from planner_pkg.core.language.normalize import Rewrite, normalize
+from planner_pkg.core.types import PreferenceRule
+
+__all__ = ['parse', 'ParsedRequest', 'preference_rules', 'reading_of']
+
+
+@dataclass(frozen=True)
+class ParsedRequest:
+    """A request as read: its plain form, what the front end rewrote, and its clauses."""
+
+    text: str
+    plain: str
+    rewrites: Tuple[Rewrite, ...]
+    clauses: Tuple[Rule, ...]
+    swap: bool = False
+    swap_receptacles: Tuple[str, ...] = ()
+
+    def reading(self, source: int = 0) -> Reading:
+        """Return the clauses as a fresh `Reading` (its rules may be changed by the caller)."""
+        rules = [replace(r, parts=list(r.parts), examples=list(r.examples), source=source)
+                 for r in self.clauses]
+        return Reading(rules, self.swap, list(self.swap_receptacles))
+
+
+def parse(text: str, receptacles: Sequence[str] = (),
+          objects: Sequence[str] = ()) -> ParsedRequest:
+    """Return what `text` asks, grounded to the scene's `receptacles` (and its `objects`)."""
+    return _parse(text or '', tuple(receptacles), tuple(objects))
+
+
+@functools.lru_cache(maxsize=2048)
+def _parse(text: str, receptacles: Tuple[str, ...], objects: Tuple[str, ...]) -> ParsedRequest:
+    plain = normalize(text, receptacles, objects)
+    reading = read_preference(plain.text, receptacles)
+    return ParsedRequest(text, plain.text, tuple(plain.rewrites), tuple(reading.rules),
+                         reading.swap, tuple(reading.swap_receptacles))
+
+
+def preference_rules(parsed: ParsedRequest, revision: int) -> List[PreferenceRule]:
+    """Return the clauses of one accepted text as `PreferenceRule`s of `revision`."""
+    rules = [PreferenceRule(revision=revision, text=parsed.text, span=r.span,
+                            items=tuple(r.phrases), receptacle=r.receptacle,
+                            relation=r.relation, negated=r.negative, scope=r.kind,
+                            category=r.category, examples=tuple(r.examples), like=r.like)
+             for r in parsed.clauses]
+    if parsed.swap:
+        pair = tuple(dict.fromkeys(parsed.swap_receptacles))
+        rules.append(PreferenceRule(revision=revision, text=parsed.text, span=parsed.plain,
+                                    items=pair, receptacle='', scope='swap'))
+    return rules
+
+
+def reading_of(rules: Sequence[PreferenceRule], source: int = 0) -> Reading:
+    """Return the `Reading` that one text's `PreferenceRule`s carry (the inverse of the above)."""
+    clauses = [Rule(r.category, r.receptacle, list(r.items), r.scope, r.negated,
+                    list(r.examples), source, r.like, r.relation, r.span)
+               for r in rules if r.scope != 'swap']
+    swaps = [r for r in rules if r.scope == 'swap']
+    return Reading(clauses, bool(swaps), [x for r in swaps for x in r.items])
