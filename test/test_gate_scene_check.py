@@ -53,3 +53,20 @@ def test_a_receptacle_of_a_kind_the_scene_has_is_not_refused(gate, text, scene):
 def test_no_scene_no_check(gate):
     assert gate.decide('put the banana in the dishwasher', PREFERENCE).reason != \
         'unknown_receptacle'
+
+
+# Scene names as a user's scene file may spell them: hyphens, capitals, a place phrase, a
+# name with no word at all. Each is read the way a request is, and none breaks a decision.
+ODD_NAMES = ['Walk-In Closet', 'basket by the door', 'No. 2 crate', '#7', 'x-large bin']
+
+
+@pytest.mark.parametrize('old, new, decision', [
+    ('Put the coats in the walk-in closet.', 'the coats go in the walk in closet', 'rephrase'),
+    ('Put the coats in the walk-in closet.', 'the coats go in the basket by the door', 'new'),
+    ('Put the scarves in the basket by the door.', 'put the hats in the basket by the door',
+     'new'),
+    ('Put the boots in the x-large bin.', 'um the boots go in the x large bin', 'rephrase'),
+])
+def test_scene_names_with_hyphens_and_place_phrases_are_decided(gate, old, new, decision):
+    result = gate.decide(new, Preference(text=old, history=[old]), ODD_NAMES)
+    assert result.decision == decision, result

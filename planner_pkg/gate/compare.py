@@ -23,7 +23,7 @@ from typing import Callable, Dict, FrozenSet, List, Optional, Sequence, Tuple
 
 from planner_pkg.gate.items import Item
 from planner_pkg.gate.parsing import Request
-from planner_pkg.gate.text import Lexicon, fold, stem
+from planner_pkg.gate.text import Lexicon, fold, stem, tokens
 from planner_pkg.gate.words import SIDE_WORDS
 
 Similarity = Callable[[str, str], float]
@@ -81,6 +81,11 @@ def receptacle_stems(words: Sequence[str]) -> Key:
     return tuple(stem(w) for w in words if w.isalnum())
 
 
+def name_stems(name: str) -> Key:
+    """Return the stems of a scene's receptacle name, tokenised as requests are ("V-Berth")."""
+    return receptacle_stems(tokens(name))
+
+
 class ReceptacleMatcher:
     """Match receptacle phrases to anchors: a scene's receptacle names or an earlier text's.
 
@@ -92,7 +97,8 @@ class ReceptacleMatcher:
 
     def __init__(self, anchors: Sequence[Tuple[Key, str]], lexicon: Lexicon, sim: Similarity,
                  threshold: float, scene: bool) -> None:
-        self._anchors = list(dict(anchors).items())
+        # A name with no word left ("#3") cannot anchor anything.
+        self._anchors = [(k, name) for k, name in dict(anchors).items() if k]
         self._lexicon = lexicon
         self._sim = sim
         self._threshold = threshold
@@ -290,7 +296,7 @@ def _matcher(parses: Sequence[Request], sim: Similarity, th: Thresholds, lexicon
 def _scene_matcher(scene: Tuple[str, ...], lexicon: Lexicon, sim: Similarity,
                    threshold: float) -> ReceptacleMatcher:
     """Return the matcher of a scene (it keeps no state but its anchors, folded once)."""
-    anchors = [(receptacle_stems(r.split()), r) for r in scene]
+    anchors = [(name_stems(r), r) for r in scene]
     return ReceptacleMatcher(anchors, lexicon, sim, threshold, True)
 
 

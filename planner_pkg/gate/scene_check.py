@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 from typing import Callable, FrozenSet, List, Sequence, Set, Tuple
 
-from planner_pkg.gate.compare import receptacle_stems
+from planner_pkg.gate.compare import name_stems, receptacle_stems
 from planner_pkg.gate.parsing import Request
 from planner_pkg.gate.text import Lexicon, fold
 from planner_pkg.gate.words import SIDE_WORDS
@@ -94,7 +94,7 @@ def missing_receptacles(phrases: Sequence[str], scene: Sequence[str], lexicon: L
 
 def _numbered(name: str, lexicon: Lexicon) -> Tuple[Tuple[str, ...], str]:
     """Return (folded words without digits, the digit) of a name like "bin 2" ('' if none)."""
-    stems = receptacle_stems(name.lower().split())
+    stems = name_stems(name)
     digits = [w for w in stems if w.isdigit()]
     return tuple(_words(list(stems), lexicon)), (digits[0] if len(digits) == 1 else '')
 
