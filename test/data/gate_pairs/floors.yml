@@ -238,3 +238,25 @@ set_m.yml:
   by_style:
     chat: 0.75  # 0.786 when set
     spoken: 0.85  # 0.860 when set
+set_n.yml:
+  goal_met: false  # held-out spoken, chat and written: 0.838 first full run; misses are object synonyms, restatements, word order, references
+  overall: 0.8  # 0.838 when set
+  beats_baseline_by: 0.4  # 0.438 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 0.7  # 0.714 when set
+    negation: 1.0
+    paraphrase: 0.75  # 0.778 when set
+    restatement: 0.75
+    swapped_roles: 1.0
+    synonym: 0.35  # 0.375 when set
+    unrelated: 1.0
+    word_order: 0.75
+  by_style:
+    chat: 0.85  # 0.867 when set
+    polite: 1.0
+    spoken: 0.75  # 0.767 when set
+    terse: 0.8
+    written: 0.85  # 0.889 when set

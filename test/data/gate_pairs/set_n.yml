@@ -4,9 +4,7 @@
 # lexicon or word list (planner_pkg/core/language/lexicon.yaml or any other) was read while
 # writing it (only README.md, test/data/gate_pairs/README.md, the YAML sets, the dev pairs and
 # the dynamic YAML files, to learn the format and to avoid reusing their sentences).
-# Named heldout_n.yml, not set_n.yml: the gate_pairs README says test/test_gate_pair_sets.py
-# runs every set_*.yml against floors.yml, and this set has no floors entry yet (the lead adds
-# it and may rename the file).
+# Written as heldout_n.yml; renamed set_n.yml by the lead once its floors were added.
 # Style spoken (30 pairs): a speech recogniser's output: lower case, no punctuation, fillers
 # ("um", "uh", "like", "so", "you know", "okay"), repeated words ("the the", "and and"),
 # self-corrections where the later one counts ("on the magnet strip no wait in the knife
@@ -72,6 +70,12 @@
 #   dinghy inflator, shears), word order with a dropped verb, "same place as" / "where the
 #   towels go" references, "X actually Y", the chat "*roof box" correction, and two long chat
 #   messages. This is the honest estimate. The set is frozen.
+# The crash was a scene name with a hyphen ("v-berth"): split on white space it kept no word,
+# and an anchor with no word broke the receptacle matcher. Fixed in the gate (scene names are
+# tokenised as requests are; test_gate_scene_check.py covers it with other names), not in the
+# set. Rerun of all 80 pairs after that fix, no other change (main at d812478 + the fix):
+#   gate 0.838 (67/80), baseline 0.400; spoken 0.77, chat 0.87, written 0.89, polite 1.00,
+#   terse 0.80; the 3 pairs that crashed: 2 right, 1 wrong (restatement "X actually Y").
 # Format: planner_pkg.core.data.load_pairs (same: true means b only rephrases a); each pair
 # has a kind (what differs) and a style (how it is worded; see README.md).
 - a: um the life jackets go in the the bench locker
