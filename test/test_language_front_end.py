@@ -284,3 +284,27 @@ def test_a_chat_asterisk_correction_keeps_the_corrected_words():
     assert out.text == 'dumbbells on the bottom rack'
     assert normalize('put 2*3 boxes on the shelf', ('shelf',)).text == \
         'put 2*3 boxes on the shelf'
+
+
+@pytest.mark.parametrize('text, scene, expected', [
+    # an emoji between two clauses ends the first: the chit-chat before it goes alone
+    ('the dog chewed my slipper again 😤 shoes go in the cubby pls', ['cubby'],
+     'shoes go in the cubby please'),
+    # a parenthesis with a verb of its own that places nothing is an aside
+    ('the towels go in the linen cupboard (we finally fixed its door!)', ['linen cupboard'],
+     'the towels go in the linen cupboard'),
+    # one that only lists examples stays
+    ('the greens (kale, chard) go in the crisper', ['crisper'],
+     'the greens (kale, chard) go in the crisper'),
+    # each part between commas is a telegraphic list or not on its own
+    ('put the rice in the pantry, lentils tin, oats jar', ['pantry', 'tin', 'jar'],
+     'put the rice in the pantry, lentils -> tin, oats -> jar'),
+    ('mugs in the cupboard, everything else drawer', ['cupboard', 'drawer'],
+     'mugs in the cupboard, everything else -> drawer'),
+])
+def test_chat_punctuation_marks_what_asks_and_what_does_not(text, scene, expected):
+    assert normalize(text, scene).text == expected
+
+
+def test_an_emoji_after_a_word_that_needs_its_noun_ends_no_clause():
+    assert '.' not in normalize('put the 🧦 in the drawer', ['drawer']).text

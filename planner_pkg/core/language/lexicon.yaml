@@ -737,6 +737,9 @@ discourse_phrases: ["change of plan", "change of plans", "on second thought",
 # clean written text must come back unchanged.)
 clause_openers: [so, like, well, okay, ok, alright, right, anyway, anyways, basically, yeah,
                  "yes", oh, hey]
+# Words that change the topic: a sentence ends before them ("..., anyway the cups ...") and,
+# opening a clause, they are discourse like the openers above.
+topic_shifts: [anyway, anyways, btw, anyhow]
 
 # Self-repair markers: in "X <marker> Y" the repair Y replaces the part of X it restates.
 # Longest first is not needed: the front end tries longer markers first.
@@ -774,6 +777,9 @@ receiving_verbs: [get, hold, take, keep, store, house, contain]
 
 # Modifiers people name receptacles by (with receptacle_nouns and the scene's own names, what a
 # typo may be corrected to).
+# words that name the objects no other rule takes ("everything else", "the rest"); also
+# names in a telegraphic list ("everything else top shelf")
+scope_words: [anything, else, everything, leftover, leftovers, remaining, rest]
 place_modifiers: [top, bottom, middle, upper, lower, left, right, front, back, inside, under,
                   behind, beside, next, toy, storage, laundry, recycling, garbage, trash,
                   kitchen, bathroom, bedroom, shoe, coat, spice, fruit, bread, wine]
@@ -797,7 +803,6 @@ offline_reader:
   swap_cues: [swap, switch, "other way around", "the other way", backwards, reverse, opposite,
     flip, interchange, "trade places"]
   # scope words for "everything else" / "the rest"
-  else_words: [anything, else, everything, leftover, leftovers, remaining, rest]
   # words that open an exclusion ("everything except food")
   except_words: [besides, but, except]
   # modals that end the subject of a clause ("the fruit would spoil out there")

@@ -31,7 +31,8 @@ _SYMBOL = re.compile('[\U0001F000-\U0001FAFF\u2600-\u27BF\uFE0F\u200D]')
 _TOKEN = re.compile(r"->|[A-Za-z0-9]+(?:'[A-Za-z]+)*|[^\sA-Za-z0-9]")
 _WORD_SETS = ('to_before', 'reactions', 'hesitations', 'clause_openers', 'placement_verbs',
               'receiving_verbs', 'aside_openers', 'target_prepositions',
-              'social_words', 'receptacle_nouns', 'place_modifiers')
+              'social_words', 'receptacle_nouns', 'place_modifiers', 'scope_words',
+              'topic_shifts')
 
 
 @dataclass(frozen=True)
@@ -82,7 +83,7 @@ def normalize(text: str, receptacles: Sequence[str] = (),
 def _normalize(text: str, receptacles: Tuple[str, ...],
                objects: Tuple[str, ...]) -> Normalized:
     out = Normalized(text=text, original=text)
-    cleaned = _SYMBOL.sub(' ', _EMOTICON.sub(' ', text))
+    cleaned = _SYMBOL.sub(' ', _EMOTICON.sub(' ', _emoji_breaks(text)))
     if cleaned != text:
         out.rewrites.append(Rewrite('reaction', 'emoji or emoticon'))
     tokens = _tokens(cleaned)
@@ -161,11 +162,15 @@ def _unstretched(word: str) -> Optional[str]:
 def _between_words(tokens: Sequence[Token], i: int) -> bool:
     """Return True when a one-letter word stands between words ("cups n mugs", "can u put").
 
-    Not inside a compound ("u-shaped") nor among other letters ("vitamin b and c").
+    Before it may also be a number or a clause break ("shelf 1 n fruit", "..., n the bowls");
+    not inside a compound ("u-shaped") nor among other letters ("vitamin b and c").
     """
-    return (0 < i < len(tokens) - 1 and tokens[i - 1][0].isalpha()
-            and tokens[i + 1][0].isalpha() and len(tokens[i - 1][0]) > 1
-            and len(tokens[i + 1][0]) > 1 and tokens[i - 1][1] != '' and tokens[i][1] != '')
+    if not 0 < i < len(tokens) - 1:
+        return False
+    before, after = tokens[i - 1][0], tokens[i + 1][0]
+    opens = (before.isalpha() and len(before) > 1) or before.isdigit() or before in ',;.'
+    return (opens and after.isalpha() and len(after) > 1 and tokens[i - 1][1] != ''
+            and tokens[i][1] != '')
 
 
 def _reactions(tokens: List[Token], out: Normalized, _vocabulary) -> List[Token]:
@@ -230,6 +235,25 @@ def _match_at(lowers: Sequence[str], i: int, phrases: Sequence[Tuple[str, ...]])
         if tuple(lowers[i:i + len(phrase)]) == phrase:
             return phrase
     return ()
+
+
+# A reaction between two words of a typed message ends what came before it ("... the chips 🙄
+# snacks go ..."): chat uses emoji as punctuation. Not after a word that needs a noun next,
+# nor before a sign-off ("... in the basket 🐶 pls thx").
+_BETWEEN_WORDS = re.compile(r'(\w+)\s*((?:%s|%s)+)\s+(?=\w)' % (_SYMBOL.pattern,
+                                                                _EMOTICON.pattern))
+
+
+def _emoji_breaks(text: str) -> str:
+    needs_noun = words()['to_before'] | words()['target_prepositions']
+    social = words()['social_words'] | frozenset(words()['abbreviations'])
+
+    def cut(match: 're.Match[str]') -> str:
+        word = match.group(1)
+        rest = re.split(r'[.!?\n]', text[match.end():], maxsplit=1)[0]
+        sign_off = all(w in social for w in re.findall(r"[\w']+", rest.lower()))
+        return match.group(0) if word.lower() in needs_noun or sign_off else f'{word}. '
+    return _BETWEEN_WORDS.sub(cut, text)
 
 
 def _tidy(text: str) -> str:

@@ -16,11 +16,9 @@ _ALIGNABLE = {'DET', 'ADP', 'NOUN', 'PROPN', 'ADJ', 'NUM', 'VERB', 'PRON', 'ADV'
 _NOUNISH = {'NOUN', 'PROPN'}
 # A bare "no" repairs only right after a finished phrase: "bin one no bin two".
 _PHRASE_ENDS = {'NOUN', 'PROPN', 'NUM', 'ADJ'}
-_TOPIC_SHIFTS = {'anyway', 'anyways', 'btw', 'anyhow'}
 _CONTENT = {'NOUN', 'PROPN', 'ADJ', 'NUM'}
 _CLAUSAL = {'ccomp', 'advcl', 'conj', 'parataxis', 'dep', 'csubj', 'xcomp', 'punct', 'cc'}
 # Parts of speech that make a run of words a sentence rather than a list of names.
-_NOT_IN_LISTS = {'ADP', 'DET', 'AUX', 'PRON', 'ADV', 'SCONJ', 'PART'}
 _PLACE_PREPS = {'in', 'into', 'on', 'onto', 'inside', 'under', 'beside', 'behind', 'by', 'to',
                 'next', 'near', 'above', 'below', 'with', 'at'}
 
@@ -71,6 +69,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
         subordinate_asides,
         where_references,
     )
+    from planner_pkg.core.language.telegraphic import telegraphic
 
     edit = _Edit(doc)
     mentions = _receptacle_mentions(edit, receptacles)
@@ -82,8 +81,9 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     receptacle_subjects(edit, out, mentions)
     where_references(edit, out, mentions)
     subordinate_asides(edit, out, mentions)
+    _parentheticals(edit, out, mentions)
     _chit_chat(edit, out, mentions)
-    _telegraphic(edit, out, mentions)
+    telegraphic(edit, out, mentions)
     return edit.text()
 
 
@@ -136,7 +136,7 @@ def _reparandum(doc: Any, before: Sequence[int], repair: int) -> Optional[int]:
 def _clause_openers(edit: _Edit, out: Normalized) -> None:
     """Drop discourse words that open a clause ("so put ...", "like the cups go ...")."""
     doc = edit.doc
-    openers = words()['clause_openers']
+    openers = words()['clause_openers'] | words()['topic_shifts']
     for k in edit.words():
         if doc[k].lower_ not in openers or not _opens_clause(edit, k):
             continue
@@ -250,7 +250,7 @@ def _sentences(doc: Any) -> List[Tuple[int, int]]:
     """
     spans, start = [], 0
     for k, token in enumerate(doc):
-        if token.lower_ in _TOPIC_SHIFTS and k > start:
+        if token.lower_ in words()['topic_shifts'] and k > start:
             spans.append((start, k))
             start = k
         elif token.text in {'.', '!', '?'} and k + 1 < len(doc):
@@ -276,9 +276,32 @@ def _asks(edit: _Edit, span: Tuple[int, int], mentions: Sequence[Tuple[int, int]
     places = names_place or any(doc[k].lower_ in _PLACE_PREPS for k in live)
     if places and any(edit.lemma[k] in verbs for k in live):
         return True
+    social = words()['social_words']
+    # a "verb" right before a receptacle is the item of a telegraphic list ("grains top
+    # shelf"), as the tagger reads plurals there
+    before_place = {s - 1 for s, _ in mentions}
     other_verb = any(doc[k].pos_ == 'VERB' and edit.lemma[k] not in verbs
-                     and edit.lemma[k] != 'be' for k in live)
+                     and edit.lemma[k] != 'be' and doc[k].lower_ not in social
+                     and k not in before_place for k in live)
     return names_place and not other_verb
+
+
+def _parentheticals(edit: _Edit, out: Normalized,
+                    mentions: Sequence[Tuple[int, int]]) -> None:
+    """Drop a parenthesis that says something else ("(the bottles keep tipping over lol)").
+
+    One that names a place or has no verb of its own stays: "(apples, pears)" lists examples.
+    """
+    doc = edit.doc
+    opened = None
+    for k, token in enumerate(doc):
+        if token.text == '(':
+            opened = k
+        elif token.text == ')' and opened is not None:
+            span, opened = (opened, k + 1), None
+            if not _asks(edit, span, mentions) and _has_verb(edit, span) and not any(
+                    span[0] <= s < span[1] for s, _ in mentions):
+                out.rewrites.append(Rewrite('chit_chat', edit.drop(*span)))
 
 
 def _chit_chat(edit: _Edit, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:
@@ -338,33 +361,3 @@ def _trim_asides(edit: _Edit, out: Normalized, span: Tuple[int, int],
                          for k in live)
         if live and aside_verb and not named and '->' not in doc[start:end].text:
             out.rewrites.append(Rewrite('chit_chat', edit.drop(start, end)))
-
-
-def _telegraphic(edit: _Edit, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:
-    """Read "drinks middle shelf snacks top shelf" as "drinks -> middle shelf, snacks -> ..."."""
-    doc = edit.doc
-    verbs = words()['placement_verbs']
-    for start, end in edit.sentences:
-        live = edit.words(start, end)
-        inside = [(s, e) for s, e in mentions if start <= s < end and edit.alive[s]]
-        named = {k for s, e in inside for k in range(s, e)}
-        # a list is names and places only: any verb, preposition, determiner or adverb
-        # ("toys anywhere but the big blue bin") makes it a sentence, not a list
-        if not inside or '->' in doc[start:end].text or any(
-                doc[k].pos_ in _NOT_IN_LISTS or edit.lemma[k] in verbs
-                or (doc[k].pos_ == 'CCONJ' and doc[k].lower_ != 'and')
-                for k in live if k not in named):
-            continue
-        cursor, changed = start, []
-        for s, e in inside:
-            items = [k for k in live if cursor <= k < s and doc[k].pos_ not in {'INTJ', 'CCONJ'}]
-            if items:
-                edit.insert_before[s] = '->'
-                changed.append(doc[s:e].text)
-            cursor = e
-        if changed:
-            for _, e in inside[:-1]:
-                if e < end:
-                    edit.replace[e - 1] = doc[e - 1].text + ','
-            out.rewrites.append(Rewrite('telegraphic', doc[start:end].text,
-                                        ', '.join(changed)))

@@ -27,7 +27,7 @@ PRO_FORMS = frozenset(lexicon_data()['pro_forms'])
 PRONOUNS = frozenset(_CLASSES['pronouns'])
 EXAMPLE_MARKERS = frozenset(_CLASSES['example_markers'])
 SWAP_CUES = tuple(_CLASSES['swap_cues'])
-ELSE_WORDS = frozenset(_CLASSES['else_words'])
+ELSE_WORDS = frozenset(lexicon_data()['scope_words'])
 NEGATIONS = frozenset(lexicon_data()['negations'])
 EXCEPT_WORDS = frozenset(_CLASSES['except_words'])
 # A modal ends the subject of a clause: "the fruit would spoil out there" is about fruit.
