@@ -8,15 +8,15 @@ requests and gate verdicts, what the 3D scene drew, and the camera image (`camer
 most `camera_rate` Hz; hidden when none comes). A request typed into the box goes, on Send,
 through the gate's `submit_request` service, so the page shows that very request's verdict,
 reason and new plan revision with its diff; without the service it is published on
-`user_feedback` and the page says so. The console holds no state of its own: restart it and it
-catches up from the latched topics.
+`user_feedback` and the page says so; with no gate at all it is held until one comes up.
+The console holds no state of its own: restart it and it catches up from the latched topics.
 """
 
 from __future__ import annotations
 
 import threading
 import time
-from typing import Any, Dict, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 from planner_msgs.msg import ActionDone, GateDecision, PlannerStatus
 from planner_msgs.msg import Plan as PlanMsg
@@ -84,7 +84,8 @@ PARAMS = [
     ParamSpec('camera_rate', 2.0, 'Most Hz at which the camera panel draws camera/image '
               '(0 = no camera panel).', low=0.0, high=30.0),
     ParamSpec('request_timeout', 150.0, 'Seconds to wait for the answer of a submit_request '
-              "call (it waits for the plan, up to the gate's plan_wait).", low=1.0),
+              "call (it waits for the plan, up to the gate's plan_wait), and for a gate to come "
+              'up for a request sent before any was running.', low=1.0),
 ]
 
 
@@ -159,6 +160,7 @@ class ConsoleNode(Node):
         self._dirty = threading.Event()
         self._dirty.set()
         self._pending: Dict[int, Tuple[Any, float]] = {}
+        self._held: List[Tuple[int, str, float]] = []   # sent before any gate was up
         self._lock = threading.Lock()
         self._markers: Optional[MarkerArray] = None
         self._scene_shown = 0.0
@@ -266,21 +268,49 @@ class ConsoleNode(Node):
     # -- requests -------------------------------------------------------------------------
 
     def send_request(self, text: str) -> int:
-        """Send `text` as a request (viser's thread calls this on Send); return its ticket."""
-        route = 'submit_request' if self.submit.service_is_ready() else 'user_feedback'
-        request = self.model.submit(text, route)
+        """Send `text` as a request (viser's thread calls this on Send); return its ticket.
+
+        With no gate running yet (no service, nobody on `user_feedback`) the request is held
+        and sent as soon as one comes up, or fails visibly after `request_timeout`.
+        """
+        route = self._route()
+        request = self.model.submit(text, route or 'held')
+        if route:
+            self._dispatch(request.ticket, text, route)
+        else:
+            with self._lock:
+                self._held.append((request.ticket, text, time.monotonic()))
+        self._dirty.set()
+        return request.ticket
+
+    def _route(self) -> str:
+        if self.submit.service_is_ready():
+            return 'submit_request'
+        return 'user_feedback' if self.feedback.get_subscription_count() > 0 else ''
+
+    def _dispatch(self, ticket: int, text: str, route: str) -> None:
         try:
             if route == 'user_feedback':
                 self.feedback.publish(String(data=text))
             else:
                 future = self.submit.call_async(SubmitRequest.Request(text=text))
                 with self._lock:
-                    self._pending[request.ticket] = (future, time.monotonic())
-                future.add_done_callback(lambda f, t=request.ticket: self._on_answer(t, f))
+                    self._pending[ticket] = (future, time.monotonic())
+                future.add_done_callback(lambda f, t=ticket: self._on_answer(t, f))
         except Exception as exc:  # noqa: BLE001 - e.g. text that is not valid for a string
-            self.model.failed(request.ticket, f'could not be sent: {exc}')
+            self.model.failed(ticket, f'could not be sent: {exc}')
+
+    def _send_held(self) -> None:
+        """Send the requests held for a gate, oldest first, once one is there."""
+        route = self._route() if self._held else ''
+        if not route:
+            return
+        with self._lock:
+            held, self._held = self._held, []
+        for ticket, text, _ in held:
+            self.model.rerouted(ticket, route)
+            self._dispatch(ticket, text, route)
         self._dirty.set()
-        return request.ticket
 
     def _on_answer(self, ticket: int, future: Any) -> None:
         with self._lock:
@@ -300,13 +330,19 @@ class ConsoleNode(Node):
     def _expire_requests(self) -> None:
         limit = self.params['request_timeout']
         now = time.monotonic()
+        self._send_held()
         with self._lock:
             late = [t for t, (_, sent) in self._pending.items() if now - sent > limit]
             for ticket in late:
                 future, _ = self._pending.pop(ticket)
                 future.cancel()
+            unsent = [t for t, _, held in self._held if now - held > limit]
+            self._held = [h for h in self._held if h[0] not in unsent]
         for ticket in late:
             self.model.failed(ticket, f'the gate did not answer within {limit:g} s')
+            self._dirty.set()
+        for ticket in unsent:
+            self.model.failed(ticket, f'no gate came up within {limit:g} s: not sent')
             self._dirty.set()
 
     def destroy_node(self) -> None:

@@ -100,7 +100,7 @@ class Request:
     ticket: int
     text: str
     sent: float
-    route: str = 'submit_request'   # or 'user_feedback' (no service) or '' (not sent)
+    route: str = 'submit_request'   # or 'user_feedback' (no service), 'held' (no gate yet)
     verdict: Optional[Verdict] = None
     error: str = ''
     plan_before: int = 0            # the newest plan revision when it was sent

@@ -156,6 +156,9 @@ def answer_markdown(model: ConsoleModel) -> str:
         if request.route == 'user_feedback':
             lines += ['The submit_request service is not available: sent on user_feedback '
                       '(the verdict comes from gate_decision).', '']
+        elif request.route == 'held':
+            lines += ['No gate is running yet: the request is held and sent when one starts.',
+                      '']
         if request.error:
             lines.append(f'**Not answered:** {shown(request.error, 300)}')
         elif request.verdict is None:

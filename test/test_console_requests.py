@@ -1,0 +1,68 @@
+"""Requests typed into the console before any gate is up are held, then sent, never lost."""
+
+import time
+
+from planner_msgs.srv import SubmitRequest
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+
+from planner_pkg.nodes.common import SERVICE_SUBMIT
+
+
+def spin_until(executor, predicate, timeout=30.0, what=''):
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        assert time.monotonic() < deadline, f'not within {timeout} s: {what}'
+        executor.spin_once(timeout_sec=0.1)
+
+
+def test_a_request_sent_before_the_gate_starts_is_held_then_answered(context, viser_server):
+    from planner_pkg.nodes.console import ConsoleNode
+
+    console = ConsoleNode(server=viser_server, context=context)
+    executor = SingleThreadedExecutor(context=context)
+    gate = None
+    try:
+        executor.add_node(console)
+        ticket = console.send_request('Put the mugs in the cupboard.')
+        request = console.model.requests[ticket - 1]
+        assert request.route == 'held' and request.verdict is None
+        executor.spin_once(timeout_sec=0.2)
+        assert console.model.requests[ticket - 1].route == 'held'
+
+        asked = []
+
+        def answer(req, response):
+            asked.append(req.text)
+            response.decision, response.reason, response.request_id = 'new', 'no_history', 'r1'
+            return response
+
+        gate = Node('fake_gate', context=context)
+        gate.create_service(SubmitRequest, SERVICE_SUBMIT, answer)
+        executor.add_node(gate)
+        spin_until(executor, lambda: request.verdict is not None, what='the held request sent')
+        assert asked == ['Put the mugs in the cupboard.']
+        assert (request.route, request.verdict.decision) == ('submit_request', 'new')
+    finally:
+        executor.shutdown()
+        if gate is not None:
+            gate.destroy_node()
+        console.destroy_node()
+
+
+def test_a_held_request_fails_visibly_when_no_gate_comes(context, viser_server):
+    from planner_pkg.nodes.console import ConsoleNode
+
+    console = ConsoleNode(server=viser_server, context=context,
+                          parameter_overrides=[Parameter('request_timeout', value=1.0)])
+    executor = SingleThreadedExecutor(context=context)
+    try:
+        executor.add_node(console)
+        ticket = console.send_request('Put the mugs in the cupboard.')
+        request = console.model.requests[ticket - 1]
+        spin_until(executor, lambda: bool(request.error), what='the held request to fail')
+        assert 'no gate came up' in request.error and request.verdict is None
+    finally:
+        executor.shutdown()
+        console.destroy_node()
