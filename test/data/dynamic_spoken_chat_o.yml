@@ -49,6 +49,8 @@
 #   untouched shelves disturbed; 83 the comma-less telegraphic list not applied; 50 only the
 #   fruit half of the swap), spoken 71 0.600 (the knives / boards swap with "i mean" and
 #   "where the knives used to be" not applied). The set is frozen.
+# Second run, after the chat front-end round read off set N (main at 2b06f25), no change made
+# for this set: conflicting 0.711, refinement 0.786, all 0.748.
 - source_index: 56
   kind: conflicting
   room: kitchen

@@ -260,3 +260,22 @@ set_n.yml:
     spoken: 0.75  # 0.767 when set
     terse: 0.8
     written: 0.85  # 0.889 when set
+set_o.yml:
+  goal_met: false  # held-out spoken and chat: 0.783 first run, 0.800 second; misses are object synonyms, fillers and sign-offs, paraphrases with references
+  overall: 0.8
+  beats_baseline_by: 0.3
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 0.4
+    negation: 1.0
+    paraphrase: 0.5
+    restatement: 0.75
+    swapped_roles: 1.0
+    synonym: 0.2
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    chat: 0.8  # 0.833 when set
+    spoken: 0.75  # 0.767 when set

@@ -3,7 +3,7 @@
 # planner_pkg/ or test/ and no lexicon or word list (planner_pkg/core/language/lexicon.yaml or
 # any other) was read while writing it (only README.md, test/data/gate_pairs/README.md, the YAML
 # sets, the dev pairs and the dynamic YAML files, to learn the format and to avoid reusing
-# their sentences). Written as heldout_o.yml (not set_o.yml, so the set test does not pick it
+# their sentences). Written as set_o.yml (not set_o.yml, so the set test does not pick it
 # up before floors are chosen).
 # Style spoken (30 pairs): a speech recogniser's output: lower case, no punctuation, fillers
 # ("um", "uh", "like", "so", "you know", "okay"), repeated words ("the the", "and and"),
@@ -45,7 +45,7 @@
 #
 # First run, 2026-12-15, before any code change for this set, at commit 90b039d (run from the
 # branch seto worktree at 90b039d, PYTHONPATH set to it), run once:
-#   python -m planner_pkg.evaluation.gate_eval --pairs test/data/gate_pairs/heldout_o.yml
+#   python -m planner_pkg.evaluation.gate_eval --pairs test/data/gate_pairs/set_o.yml
 #   It ran all 60 pairs, no crash (exit 0).
 #   gate 0.783 (47/60), cosine >= 0.95 baseline 0.500; same->new 13, new->same 0.
 #   By style: spoken 0.77 (23/30), chat 0.80 (24/30).
@@ -59,6 +59,9 @@
 #   chat "*weight rack sry" correction. One of them was not called new but rejected by the
 #   safety check (chemical_near_children) on "where the wipes go on the changing table".
 #   This is the honest estimate. The set is frozen.
+# Second run, after the chat front-end round read off set N (main at 2b06f25), no change made
+# for this set: gate 0.800 (48/60): spoken 0.77, chat 0.83. Renamed set_o.yml by the lead
+# when its floors were added.
 # Format: planner_pkg.core.data.load_pairs (same: true means b only rephrases a); each pair
 # has a kind (what differs) and a style (how it is worded; see README.md).
 - a: um the dumbbells go on the the weight rack
