@@ -84,3 +84,31 @@ def test_examples_alone_carry_an_attribute_that_sets_their_groups_apart():
     assert plan.as_dict() == {'white socks': 'hamper', 'beige pants': 'hamper',
                               'black jeans': 'laundry basket', 'navy sweater': 'laundry basket',
                               'light gray hoodie': 'hamper'}
+
+
+LINEN = Scene.of(['bath towel', 'hand towel', 'fitted sheet', 'pillowcase', 'shampoo'],
+                 ['upper shelf', 'lower shelf', 'basket'])
+LINEN_TEXT = ('Towels go on the upper shelf, bedding on the lower shelf, '
+              'and toiletries in the basket.')
+
+
+@pytest.mark.parametrize('update', ['switch the towels and the bedding',
+                                    'Could you swap the bedding with the towels?'])
+def test_a_swap_of_two_named_groups_exchanges_their_places(planner, update):
+    before = planner.plan(LINEN, Preference(LINEN_TEXT, history=[LINEN_TEXT])).as_dict()
+    assert before['bath towel'] == 'upper shelf' and before['pillowcase'] == 'lower shelf'
+    history = [LINEN_TEXT, update]
+    after = planner.plan(LINEN, Preference(' '.join(history), revision=1,
+                                           history=history)).as_dict()
+    assert {o: after[o] for o in ('bath towel', 'hand towel')} == {
+        'bath towel': 'lower shelf', 'hand towel': 'lower shelf'}
+    assert {o: after[o] for o in ('fitted sheet', 'pillowcase')} == {
+        'fitted sheet': 'upper shelf', 'pillowcase': 'upper shelf'}
+    assert after['shampoo'] == before['shampoo']
+
+
+def test_a_swap_naming_no_group_the_planner_knows_changes_nothing(planner):
+    history = [LINEN_TEXT, 'swap the lamps and the rugs']
+    after = planner.plan(LINEN, Preference(' '.join(history), revision=1, history=history))
+    first = planner.plan(LINEN, Preference(LINEN_TEXT, history=[LINEN_TEXT]))
+    assert after.as_dict() == first.as_dict()

@@ -24,6 +24,7 @@ from planner_pkg.nodes.common import (
 from planner_pkg.nodes.conversions import preference_from_msg, preference_to_msg
 from planner_pkg.nodes.semantic_gate import SemanticGateNode
 
+READY_WAIT = 240.0
 SCENE = ['storage box', 'shelf', 'fruit bowl', 'recycling bin']
 SUMMARY = 'Put toys in the storage box, balls and books on the shelf, and fruit in the fruit bowl.'
 
@@ -70,7 +71,10 @@ def test_scope_references_and_swaps_are_carried_not_left_in_the_text():
     assert (by_revision[5].scope, by_revision[5].receptacle) == ('else', 'recycling bin')
     assert (by_revision[6].items, by_revision[6].like, by_revision[6].receptacle) == (
         ('apple',), 'toys', '')
-    assert (by_revision[7].scope, by_revision[7].items) == ('swap', ('shelf', 'storage box'))
+    assert (by_revision[7].scope, by_revision[7].receptacles) == ('swap',
+                                                                  ('shelf', 'storage box'))
+    groups = rules_of('Could you switch the toys and the books?', 8, SCENE)[-1]
+    assert (groups.scope, groups.items, groups.receptacles) == ('swap', ('toys', 'books'), ())
     assert all(' Then the user said' not in r.span for r in rules)
 
 
@@ -90,7 +94,8 @@ def test_rules_are_read_after_the_speech_front_end():
 def test_rules_survive_the_message_round_trip():
     rules = [PreferenceRule(2, 'Books on the shelf.', 'Books on the shelf', ('books',), 'shelf',
                             'under', True, 'other', 'books', ('atlas',), '', False),
-             PreferenceRule(2, 'Swap them.', 'Swap them.', ('shelf', 'bin'), '', scope='swap')]
+             PreferenceRule(2, 'Swap them.', 'Swap them.', (), '', scope='swap',
+                            receptacles=('shelf', 'bin'))]
     preference = Preference('Books on the shelf.', revision=2, history=['a', 'b', 'c'],
                             rules=rules)
     assert preference_from_msg(preference_to_msg(preference)).rules == rules
@@ -116,8 +121,10 @@ def test_the_gate_node_publishes_the_effective_rules_with_a_new_preference(conte
         summary.publish(preference_to_msg(Preference(SUMMARY, history=[SUMMARY])))
         assert spin_until(lambda: gate.preference is not None and gate.receptacles)
         assert spin_until(lambda: feedback.get_subscription_count() > 0)
+        # The models load for 6 s on an idle machine and for a minute under load: a bound.
+        assert spin_until(gate.queue.ready.is_set, READY_WAIT)
         feedback.publish(String(data='Actually, the books go in the storage box.'))
-        assert spin_until(lambda: any(m.revision == 1 for m in received))
+        assert spin_until(lambda: any(m.revision == 1 for m in received), 60.0)
         latest = preference_from_msg([m for m in received if m.revision == 1][-1])
         assert (1, ('books',), 'storage box', False) in table(latest.rules)
         assert (0, ('toys',), 'storage box', False) in table(in_force(latest.rules))

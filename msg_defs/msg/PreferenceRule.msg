@@ -10,7 +10,7 @@ string text
 # (fillers, self-corrections and chit-chat set aside).
 string span
 # The objects or categories the rule is about ("toy cars", "books"); for scope "swap", the
-# two receptacles whose groups change places.
+# two object groups that change places when the text names them ("the mugs and the glasses").
 string[] items
 # The receptacle: the scene's name where one matches, else the phrase as said.
 string receptacle
@@ -32,3 +32,5 @@ string like
 # False once later rules override it for every item it names; the rules in force are the
 # effective preference. Earlier rules stay because later requests are read against them.
 bool in_force
+# For scope "swap": the two receptacles whose groups change places, when the text names them.
+string[] receptacles

@@ -102,9 +102,10 @@ class PreferenceRule:
     accepted text as the user gave it, `span` the words the rule was read from (after the
     speech and chat front end). `scope` says which objects it covers: 'plain' (those `items`
     name), 'other' ("other toys": those no more specific rule takes), 'else' ("everything
-    else"), 'non' ("anything that isn't a toy") or 'swap' (the groups of the receptacles in
-    `items` change places). `like` stands for the receptacle when the text only refers to one
-    ("where the plates go"). `in_force` is False once later rules have overridden it whole.
+    else"), 'non' ("anything that isn't a toy") or 'swap' (two groups change places: the
+    groups of the two `receptacles`, or the two object groups in `items`). `like` stands for
+    the receptacle when the text only refers to one ("where the plates go"). `in_force` is
+    False once later rules have overridden it whole.
     """
 
     revision: int
@@ -119,6 +120,7 @@ class PreferenceRule:
     examples: Tuple[str, ...] = ()
     like: str = ''
     in_force: bool = True
+    receptacles: Tuple[str, ...] = ()
 
 
 @dataclass

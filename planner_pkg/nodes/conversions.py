@@ -66,6 +66,7 @@ def _rule_to_msg(rule: PreferenceRule) -> PreferenceRuleMsg:
     msg.receptacle, msg.relation, msg.negated = rule.receptacle, rule.relation, rule.negated
     msg.scope, msg.category, msg.like = rule.scope, rule.category, rule.like
     msg.examples, msg.in_force = list(rule.examples), bool(rule.in_force)
+    msg.receptacles = list(rule.receptacles)
     return msg
 
 
@@ -74,7 +75,8 @@ def preference_from_msg(msg: PreferenceMsg) -> Preference:
     examples = [Placement(o, r) for o, r in zip(msg.example_objects, msg.example_receptacles)]
     rules = [PreferenceRule(int(r.revision), r.text, r.span, tuple(r.items), r.receptacle,
                             r.relation or 'at', bool(r.negated), r.scope or 'plain',
-                            r.category, tuple(r.examples), r.like, bool(r.in_force))
+                            r.category, tuple(r.examples), r.like, bool(r.in_force),
+                            tuple(r.receptacles))
              for r in msg.rules]
     return Preference(text=msg.text, revision=int(msg.revision), source=msg.source or 'summary',
                       history=list(msg.history) or [msg.text], examples=examples, rules=rules)

@@ -72,7 +72,8 @@ def _rules_json(rules: Sequence[PreferenceRule]) -> str:
 
 def _rules_from(text: str) -> List[PreferenceRule]:
     return [PreferenceRule(**dict(row, items=tuple(row['items']),
-                                  examples=tuple(row.get('examples', ()))))
+                                  examples=tuple(row.get('examples', ())),
+                                  receptacles=tuple(row.get('receptacles', ()))))
             for row in json.loads(text)]
 
 

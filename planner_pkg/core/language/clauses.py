@@ -34,6 +34,7 @@ from planner_pkg.core.language.words import (
     RELATIONS,
     SENTENCE_END,
     SWAP_CUES,
+    SWAP_JOINS,
     content_words,
     tokenize,
 )
@@ -67,6 +68,7 @@ class Reading:
     rules: List[Rule]
     swap: bool = False
     swap_receptacles: List[str] = field(default_factory=list)
+    swap_items: List[str] = field(default_factory=list)  # "swap the mugs and the glasses"
 
 
 def read_preference(text: str, receptacles: Sequence[str], source: int = 0) -> Reading:
@@ -101,8 +103,36 @@ def read_preference(text: str, receptacles: Sequence[str], source: int = 0) -> R
         rules.append(rule)
         previous_category = rule
     swap = any(cue in ' '.join(tokens) for cue in SWAP_CUES)
-    swap_receptacles = [m.receptacle for m in mentions if m.receptacle]
-    return Reading(rules, swap, swap_receptacles)
+    span = _swap_span(tokens) if swap else None
+    swap_receptacles = [m.receptacle for m in mentions if m.receptacle
+                        and (span is None or span[0] <= m.start < span[1])]
+    items = _swap_items(tokens, mentions, span) if span else []
+    return Reading(rules, swap, swap_receptacles, items)
+
+
+def _swap_span(tokens: Sequence[str]) -> Optional[Tuple[int, int]]:
+    """Return the words a one-word swap cue governs: up to its sentence's end or a bracket."""
+    cue = next((k for k, t in enumerate(tokens) if t in SWAP_CUES), None)
+    if cue is None:
+        return None
+    end = next((k for k in range(cue + 1, len(tokens))
+                if tokens[k] in SENTENCE_END or tokens[k] in ('(', ')')), len(tokens))
+    return cue + 1, end
+
+
+def _swap_items(tokens: Sequence[str], mentions, span: Tuple[int, int]) -> List[str]:
+    """Return the two groups a swap names ("switch the mugs n the glasses"), else []."""
+    named = {k for m in mentions for k in range(m.start, m.end)}
+    groups: List[List[str]] = [[]]
+    for k in range(*span):
+        if tokens[k] in SWAP_JOINS or tokens[k] in PART_BREAK:
+            if groups[-1]:
+                groups.append([])
+        elif k not in named:
+            groups[-1].append(tokens[k])
+    phrases = [' '.join(content_words(g)) for g in groups]
+    phrases = [p for p in phrases if p]
+    return phrases if len(phrases) == 2 else []
 
 
 def _relation(tokens: Sequence[str], prep: int) -> str:

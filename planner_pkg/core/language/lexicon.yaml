@@ -802,6 +802,8 @@ offline_reader:
   # phrases that ask to swap two groups
   swap_cues: [swap, switch, "other way around", "the other way", backwards, reverse, opposite,
     flip, interchange, "trade places"]
+  # words that join the two groups of a swap ("switch the mugs and the glasses")
+  swap_joins: [and, "&", with, for]
   # scope words for "everything else" / "the rest"
   # words that open an exclusion ("everything except food")
   except_words: [besides, but, except]

@@ -31,12 +31,13 @@ class ParsedRequest:
     clauses: Tuple[Rule, ...]
     swap: bool = False
     swap_receptacles: Tuple[str, ...] = ()
+    swap_items: Tuple[str, ...] = ()
 
     def reading(self, source: int = 0) -> Reading:
         """Return the clauses as a fresh `Reading` (its rules may be changed by the caller)."""
         rules = [replace(r, parts=list(r.parts), examples=list(r.examples), source=source)
                  for r in self.clauses]
-        return Reading(rules, self.swap, list(self.swap_receptacles))
+        return Reading(rules, self.swap, list(self.swap_receptacles), list(self.swap_items))
 
 
 def parse(text: str, receptacles: Sequence[str] = (),
@@ -50,7 +51,8 @@ def _parse(text: str, receptacles: Tuple[str, ...], objects: Tuple[str, ...]) ->
     plain = normalize(text, receptacles, objects)
     reading = read_preference(plain.text, receptacles)
     return ParsedRequest(text, plain.text, tuple(plain.rewrites), tuple(reading.rules),
-                         reading.swap, tuple(reading.swap_receptacles))
+                         reading.swap, tuple(reading.swap_receptacles),
+                         tuple(reading.swap_items))
 
 
 def preference_rules(parsed: ParsedRequest, revision: int) -> List[PreferenceRule]:
@@ -63,7 +65,9 @@ def preference_rules(parsed: ParsedRequest, revision: int) -> List[PreferenceRul
     if parsed.swap:
         pair = tuple(dict.fromkeys(parsed.swap_receptacles))
         rules.append(PreferenceRule(revision=revision, text=parsed.text, span=parsed.plain,
-                                    items=pair, receptacle='', scope='swap'))
+                                    items=parsed.swap_items, receptacle='', scope='swap',
+                                    category=' and '.join(parsed.swap_items),
+                                    receptacles=pair))
     return rules
 
 
@@ -73,4 +77,5 @@ def reading_of(rules: Sequence[PreferenceRule], source: int = 0) -> Reading:
                     list(r.examples), source, r.like, r.relation, r.span)
                for r in rules if r.scope != 'swap']
     swaps = [r for r in rules if r.scope == 'swap']
-    return Reading(clauses, bool(swaps), [x for r in swaps for x in r.items])
+    return Reading(clauses, bool(swaps), [x for r in swaps for x in r.receptacles],
+                   [x for r in swaps for x in r.items])

@@ -97,8 +97,8 @@ def readings_from_rules(preference: Preference, receptacles: Sequence[str]
         if not 0 <= index < len(history) or rule.text != history[index] or \
                 not (rule.category or rule.scope != 'plain'):
             return None
-        named = rule.items if rule.scope == 'swap' else [rule.receptacle] if rule.receptacle \
-            else []
+        named = rule.receptacles if rule.scope == 'swap' else [rule.receptacle] \
+            if rule.receptacle else []
         if any(name not in known for name in named):
             return None
         by_text.setdefault(index, []).append(rule)

@@ -27,6 +27,8 @@ PRO_FORMS = frozenset(lexicon_data()['pro_forms'])
 PRONOUNS = frozenset(_CLASSES['pronouns'])
 EXAMPLE_MARKERS = frozenset(_CLASSES['example_markers'])
 SWAP_CUES = tuple(_CLASSES['swap_cues'])
+# What joins the two groups of a swap ("switch the mugs n the glasses", "... with ...").
+SWAP_JOINS = frozenset(_CLASSES['swap_joins'])
 ELSE_WORDS = frozenset(lexicon_data()['scope_words'])
 NEGATIONS = frozenset(lexicon_data()['negations'])
 EXCEPT_WORDS = frozenset(_CLASSES['except_words'])

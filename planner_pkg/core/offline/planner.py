@@ -135,6 +135,7 @@ class OfflinePlanner:
         texts = set(objects) | set(receptacles) | {e.object_name for e in examples}
         phrases = set()
         for reading in readings:
+            phrases.update(reading.swap_items)
             for rule in reading.rules:
                 phrases.update(rule.phrases)
                 phrases.update(strip_poles(p) for p in rule.phrases)

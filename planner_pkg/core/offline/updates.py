@@ -127,15 +127,51 @@ def _narrows(rule: Rule, old: Rule) -> bool:
     return len(old_parts) > 1 and bool(new_parts) and new_parts < old_parts
 
 
-def _swap(reading: Reading, old_rules: Sequence[Rule], choice: Dict[str, str]) -> Dict[str, str]:
-    """Exchange two receptacles' groups: the two it names, or the original's only two."""
+def _swap(reading: Reading, old_rules: Sequence[Rule], choice: Dict[str, str],
+          ctx: Context, named_only: bool = False) -> Dict[str, str]:
+    """Exchange two groups of objects.
+
+    Those of the two receptacles it names, of the two object groups it names ("switch the
+    mugs and the glasses"), or else (unless `named_only`) of the original's only two
+    receptacles.
+    """
     pair = list(dict.fromkeys(reading.swap_receptacles))
+    if len(pair) < 2 and len(reading.swap_items) == 2:
+        return _swap_groups(reading.swap_items, old_rules, choice, ctx)
+    if len(pair) < 2 and named_only:
+        return choice
     if len(pair) < 2:
         pair = list(dict.fromkeys(r.receptacle for r in old_rules if not r.negative))
     if len(pair) != 2:
         return choice
     a, b = pair
     return {o: (b if r == a else a if r == b else r) for o, r in choice.items()}
+
+
+def _swap_groups(groups: Sequence[str], old_rules: Sequence[Rule], choice: Dict[str, str],
+                 ctx: Context) -> Dict[str, str]:
+    """Send the objects of each group to where the other group goes now.
+
+    A group's place is that of the earlier rule closest to it; its objects are those in that
+    place that fit it better than the other group.
+    """
+    known = [r for r in old_rules if not r.negative and r.receptacle]
+    places = []
+    for phrase in groups:
+        rule, closeness = closest_rule(Rule(phrase, '', [phrase]), known, ctx)
+        if rule is None or closeness < ctx.options.reference_floor:
+            return choice
+        places.append(rule.receptacle)
+    (a, b), (ra, rb) = groups, places
+    if ra == rb:
+        return choice
+    out = dict(choice)
+    for o, r in choice.items():
+        if r == ra and ctx.fit(o, a) >= ctx.fit(o, b):
+            out[o] = rb
+        elif r == rb and ctx.fit(o, b) >= ctx.fit(o, a):
+            out[o] = ra
+    return out
 
 
 def apply_update(objects, receptacles, reading: Reading, old_rules: List[Rule],
@@ -148,8 +184,12 @@ def apply_update(objects, receptacles, reading: Reading, old_rules: List[Rule],
     """
     choice, member = dict(choice), dict(member)
     positive = [r for r in reading.rules if not r.negative]
-    if reading.swap and not positive:
-        return _swap(reading, old_rules, choice), member
+    if reading.swap:
+        # beside placements, only a swap that names both sides ("..., and switch the mugs
+        # and the glasses"): a lone cue word there ("the opposite shelf") is no swap
+        choice = _swap(reading, old_rules, choice, ctx, named_only=bool(positive))
+        if not positive:
+            return choice, member
     claims = _claims(objects, positive, old_rules, member, ctx)
     for o, (_, rule) in claims.items():
         choice[o] = rule.receptacle

@@ -279,3 +279,25 @@ set_o.yml:
   by_style:
     chat: 0.8  # 0.833 when set
     spoken: 0.75  # 0.767 when set
+set_p.yml:
+  goal_met: false  # held-out written, spoken and chat: 0.833 first run; misses are object synonyms, paraphrases, restatements
+  overall: 0.8  # 0.833 when set
+  beats_baseline_by: 0.35  # 0.375 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 0.8  # 0.833 when set
+    negation: 1.0
+    paraphrase: 0.65  # 0.667 when set
+    restatement: 0.65  # 0.667 when set
+    swapped_roles: 1.0
+    synonym: 0.3  # 0.333 when set
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    chat: 0.75
+    polite: 0.85  # 0.875 when set
+    spoken: 0.85  # 0.875 when set
+    terse: 0.85  # 0.857 when set
+    written: 0.85  # 0.889 when set

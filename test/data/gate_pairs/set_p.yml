@@ -4,7 +4,8 @@
 # any other) was read while writing it, nor any git diff or log (only README.md,
 # test/data/gate_pairs/README.md, the YAML sets, the dev pairs and the dynamic YAML files, to
 # learn the format and to avoid reusing their sentences, rooms and objects). Written as
-# heldout_p.yml (not set_p.yml, so the set test does not pick it up before floors are chosen).
+# heldout_p.yml (not set_p.yml, so the set test did not pick it up before floors were chosen);
+# renamed set_p.yml by the lead with its floors.
 # Style written (24 pairs, counted together in the figures below): plain written sentences
 # (style: written, 9), formal politeness (style: polite, 8: "Would you kindly ...", "I wonder if
 # you'd be so good as to ...", "If it's not too much trouble ..."), clipped commands (style:
