@@ -66,3 +66,32 @@ def test_a_held_request_fails_visibly_when_no_gate_comes(context, viser_server):
     finally:
         executor.shutdown()
         console.destroy_node()
+
+
+def test_a_gate_with_only_the_topic_gets_the_held_request_there(context, viser_server,
+                                                               monkeypatch):
+    from std_msgs.msg import String
+
+    from planner_pkg.nodes.common import FEEDBACK_QOS, TOPIC_FEEDBACK
+    import planner_pkg.nodes.console as console_module
+    from planner_pkg.nodes.console import ConsoleNode
+
+    monkeypatch.setattr(console_module, 'SERVICE_GRACE', 1.0)
+    console = ConsoleNode(server=viser_server, context=context)
+    old_gate = Node('topic_only_gate', context=context)
+    heard = []
+    old_gate.create_subscription(String, TOPIC_FEEDBACK, lambda m: heard.append(m.data),
+                                 FEEDBACK_QOS)
+    executor = SingleThreadedExecutor(context=context)
+    try:
+        executor.add_node(console)
+        executor.add_node(old_gate)
+        ticket = console.send_request('Put the mugs in the cupboard.')
+        assert console.model.requests[ticket - 1].route == 'held'
+        spin_until(executor, lambda: heard, what='the held request on user_feedback')
+        assert heard == ['Put the mugs in the cupboard.']
+        assert console.model.requests[ticket - 1].route == 'user_feedback'
+    finally:
+        executor.shutdown()
+        old_gate.destroy_node()
+        console.destroy_node()

@@ -7,8 +7,9 @@ the preference (the original summary and the accepted updates), planner status, 
 requests and gate verdicts, what the 3D scene drew, and the camera image (`camera/image`, at
 most `camera_rate` Hz; hidden when none comes). A request typed into the box goes, on Send,
 through the gate's `submit_request` service, so the page shows that very request's verdict,
-reason and new plan revision with its diff; without the service it is published on
-`user_feedback` and the page says so; with no gate at all it is held until one comes up.
+reason and new plan revision with its diff. Before the service is up the request is held;
+if only `user_feedback` has a reader for a while (a gate without the service), it goes there
+and the page says so.
 The console holds no state of its own: restart it and it catches up from the latched topics.
 """
 
@@ -74,6 +75,7 @@ from planner_pkg.runtime.console_view import (
 NODE_NAME = 'console'
 CAMERA_AT, CAMERA_LOOKS_AT = (1.35, -1.05, 0.95), (0.15, 0.0, 0.2)
 SCENE_PANEL_PERIOD = 1.0   # seconds between updates of the scene panel (joint counts change fast)
+SERVICE_GRACE = 15.0       # seconds a held request waits for submit_request once the topic is up
 PARAMS = [
     ParamSpec('host', '127.0.0.1', 'Address the page is served on (0.0.0.0: every interface, '
               'to open it from another machine).'),
@@ -161,6 +163,7 @@ class ConsoleNode(Node):
         self._dirty.set()
         self._pending: Dict[int, Tuple[Any, float]] = {}
         self._held: List[Tuple[int, str, float]] = []   # sent before any gate was up
+        self._topic_since: Optional[float] = None       # when user_feedback got a reader
         self._lock = threading.Lock()
         self._markers: Optional[MarkerArray] = None
         self._scene_shown = 0.0
@@ -270,8 +273,8 @@ class ConsoleNode(Node):
     def send_request(self, text: str) -> int:
         """Send `text` as a request (viser's thread calls this on Send); return its ticket.
 
-        With no gate running yet (no service, nobody on `user_feedback`) the request is held
-        and sent as soon as one comes up, or fails visibly after `request_timeout`.
+        Without the gate's service the request is held and sent as soon as it comes up (on
+        `user_feedback` if only that comes), or fails visibly after `request_timeout`.
         """
         route = self._route()
         request = self.model.submit(text, route or 'held')
@@ -284,9 +287,22 @@ class ConsoleNode(Node):
         return request.ticket
 
     def _route(self) -> str:
+        """Return how to send a request now: the service, the topic, or '' (hold it).
+
+        The topic only once it has had a reader for SERVICE_GRACE s and the service still is
+        not there (a gate without it): just after discovery a topic message can still be
+        lost, the service is found a little later than the topic, and only its answer
+        carries the verdict with the plan.
+        """
         if self.submit.service_is_ready():
             return 'submit_request'
-        return 'user_feedback' if self.feedback.get_subscription_count() > 0 else ''
+        if self.feedback.get_subscription_count() == 0:
+            self._topic_since = None
+            return ''
+        if self._topic_since is None:
+            self._topic_since = time.monotonic()
+        waited = time.monotonic() - self._topic_since
+        return 'user_feedback' if waited >= SERVICE_GRACE else ''
 
     def _dispatch(self, ticket: int, text: str, route: str) -> None:
         try:
