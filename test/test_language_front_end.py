@@ -308,3 +308,19 @@ def test_chat_punctuation_marks_what_asks_and_what_does_not(text, scene, expecte
 
 def test_an_emoji_after_a_word_that_needs_its_noun_ends_no_clause():
     assert '.' not in normalize('put the 🧦 in the drawer', ['drawer']).text
+
+
+@pytest.mark.parametrize('text, scene, expected', [
+    # "actually" between two places is a self-repair; opening a request it stays
+    ('hang the keys on the hook actually in the bowl', ['hook', 'bowl'],
+     'hang the keys in the bowl'),
+    ('Actually, hang the keys on the hook.', ['hook'], 'Actually, hang the keys on the hook.'),
+    # discourse after the marker does not start the repair
+    ('the keys go in the bowl no wait um yeah on the hook', ['hook', 'bowl'],
+     'the keys go on the hook'),
+    # a repair that is a whole clause is not aligned with a word before it
+    ('the keys go in the bowl i mean yeah just leave them', ['bowl'],
+     'the keys go in the bowl yeah just leave them'),
+])
+def test_self_repairs_with_actually_and_discourse(text, scene, expected):
+    assert normalize(text, scene).text == expected

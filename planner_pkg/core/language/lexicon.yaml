@@ -746,7 +746,7 @@ topic_shifts: [anyway, anyways, btw, anyhow]
 repair_markers: ["no wait", "wait no", "no no", "no sorry", "sorry no", "i mean", "i meant",
                  "or rather", "actually no", "no actually", "scratch that",
                  "make that", "correction", "sorry", "wait", "oops", "er no", "um no",
-                 "uh no"]
+                 "uh no", "actually"]
 
 # Words that end a request as a tag question ("..., right?", "..., ok?"): dropped at the end
 # of a sentence. A tag is never taken from after a determiner ("on the right").

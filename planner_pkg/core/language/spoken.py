@@ -14,6 +14,8 @@ from planner_pkg.core.language.normalize import Normalized, Rewrite, _match_at, 
 # shelf sorry in the box" (ADP), "cups i mean mugs" (NOUN), "top no bottom shelf" (ADJ).
 _ALIGNABLE = {'DET', 'ADP', 'NOUN', 'PROPN', 'ADJ', 'NUM', 'VERB', 'PRON', 'ADV'}
 _NOUNISH = {'NOUN', 'PROPN'}
+# Words a phrase repair starts with ("... actually yeah the hooks", "... no wait on the rack").
+_PHRASE_STARTS = {'DET', 'ADP', 'NOUN', 'PROPN', 'ADJ', 'NUM'}
 # A bare "no" repairs only right after a finished phrase: "bin one no bin two".
 _PHRASE_ENDS = {'NOUN', 'PROPN', 'NUM', 'ADJ'}
 _CONTENT = {'NOUN', 'PROPN', 'ADJ', 'NUM'}
@@ -106,14 +108,23 @@ def _self_repairs(edit: _Edit, out: Normalized) -> None:
         start, stop = next(span for span in edit.sentences if span[0] <= i < span[1])
         after = edit.words(end, stop)
         before = edit.words(start, i)
-        start = _reparandum(doc, before, after[0]) if before and after else None
+        # a phrase repair starts at its first word past discourse ("actually yeah the
+        # hooks"); a clause ("i mean yeah swap those two") is not aligned word by word
+        opening = words()['clause_openers'] | words()['hesitations']
+        first = next((k for k in after if doc[k].lower_ not in opening), None) \
+            if after else None
+        if first is None or doc[first].pos_ not in _PHRASE_STARTS:
+            first = after[0] if after else None
+        start = _reparandum(doc, before, first) if before and after else None
         if start is None and bare_no:
             pass  # "put no toys on the bed": a negation, not a repair
+        elif start is None and len(marker) == 1 and doc[i].pos_ == 'ADV':
+            pass  # "Actually, put ...": an adverb of the sentence when it repairs nothing
         elif start is None:
             out.rewrites.append(Rewrite('filler', edit.drop(i, end)))
         else:
-            dropped = edit.drop(start, end)
-            out.rewrites.append(Rewrite('self_repair', dropped, doc[after[0]].text))
+            dropped = edit.drop(start, first)
+            out.rewrites.append(Rewrite('self_repair', dropped, doc[first].text))
         i = end
 
 

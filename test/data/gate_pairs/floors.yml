@@ -240,7 +240,7 @@ set_m.yml:
     spoken: 0.85  # 0.860 when set
 set_n.yml:
   goal_met: false  # held-out spoken, chat and written: 0.838 first full run; misses are object synonyms, restatements, word order, references
-  overall: 0.8  # 0.838 when set
+  overall: 0.85  # 0.838 when set, 0.863 after the 'actually' repair
   beats_baseline_by: 0.4  # 0.438 when set
   by_kind:
     added_detail: 1.0
