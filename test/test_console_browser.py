@@ -115,6 +115,9 @@ def test_console_in_a_browser(tmp_path):
                                                   timeout=WAIT_MS)
             sync_api.expect(body).to_contain_text('toy car: storage box -> shelf',
                                                   timeout=WAIT_MS)
+            # What the gate understood, as the rules in force on /preference.
+            sync_api.expect(body).to_contain_text('toys -> shelf (from revision 1)',
+                                                  timeout=WAIT_MS)
             graph.spin_until(lambda: graph.probe.log['scene'] and all(
                 latest_scene(graph.probe).get(toy) == 'shelf' for toy in TOYS), 90,
                 'the arm to put the toys on the shelf')

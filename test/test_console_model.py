@@ -167,3 +167,22 @@ def test_scene_panel_names_the_robot_joints_markers_and_labels():
     assert 'joint_states: 40 received, the joints moved up to 1.23 from the first' in text
     assert 'Markers drawn: 2 receptacles, 3 objects, 0 plan arrows, 1 debug' in text
     assert 'Labels: apple, toy\\_car\\*' in text   # names are data: markdown escaped
+
+
+def test_the_preference_panel_says_what_the_robot_understood():
+    from planner_pkg.core.language.rules import in_force, preference_rules_of
+    from planner_pkg.core.types import Preference
+
+    history = ['Put toys in the box and books on the shelf.', 'Actually, books in the box.',
+               'Everything else goes under the bed.', 'The cup goes where the books go.']
+    preference = Preference(' '.join(history), revision=3, history=history)
+    rules = in_force(preference_rules_of(preference, ['box', 'shelf', 'bed']))
+    model = ConsoleModel(clock=iter(range(1000)).__next__)
+    model.see_preference(PreferenceInfo(3, 'merged', 'feedback', tuple(history), tuple(rules)))
+    text = preference_markdown(model)
+    assert 'Understood (the rules in force):' in text
+    assert '- toys -> box (from revision 0)' in text
+    assert '- books -> box (from revision 1)' in text
+    assert 'books -> shelf' not in text       # overridden by revision 1
+    assert '- everything else -> under bed (from revision 2)' in text
+    assert '- cup -> where the books go (from revision 3)' in text

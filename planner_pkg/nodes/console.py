@@ -3,14 +3,14 @@
 It serves one page (viser's own client, no internet needed) at `http://<host>:<port>`: the 3D
 scene (the Panda from `robot_description` driven by `joint_states`; receptacles, objects,
 labels and plan arrows from `scene_markers`), and panels for the plan with each step's state,
-the preference (the original summary and the accepted updates), planner status, a timeline of
-requests and gate verdicts, what the 3D scene drew, and the camera image (`camera/image`, at
-most `camera_rate` Hz; hidden when none comes). A request typed into the box goes, on Send,
-through the gate's `submit_request` service, so the page shows that very request's verdict,
-reason and new plan revision with its diff. Before the service is up the request is held;
-if only `user_feedback` has a reader for a while (a gate without the service), it goes there
-and the page says so.
-The console holds no state of its own: restart it and it catches up from the latched topics.
+the preference (the original summary, the accepted updates and the rules understood from
+them), planner status, a timeline of requests and gate verdicts, what the 3D scene drew, and
+the camera image (`camera/image`, at most `camera_rate` Hz; hidden when none comes). A
+request typed into the box goes, on Send, through the gate's `submit_request` service, so the
+page shows that very request's verdict, reason and new plan revision with its diff. Before
+the service is up the request is held; if only `user_feedback` has a reader for a while (a
+gate without the service), it goes there and the page says so. The console holds no state
+of its own: restart it and it catches up from the latched topics.
 """
 
 from __future__ import annotations
@@ -52,7 +52,7 @@ from planner_pkg.nodes.common import (
     run_node,
 )
 from planner_pkg.nodes.console_scene import CameraPanel, MarkerView, RobotView
-from planner_pkg.nodes.conversions import locations_from_msg, steps_of
+from planner_pkg.nodes.conversions import locations_from_msg, preference_from_msg, steps_of
 from planner_pkg.nodes.parameters import ParamSpec, declare_parameters
 from planner_pkg.runtime.console_model import (
     ConsoleModel,
@@ -210,8 +210,9 @@ class ConsoleNode(Node):
         self._dirty.set()
 
     def _on_preference(self, msg: PreferenceMsg) -> None:
+        rules = tuple(r for r in preference_from_msg(msg).rules if r.in_force)
         self.model.see_preference(PreferenceInfo(int(msg.revision), msg.text, msg.source,
-                                                 tuple(msg.history)))
+                                                 tuple(msg.history), rules))
         self._dirty.set()
 
     def _on_status(self, msg: PlannerStatus) -> None:

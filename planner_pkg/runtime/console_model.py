@@ -14,6 +14,7 @@ import threading
 import time
 from typing import Callable, Dict, List, Optional, Tuple
 
+from planner_pkg.core.types import PreferenceRule
 from planner_pkg.runtime.plan_diff import Step, diff_plans, format_diff
 
 # Step states, as the plan panel shows them.
@@ -75,12 +76,16 @@ class Verdict:
 
 @dataclass(frozen=True)
 class PreferenceInfo:
-    """One `/preference` revision: the merged text and the accepted texts, oldest first."""
+    """One `/preference` revision: merged text, accepted texts (oldest first), rules in force.
+
+    The rules are those the gate read from the texts and no later request overrode.
+    """
 
     revision: int
     text: str
     source: str = ''
     history: Tuple[str, ...] = ()
+    rules: Tuple[PreferenceRule, ...] = ()
 
 
 @dataclass(frozen=True)

@@ -6,12 +6,14 @@ from collections import Counter
 from dataclasses import dataclass, field
 from typing import Dict, List, Tuple
 
+from planner_pkg.core.types import PreferenceRule
 from planner_pkg.runtime.console_model import (
     MARKS,
     SUPERSEDED,
     TIMELINE_ROWS,
     ConsoleModel,
     Request,
+    escape,
     shown,
 )
 
@@ -94,7 +96,25 @@ def preference_markdown(model: ConsoleModel) -> str:
             lines += [f'{i}. "{shown(text, 400)}"' for i, text in enumerate(history[1:], 1)]
         else:
             lines += ['', 'No accepted updates yet.']
+        if pref.rules:
+            lines += ['', 'Understood (the rules in force):']
+            lines += [f'- {escape(rule_line(rule))}' for rule in pref.rules]
         return '\n'.join(lines)
+
+
+def rule_line(rule: PreferenceRule) -> str:
+    """Return one rule as a person reads it: "toys -> shelf (from revision 1)"."""
+    items = ' and '.join(rule.items) or rule.category
+    if rule.scope == 'swap':
+        pair = ' and '.join(rule.receptacles) or items
+        what = f'swap {pair}'
+    else:
+        scope = {'else': 'everything else', 'other': f'other {items}',
+                 'non': f'anything but {items}'}.get(rule.scope, items)
+        place = rule.receptacle or f'where the {rule.like} go'
+        relation = '' if rule.relation == 'at' else f'{rule.relation} '
+        what = f'{scope} {"not " if rule.negated else ""}-> {relation}{place}'
+    return f'{what} (from revision {rule.revision})'
 
 
 def status_markdown(model: ConsoleModel) -> str:
