@@ -324,3 +324,20 @@ def test_an_emoji_after_a_word_that_needs_its_noun_ends_no_clause():
 ])
 def test_self_repairs_with_actually_and_discourse(text, scene, expected):
     assert normalize(text, scene).text == expected
+
+
+@pytest.mark.parametrize('text, scene, expected', [
+    # a sign-off after the last receptacle goes; a lone "please" stays
+    ('the scarves go in the hall basket, cheers you are a legend', ['hall basket'],
+     'the scarves go in the hall basket'),
+    ('the scarves go in the hall basket, please', ['hall basket'],
+     'the scarves go in the hall basket, please'),
+    # one-letter abbreviations next to each other and at the end of a question
+    ('scarves hall basket k? u r great', ['hall basket'], 'scarves -> hall basket?'),
+    # a topic shift opening a clause is discourse, whatever follows it
+    ('btw scarves in the hall basket', ['hall basket'], 'scarves in the hall basket'),
+    # a star or a clock is a reaction, an arrow a placement
+    ('scarves in the hall basket ⭐⏰', ['hall basket'], 'scarves in the hall basket'),
+])
+def test_chat_sign_offs_and_symbols(text, scene, expected):
+    assert normalize(text, scene).text == expected

@@ -665,6 +665,8 @@ fillers: [
 
 # ============================================================ speech and chat (front end)
 # Chat abbreviations, expanded before anything else ("n" -> "and").
+# English words of one letter (a one-letter abbreviation may stand next to them)
+one_letter_words: [a, i]
 abbreviations:
   n: and
   "&": and

@@ -27,12 +27,16 @@ from planner_pkg.core.language.scene_names import scene_synonyms
 __all__ = ['Normalized', 'normalize', 'Rewrite']
 
 _EMOTICON = re.compile(r'(?<!\w)(?:[:;=]-?[()dDpP/\\|]+|<3|\^\^)(?!\w)')
-_SYMBOL = re.compile('[\U0001F000-\U0001FAFF\u2600-\u27BF\uFE0F\u200D]')
+# Emoji and pictographs (the emoji blocks, misc symbols and dingbats, misc technical such as
+# the clocks, and the stars and squares of misc symbols and arrows); not the arrows of U+2190
+# ("dishes → sink" is a placement).
+_SYMBOL = re.compile('[\U0001F000-\U0001FAFF\u2600-\u27BF\u2300-\u23FF\u2B00-\u2BFF'
+                     '\uFE0F\u200D]')
 _TOKEN = re.compile(r"->|[A-Za-z0-9]+(?:'[A-Za-z]+)*|[^\sA-Za-z0-9]")
 _WORD_SETS = ('to_before', 'reactions', 'hesitations', 'clause_openers', 'placement_verbs',
               'receiving_verbs', 'aside_openers', 'target_prepositions',
               'social_words', 'receptacle_nouns', 'place_modifiers', 'scope_words',
-              'topic_shifts')
+              'topic_shifts', 'one_letter_words')
 
 
 @dataclass(frozen=True)
@@ -165,12 +169,19 @@ def _between_words(tokens: Sequence[Token], i: int) -> bool:
     Before it may also be a number or a clause break ("shelf 1 n fruit", "..., n the bowls");
     not inside a compound ("u-shaped") nor among other letters ("vitamin b and c").
     """
-    if not 0 < i < len(tokens) - 1:
+    if not 0 < i < len(tokens):
         return False
-    before, after = tokens[i - 1][0], tokens[i + 1][0]
-    opens = (before.isalpha() and len(before) > 1) or before.isdigit() or before in ',;.'
-    return (opens and after.isalpha() and len(after) > 1 and tokens[i - 1][1] != ''
-            and tokens[i][1] != '')
+    table = words()['abbreviations']
+    before = tokens[i - 1][0]
+    after = tokens[i + 1][0] if i + 1 < len(tokens) else ''
+    opens = (before.isalpha() and (len(before) > 1 or before.lower() in table)) \
+        or before.isdigit() or before in ',;.'
+    # after: a word, another one-letter abbreviation ("u r the best") or the end ("... k?")
+    closes = (after.isalpha() and (len(after) > 1 or after.lower() in table
+                                   or after.lower() in words()['one_letter_words'])) \
+        or after in ('', '?', '!', '.', ',')
+    return opens and closes and tokens[i - 1][1] != '' and (tokens[i][1] != '' or after in (
+        '', '?', '!', '.', ','))
 
 
 def _reactions(tokens: List[Token], out: Normalized, _vocabulary) -> List[Token]:
@@ -261,6 +272,7 @@ def _tidy(text: str) -> str:
     text = re.sub(r'([,;:])(\s*[,;:])+', r'\1', text)
     text = re.sub(r'^[\s,.;:!?]+', '', text)
     text = re.sub(r'[\s,;:]+([.!?])', r'\1', text)
+    text = re.sub(r'[\s,;:]+$', '', text)
     return re.sub(r'\s{2,}', ' ', text).strip()
 
 

@@ -84,6 +84,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     where_references(edit, out, mentions)
     subordinate_asides(edit, out, mentions)
     _parentheticals(edit, out, mentions)
+    _sign_offs(edit, out, mentions)
     _chit_chat(edit, out, mentions)
     telegraphic(edit, out, mentions)
     return edit.text()
@@ -150,6 +151,9 @@ def _clause_openers(edit: _Edit, out: Normalized) -> None:
     openers = words()['clause_openers'] | words()['topic_shifts']
     for k in edit.words():
         if doc[k].lower_ not in openers or not _opens_clause(edit, k):
+            continue
+        if doc[k].lower_ in words()['topic_shifts']:   # "btw the cups ...", "anyway cups ..."
+            out.rewrites.append(Rewrite('filler', edit.drop(k, k + 1)))
             continue
         nxt = next((j for j in range(k + 1, len(doc)) if edit.alive[j]), None)
         if nxt is None:
@@ -313,6 +317,22 @@ def _parentheticals(edit: _Edit, out: Normalized,
             if not _asks(edit, span, mentions) and _has_verb(edit, span) and not any(
                     span[0] <= s < span[1] for s, _ in mentions):
                 out.rewrites.append(Rewrite('chit_chat', edit.drop(*span)))
+
+
+def _sign_offs(edit: _Edit, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:
+    """Drop a sign-off after a sentence's last receptacle ("..., thanks you are the best").
+
+    It is two or more words, each a social word or a form of "be"; one "please" stays.
+    """
+    social = words()['social_words']
+    for start, end in edit.sentences:
+        ends = [e for s, e in mentions if start <= s < end and edit.alive[s]]
+        if not ends:
+            continue
+        tail = edit.words(max(ends), end)
+        if len(tail) >= 2 and all(edit.doc[k].lower_ in social or edit.lemma[k] == 'be'
+                                  for k in tail):
+            out.rewrites.append(Rewrite('chit_chat', edit.drop(tail[0], tail[-1] + 1)))
 
 
 def _chit_chat(edit: _Edit, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:

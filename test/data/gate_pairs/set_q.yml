@@ -61,6 +61,8 @@
 #   All 12 misses are same pairs called new (synonym 7: written 1, polite 1, spoken 2, chat 3;
 #   filler 3: polite 1, chat 2; paraphrase 1: spoken; restatement 1: spoken).
 #   This is the honest estimate. The set is frozen.
+# Second run, after a round of chat sign-offs read off sets N and O (not this set): 0.818,
+# unchanged (chat 0.77, spoken 0.82). Renamed set_q.yml by the lead with its floors.
 # Format: planner_pkg.core.data.load_pairs (same: true means b only rephrases a); each pair
 # has a kind (what differs) and a style (how it is worded; see README.md).
 - a: Put the felt-tip pens in the crayon pot.
