@@ -9,9 +9,17 @@ placement verbs in all their forms, filler and discourse words: what `items`, `m
 from __future__ import annotations
 
 from planner_pkg.core.language.lexicon import lexicon_data
-from planner_pkg.core.language.words import FRONT, RELATIONS  # noqa: F401 (one table)
+from planner_pkg.core.language.words import (  # noqa: F401
+    DETERMINERS,
+    FRONT,
+    NEGATIONS,
+    PRO_FORMS,
+    RELATIONS,
+)
 from planner_pkg.gate.text import stem
 
+# DETERMINERS, FRONT, PRO_FORMS and RELATIONS (imported above) are the shared reader's own
+# tables, so the two readers cannot disagree on them.
 _CLASSES = lexicon_data()['gate_reader']
 
 CLAUSE_PUNCT = frozenset(_CLASSES['clause_punct'])
@@ -19,10 +27,7 @@ CLAUSE_WORDS = frozenset(_CLASSES['clause_words'])
 MULTI_PREPS = tuple(tuple(phrase) for phrase in _CLASSES['multi_preps'])
 SINGLE_PREPS = frozenset(_CLASSES['single_preps'])
 NEG_PREPS = frozenset(tuple(phrase) for phrase in _CLASSES['neg_preps'])
-NEG_WORDS = frozenset(lexicon_data()['negations']) | frozenset(
-    lexicon_data()['negative_pronouns'])
-DETERMINERS = frozenset(lexicon_data()['determiners'])
-PRO_FORMS = frozenset(lexicon_data()['pro_forms'])
+NEG_WORDS = NEGATIONS | frozenset(lexicon_data()['negative_pronouns'])
 PRONOUNS = frozenset(_CLASSES['pronouns'])
 RELATIVE = frozenset(_CLASSES['relative'])
 VERBS = frozenset(_CLASSES['verbs'])

@@ -17,8 +17,8 @@ from planner_pkg.core.language.parse import parse, preference_rules, reading_of
 from planner_pkg.core.language.words import name_tokens
 from planner_pkg.core.types import Preference, PreferenceRule
 
-__all__ = ['history_rules', 'in_force', 'preference_rules_of', 'readings_from_rules',
-           'rules_of']
+__all__ = ['accepted_texts', 'history_rules', 'in_force', 'preference_rules_of',
+           'readings_from_rules', 'rules_of']
 
 
 def rules_of(text: str, revision: int, receptacles: Sequence[str] = (),
@@ -40,12 +40,22 @@ def history_rules(history: Sequence[str], receptacles: Sequence[str] = (),
     return _mark_overridden(rules)
 
 
+def accepted_texts(preference: Preference) -> List[str]:
+    """Return the accepted texts of `preference`, oldest first (its text alone if no history)."""
+    return list(preference.history) or ([preference.text] if preference.text else [])
+
+
+def _first_revision(preference: Preference, history: Sequence[str]) -> int:
+    """Return the revision at which `history[0]` was accepted."""
+    return max(0, preference.revision - len(history) + 1)
+
+
 def preference_rules_of(preference: Preference, receptacles: Sequence[str] = (),
                         objects: Sequence[str] = ()) -> List[PreferenceRule]:
     """Return the rules of `preference`'s history, at the revisions its texts were accepted."""
-    history = list(preference.history) or ([preference.text] if preference.text else [])
-    first = max(0, preference.revision - len(history) + 1)
-    return history_rules(history, receptacles, objects, first_revision=first)
+    history = accepted_texts(preference)
+    return history_rules(history, receptacles, objects,
+                         first_revision=_first_revision(preference, history))
 
 
 def in_force(rules: Sequence[PreferenceRule]) -> List[PreferenceRule]:
@@ -86,10 +96,10 @@ def readings_from_rules(preference: Preference, receptacles: Sequence[str]
     older reader gave none) from the text at its revision, grounded to this scene's names;
     otherwise (no rules yet, another scene, another history) the caller reads the texts.
     """
-    history = list(preference.history) or ([preference.text] if preference.text else [])
+    history = accepted_texts(preference)
     if not preference.rules or not history:
         return None
-    first = preference.revision - len(history) + 1
+    first = _first_revision(preference, history)
     by_text: Dict[int, List[PreferenceRule]] = {}
     known = set(receptacles)
     for rule in preference.rules:

@@ -28,7 +28,7 @@ import numpy as np
 from planner_pkg.core.errors import check_cancel
 from planner_pkg.core.language.clauses import Reading
 from planner_pkg.core.language.parse import ParsedRequest, parse
-from planner_pkg.core.language.rules import readings_from_rules
+from planner_pkg.core.language.rules import accepted_texts, readings_from_rules
 from planner_pkg.core.language.vocabulary import load_vocabulary
 from planner_pkg.core.offline.attributes import strip_poles
 from planner_pkg.core.offline.concepts import category_members, sibling_members
@@ -74,15 +74,17 @@ class OfflinePlanner:
         objects = [o for o in scene.objects if o not in placed]
         if len(objects) != len(scene.objects):
             diagnostics.add('dropped_duplicate', 'objects already placed were not planned again')
-        if readings_from_rules(preference, receptacles) is not None:
+        planned = list(dict.fromkeys(objects + list(placed)))
+        readings, parsed = _read(preference, receptacles, planned)
+        if parsed is None:
             diagnostics.add('rules_carried', f'planned from the {len(preference.rules)} rules '
                             'read at the gate (/preference), the texts not read again')
-        for parsed in _parsed(preference, receptacles, objects + list(placed)):
-            for rewrite in parsed.rewrites:
+        for request in parsed or ():
+            for rewrite in request.rewrites:
                 diagnostics.add(f'read_{rewrite.kind}', f'{rewrite.before!r} -> '
-                                f'{rewrite.after!r} in {parsed.text!r}')
-        choice = self.assign(objects + list(placed), receptacles, preference, cancel,
-                             avoid=scene.avoid)
+                                f'{rewrite.after!r} in {request.text!r}')
+        choice = self._assign(planned, receptacles, preference, readings, cancel,
+                              avoid=scene.avoid)
         for obj, rec in scene.avoid:
             if obj in choice:
                 diagnostics.add('avoided', f'"{obj}" not to "{rec}": "{choice[obj]}" instead')
@@ -102,13 +104,18 @@ class OfflinePlanner:
         among the others (when there is another).
         """
         objects = list(dict.fromkeys(objects))
+        readings, _ = _read(preference, receptacles, objects)
+        return self._assign(objects, receptacles, preference, readings, cancel, avoid)
+
+    def _assign(self, objects: Sequence[str], receptacles: Sequence[str],
+                preference: Preference, readings: Sequence[Reading],
+                cancel: Optional[threading.Event] = None,
+                avoid: Sequence[Tuple[str, str]] = ()) -> Dict[str, str]:
+        """Return `assign`'s answer from the readings of the preference's texts."""
         if not objects:
             return {}
         if not receptacles:
             raise ValueError('the scene has no receptacles')
-        readings = readings_from_rules(preference, receptacles) or [
-            parsed.reading(k)
-            for k, parsed in enumerate(_parsed(preference, receptacles, objects))]
         examples = [e for e in preference.examples if e.receptacle in receptacles]
         check_cancel(cancel)
         ctx = self._embed(objects, receptacles, readings, examples)
@@ -180,10 +187,14 @@ def _next_best(row: int, receptacles: Sequence[str], scores, banned) -> str:
     return allowed[0] if allowed else receptacles[int(order[0])]
 
 
-def _parsed(preference: Preference, receptacles: Sequence[str],
-            objects: Sequence[str]) -> List[ParsedRequest]:
-    """Return the preference texts as the language layer reads them (when no rules came)."""
-    if readings_from_rules(preference, receptacles) is not None:
-        return []
-    history = list(preference.history) or ([preference.text] if preference.text else [])
-    return [parse(text, receptacles, objects) for text in history]
+def _read(preference: Preference, receptacles: Sequence[str], objects: Sequence[str]
+          ) -> Tuple[List[Reading], Optional[List[ParsedRequest]]]:
+    """Return a `Reading` per accepted text, and the parses when the texts were read here.
+
+    The parses are None when the rules the gate carried fit (`readings_from_rules`).
+    """
+    carried = readings_from_rules(preference, receptacles)
+    if carried is not None:
+        return carried, None
+    parsed = [parse(text, receptacles, objects) for text in accepted_texts(preference)]
+    return [request.reading(k) for k, request in enumerate(parsed)], parsed
