@@ -174,14 +174,13 @@ def _between_words(tokens: Sequence[Token], i: int) -> bool:
     table = words()['abbreviations']
     before = tokens[i - 1][0]
     after = tokens[i + 1][0] if i + 1 < len(tokens) else ''
+    ends = after in ('', '?', '!', '.', ',')   # "... k?", "u r, ..."
     opens = (before.isalpha() and (len(before) > 1 or before.lower() in table)) \
         or before.isdigit() or before in ',;.'
-    # after: a word, another one-letter abbreviation ("u r the best") or the end ("... k?")
-    closes = (after.isalpha() and (len(after) > 1 or after.lower() in table
-                                   or after.lower() in words()['one_letter_words'])) \
-        or after in ('', '?', '!', '.', ',')
-    return opens and closes and tokens[i - 1][1] != '' and (tokens[i][1] != '' or after in (
-        '', '?', '!', '.', ','))
+    # after: a word, another one-letter abbreviation ("u r the best") or the end
+    closes = ends or (after.isalpha() and (len(after) > 1 or after.lower() in table
+                                           or after.lower() in words()['one_letter_words']))
+    return opens and closes and tokens[i - 1][1] != '' and (tokens[i][1] != '' or ends)
 
 
 def _reactions(tokens: List[Token], out: Normalized, _vocabulary) -> List[Token]:

@@ -136,11 +136,11 @@ def _swap(reading: Reading, old_rules: Sequence[Rule], choice: Dict[str, str],
     receptacles.
     """
     pair = list(dict.fromkeys(reading.swap_receptacles))
-    if len(pair) < 2 and len(reading.swap_items) == 2:
-        return _swap_groups(reading.swap_items, old_rules, choice, ctx)
-    if len(pair) < 2 and named_only:
-        return choice
     if len(pair) < 2:
+        if len(reading.swap_items) == 2:
+            return _swap_groups(reading.swap_items, old_rules, choice, ctx)
+        if named_only:
+            return choice
         pair = list(dict.fromkeys(r.receptacle for r in old_rules if not r.negative))
     if len(pair) != 2:
         return choice
