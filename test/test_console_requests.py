@@ -95,3 +95,41 @@ def test_a_gate_with_only_the_topic_gets_the_held_request_there(context, viser_s
         executor.shutdown()
         old_gate.destroy_node()
         console.destroy_node()
+
+
+def test_requests_held_for_the_gate_keep_their_order(context, viser_server):
+    from planner_pkg.nodes.console import ConsoleNode
+
+    console = ConsoleNode(server=viser_server, context=context)
+    executor = SingleThreadedExecutor(context=context)
+    gate = None
+    try:
+        executor.add_node(console)
+        first = console.send_request('Put the mugs in the cupboard.')
+        asked = []
+
+        def answer(req, response):
+            asked.append(req.text)
+            response.decision, response.reason, response.request_id = 'new', 'x', req.text
+            return response
+
+        gate = Node('late_gate', context=context)
+        gate.create_service(SubmitRequest, SERVICE_SUBMIT, answer)
+        executor.add_node(gate)
+        # Discovery needs no spinning: wait for the service without running the console's
+        # timer, so the first request is still held when the second is sent.
+        deadline = time.monotonic() + 30.0
+        while not console.submit.service_is_ready():
+            assert time.monotonic() < deadline, 'the service did not appear in 30 s'
+            time.sleep(0.05)
+        assert console.model.requests[first - 1].route == 'held'
+        second = console.send_request('Put the plates in the rack.')
+        assert console.model.requests[second - 1].route == 'held'
+        spin_until(executor, lambda: all(console.model.requests[t - 1].verdict
+                                         for t in (first, second)), what='both answers')
+        assert asked == ['Put the mugs in the cupboard.', 'Put the plates in the rack.']
+    finally:
+        executor.shutdown()
+        if gate is not None:
+            gate.destroy_node()
+        console.destroy_node()

@@ -277,7 +277,9 @@ class ConsoleNode(Node):
         Without the gate's service the request is held and sent as soon as it comes up (on
         `user_feedback` if only that comes), or fails visibly after `request_timeout`.
         """
-        route = self._route()
+        with self._lock:
+            waiting = bool(self._held)
+        route = '' if waiting else self._route()   # after those already held, in order
         request = self.model.submit(text, route or 'held')
         if route:
             self._dispatch(request.ticket, text, route)
