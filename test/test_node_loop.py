@@ -96,7 +96,9 @@ def test_feedback_mid_task_finishes_step_then_follows_new_plan(graph):
     rec, world, spin_until = graph['recorder'], graph['world'], graph['spin_until']
     assert spin_until(lambda: len(rec.done) >= 1, 10)
     rec.feedback.publish(String(data='toy -> shelf'))
-    assert spin_until(lambda: len(rec.plans) >= 2, 10)
+    # The plan and the decision come on two topics: wait for both, not for whichever the
+    # executor happens to hand over first.
+    assert spin_until(lambda: len(rec.plans) >= 2 and rec.decisions, 10)
     assert rec.decisions[-1].decision == 'new'
     assert rec.plans[-1].preference_revision == 1
     assert spin_until(lambda: all(world.where(o) for o in OBJECTS)
