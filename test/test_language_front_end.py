@@ -321,6 +321,14 @@ def test_an_emoji_after_a_word_that_needs_its_noun_ends_no_clause():
     # a repair that is a whole clause is not aligned with a word before it
     ('the keys go in the bowl i mean yeah just leave them', ['bowl'],
      'the keys go in the bowl yeah just leave them'),
+    # a repair that is a whole noun phrase restates the whole earlier one, modifiers too,
+    # spoken or typed with a star; a one-word repair restates one word
+    ('the coats go in the front closet i mean hall cupboard', [],
+     'the coats go in the hall cupboard'),
+    ('umbrellas in the porch bin pls *garden shed', ['porch bin', 'garden shed'],
+     'umbrellas in the garden shed'),
+    ('the coats go in the front closet i mean cupboard', [],
+     'the coats go in the front cupboard'),
 ])
 def test_self_repairs_with_actually_and_discourse(text, scene, expected):
     assert normalize(text, scene).text == expected

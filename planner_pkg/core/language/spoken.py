@@ -8,17 +8,9 @@ from __future__ import annotations
 
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
-from planner_pkg.core.language.normalize import Normalized, Rewrite, _match_at, words
+from planner_pkg.core.language.normalize import Normalized, Rewrite, words
 
-# Parts of speech a repair may restate: "the left no wait the right drawer" (DET), "on the
-# shelf sorry in the box" (ADP), "cups i mean mugs" (NOUN), "top no bottom shelf" (ADJ).
-_ALIGNABLE = {'DET', 'ADP', 'NOUN', 'PROPN', 'ADJ', 'NUM', 'VERB', 'PRON', 'ADV'}
 _NOUNISH = {'NOUN', 'PROPN'}
-# Words a phrase repair starts with ("... actually yeah the hooks", "... no wait on the rack").
-_PHRASE_STARTS = {'DET', 'ADP', 'NOUN', 'PROPN', 'ADJ', 'NUM'}
-# A bare "no" repairs only right after a finished phrase: "bin one no bin two".
-_PHRASE_ENDS = {'NOUN', 'PROPN', 'NUM', 'ADJ'}
-_CONTENT = {'NOUN', 'PROPN', 'ADJ', 'NUM'}
 _CLAUSAL = {'ccomp', 'advcl', 'conj', 'parataxis', 'dep', 'csubj', 'xcomp', 'punct', 'cc'}
 # Parts of speech that make a run of words a sentence rather than a list of names.
 _PLACE_PREPS = {'in', 'into', 'on', 'onto', 'inside', 'under', 'beside', 'behind', 'by', 'to',
@@ -71,11 +63,12 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
         subordinate_asides,
         where_references,
     )
+    from planner_pkg.core.language.repairs import self_repairs
     from planner_pkg.core.language.telegraphic import telegraphic
 
     edit = _Edit(doc)
     mentions = _receptacle_mentions(edit, receptacles)
-    _self_repairs(edit, out)
+    self_repairs(edit, out)
     not_corrections(edit, out)
     _clause_openers(edit, out)
     _tag_questions(edit, out)
@@ -88,58 +81,6 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     _chit_chat(edit, out, mentions)
     telegraphic(edit, out, mentions)
     return edit.text()
-
-
-# ------------------------------------------------------------------ self-repairs
-
-
-def _self_repairs(edit: _Edit, out: Normalized) -> None:
-    """In "X <marker> Y" drop the part of X that Y restates, and the marker."""
-    doc = edit.doc
-    i = 0
-    while i < len(doc):
-        marker = _match_at(edit.lower, i, words()['marker_tokens']) if edit.alive[i] else ()
-        bare_no = not marker and edit.alive[i] and doc[i].lower_ == 'no' and i > 0 and \
-            doc[i - 1].pos_ in _PHRASE_ENDS
-        if not marker and not bare_no:
-            i += 1
-            continue
-        marker = marker or ('no',)
-        end = i + len(marker)
-        start, stop = next(span for span in edit.sentences if span[0] <= i < span[1])
-        after = edit.words(end, stop)
-        before = edit.words(start, i)
-        # a phrase repair starts at its first word past discourse ("actually yeah the
-        # hooks"); a clause ("i mean yeah swap those two") is not aligned word by word
-        opening = words()['clause_openers'] | words()['hesitations']
-        first = next((k for k in after if doc[k].lower_ not in opening), None) \
-            if after else None
-        if first is None or doc[first].pos_ not in _PHRASE_STARTS:
-            first = after[0] if after else None
-        start = _reparandum(doc, before, first) if before and after else None
-        if start is None and bare_no:
-            pass  # "put no toys on the bed": a negation, not a repair
-        elif start is None and len(marker) == 1 and doc[i].pos_ == 'ADV':
-            pass  # "Actually, put ...": an adverb of the sentence when it repairs nothing
-        elif start is None:
-            out.rewrites.append(Rewrite('filler', edit.drop(i, end)))
-        else:
-            dropped = edit.drop(start, first)
-            out.rewrites.append(Rewrite('self_repair', dropped, doc[first].text))
-        i = end
-
-
-def _reparandum(doc: Any, before: Sequence[int], repair: int) -> Optional[int]:
-    """Return where the restated part starts: the last earlier word of the repair's kind."""
-    first = doc[repair]
-    for k in reversed(before):
-        token = doc[k]
-        if token.lower_ == first.lower_:
-            return k
-        same = token.pos_ == first.pos_ or {token.pos_, first.pos_} <= _NOUNISH
-        if same and first.pos_ in _ALIGNABLE:
-            return k
-    return None
 
 
 # ------------------------------------------------------------------ openers and tags
