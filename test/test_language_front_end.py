@@ -252,6 +252,26 @@ def test_where_the_y_go_is_a_reference_to_their_place(text, expected):
     assert 'reference' in out.kinds
 
 
+@pytest.mark.parametrize('text, expected', [
+    # a receptacle right after the things of a reference is the place asked for
+    ('the hats go same place as the scarves the hall basket',
+     'the hats go in the hall basket'),
+    ('put the hats where the scarves go on the coat rack', 'put the hats on the coat rack'),
+    ('put the hats on the same shelf as the scarves um the hall basket',
+     'put the hats on the hall basket'),
+    # with no receptacle after its things, another clause or a comma between (a list of
+    # placements, perhaps), the reference stays
+    ('put the hats in the same place as the scarves, the gloves on the coat rack',
+     'put the hats in the same place as the scarves, the gloves on the coat rack'),
+    ('put the hats in the same place as the scarves', 'put the hats in the same place as the '
+     'scarves'),
+    ('put the hats in the same place as the scarves and the gloves on the coat rack',
+     'put the hats in the same place as the scarves and the gloves on the coat rack'),
+])
+def test_a_reference_followed_by_the_receptacle_it_means_is_that_receptacle(text, expected):
+    assert normalize(text, ('hall basket', 'coat rack')).text == expected
+
+
 @pytest.mark.parametrize('text', [
     'put the forks in the drawer where the spoons go',   # describes the drawer named
     'i know where the cups go',                          # no placing verb before it

@@ -16,8 +16,8 @@ from typing import Any, Optional, Sequence, Tuple
 from planner_pkg.core.language.lexicon import lexicon_data
 from planner_pkg.core.language.normalize import Normalized, Rewrite, words
 
-__all__ = ['not_corrections', 'receptacle_subjects', 'subordinate_asides',
-           'where_references']
+__all__ = ['named_references', 'not_corrections', 'receptacle_subjects',
+           'subordinate_asides', 'where_references']
 
 _BREAKS = {',', ';', '.', '!', '?', 'and', 'then', 'but', 'while'}
 PRO_FORMS = frozenset(lexicon_data()['pro_forms'])
@@ -204,6 +204,79 @@ def where_references(edit: Any, out: Normalized,
         edit.drop(verb, verb + 1)
         things = ' '.join(doc[j].text for j in range(k + 1, verb) if edit.alive[j])
         out.rewrites.append(Rewrite('reference', said, f'in the same place as {things}'))
+
+
+def named_references(edit: Any, out: Normalized,
+                     mentions: Sequence[Tuple[int, int]]) -> None:
+    """Drop a reference back that the request resolves itself, keeping the place it names.
+
+    "the cord goes same place as the lights, the storage bench" and "put the bowls where the
+    plates go in the cabinet" name the place twice: by the things already there and by a
+    receptacle right after them. The receptacle is what the request asks for, so the
+    reference goes ("the cord goes in the storage bench"); a reference with no receptacle
+    right after its things stays, for the readers to resolve against the preference.
+    """
+    doc = edit.doc
+    starts = {s for s, _ in mentions}
+    places = words()['target_prepositions']
+    for k in range(len(doc)):
+        found = _reference_at(edit, k)
+        if found is None:
+            continue
+        start, after, prep = found
+        live = [j for j in range(after, len(doc)) if edit.alive[j]]
+        target = next((j for j in live if j in starts), None)
+        if target is None:
+            continue
+        between = [j for j in live if j < target]
+        while between and (edit.lower[between[-1]] in places or doc[between[-1]].pos_ == 'DET'):
+            between.pop()
+        if not between or not all(_names_things(edit, j) for j in between) or not any(
+                doc[j].pos_ in {'NOUN', 'PROPN'} for j in between):
+            continue
+        said = ' '.join(doc[j].text for j in range(start, target) if edit.alive[j])
+        has_prep = any(edit.lower[j] in places for j in live if between[-1] < j < target)
+        edit.drop(start, between[-1] + 1)
+        edit.replace.pop(start, None)
+        if not has_prep:
+            edit.insert_before[next(j for j in live if j > between[-1])] = prep
+        out.rewrites.append(Rewrite('reference', said, doc[target:target + 1].text))
+
+
+def _reference_at(edit: Any, k: int) -> Optional[Tuple[int, int, str]]:
+    """Return (start, first word after, preposition) of a reference back starting at `k`."""
+    if not edit.alive[k]:
+        return None
+    replaced = edit.replace.get(k, '')
+    if replaced.endswith('same place as'):      # a "where the Y go" already rewritten
+        return k, k + 1, replaced.split()[0]
+    if edit.lower[k] != 'same':
+        return None
+    ahead = [j for j in range(k + 1, min(k + 4, len(edit.doc))) if edit.alive[j]]
+    as_at = next((j for j in ahead if edit.lower[j] == 'as'), None)
+    if as_at is None:
+        return None
+    start, prep = k, 'in'
+    back = [j for j in range(k) if edit.alive[j]]
+    if back and edit.doc[back[-1]].pos_ == 'DET':
+        start = back.pop()
+    if back and edit.lower[back[-1]] in words()['target_prepositions']:
+        start = back.pop()
+        prep = edit.lower[start]
+    return start, as_at + 1, prep
+
+
+def _names_things(edit: Any, j: int) -> bool:
+    """Return True for a word of the things a reference names ("the string lights go").
+
+    Any word but a clause break, a pronoun, an adverb or a preposition (the tagger often
+    reads a plural noun as a verb); hesitations and discourse words are skipped over.
+    """
+    token, lower = edit.doc[j], edit.lower[j]
+    if lower in words()['hesitations'] | words()['clause_openers']:
+        return True
+    return lower not in _BREAKS and not token.is_punct and token.pos_ not in {
+        'PRON', 'ADV', 'ADP', 'SCONJ', 'AUX', 'PART'}
 
 
 # ------------------------------------------------------------------ "..., before i get home"

@@ -58,6 +58,7 @@ class _Edit:
 def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> str:
     """Apply the parse-based steps to `doc`; record each in `out`; return the new text."""
     from planner_pkg.core.language.constructions import (
+        named_references,
         not_corrections,
         receptacle_subjects,
         subordinate_asides,
@@ -75,6 +76,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     _numbers(edit, out, receptacles)
     receptacle_subjects(edit, out, mentions)
     where_references(edit, out, mentions)
+    named_references(edit, out, mentions)
     subordinate_asides(edit, out, mentions)
     _parentheticals(edit, out, mentions)
     _sign_offs(edit, out, mentions)
