@@ -210,7 +210,7 @@ def named_references(edit: Any, out: Normalized,
                      mentions: Sequence[Tuple[int, int]]) -> None:
     """Drop a reference back that the request resolves itself, keeping the place it names.
 
-    "the cord goes same place as the lights, the storage bench" and "put the bowls where the
+    "the cord goes same place as the lights the storage bench" and "put the bowls where the
     plates go in the cabinet" name the place twice: by the things already there and by a
     receptacle right after them. The receptacle is what the request asks for, so the
     reference goes ("the cord goes in the storage bench"); a reference with no receptacle
