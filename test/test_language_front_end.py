@@ -272,6 +272,22 @@ def test_a_reference_followed_by_the_receptacle_it_means_is_that_receptacle(text
     assert normalize(text, ('hall basket', 'coat rack')).text == expected
 
 
+@pytest.mark.parametrize('text, expected', [
+    # after a receptacle, things then a place preposition start the next placement
+    ('hats on the coat rack scarves in the hall basket',
+     'hats on the coat rack, scarves in the hall basket'),
+    ('hats on the coat rack wool scarves go in the hall basket and gloves in the drawer',
+     'hats on the coat rack, wool scarves go in the hall basket and gloves in the drawer'),
+    # a verb or another word that names nothing between the two keeps one sentence
+    ('the hats on the coat rack go in the hall basket',
+     'the hats on the coat rack go in the hall basket'),
+    ('put the hats on the coat rack tonight please and gloves in the drawer',
+     'put the hats on the coat rack tonight please and gloves in the drawer'),
+])
+def test_a_run_on_list_of_placements_gets_its_commas(text, expected):
+    assert normalize(text, ('hall basket', 'coat rack', 'drawer')).text == expected
+
+
 @pytest.mark.parametrize('text', [
     'put the forks in the drawer where the spoons go',   # describes the drawer named
     'i know where the cups go',                          # no placing verb before it

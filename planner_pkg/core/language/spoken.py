@@ -65,7 +65,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
         where_references,
     )
     from planner_pkg.core.language.repairs import self_repairs
-    from planner_pkg.core.language.telegraphic import telegraphic
+    from planner_pkg.core.language.telegraphic import run_on_placements, telegraphic
 
     edit = _Edit(doc)
     mentions = _receptacle_mentions(edit, receptacles)
@@ -82,6 +82,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     _sign_offs(edit, out, mentions)
     _chit_chat(edit, out, mentions)
     telegraphic(edit, out, mentions)
+    run_on_placements(edit, out, mentions)
     return edit.text()
 
 

@@ -6,7 +6,7 @@ from typing import Any, List, Sequence, Tuple
 
 from planner_pkg.core.language.normalize import Normalized, Rewrite, words
 
-__all__ = ['parts', 'telegraphic']
+__all__ = ['parts', 'run_on_placements', 'telegraphic']
 
 # Parts of speech that make a clause a sentence, not a list.
 NOT_IN_LISTS = {'ADP', 'DET', 'AUX', 'PRON', 'ADV', 'SCONJ', 'PART'}
@@ -60,3 +60,41 @@ def telegraphic(edit: Any, out: Normalized, mentions: Sequence[Tuple[int, int]])
                     edit.replace[e - 1] = doc[e - 1].text + ','
             out.rewrites.append(Rewrite('telegraphic', doc[start:end].text,
                                         ', '.join(changed)))
+
+
+def run_on_placements(edit: Any, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:
+    """Mark where a run-on list of placements starts its next one, with a comma.
+
+    "pins in the pincushion thread on the spool rack": after a receptacle, a few words naming
+    things and then a place preposition before the next receptacle start a new placement;
+    without the comma a reader takes "pincushion thread" for one receptacle. Words that are
+    not names (a verb other than a plural the tagger read as one, "please", "and") leave the
+    sentence as it is ("the mugs on the shelf go in the sink" places the mugs once).
+    """
+    doc = edit.doc
+    places = words()['target_prepositions']
+    verbs = words()['placement_verbs']
+    spans = sorted((s, e) for s, e in mentions if edit.alive[s])
+    for (_, end), (nxt, _) in zip(spans, spans[1:]):
+        between = edit.words(end, nxt)
+        while between and doc[between[-1]].pos_ == 'DET':
+            between.pop()
+        if len(between) < 2 or edit.lower[between[-1]] not in places:
+            continue
+        things = between[:-1]
+        if edit.lemma[things[-1]] in verbs and doc[things[-1]].pos_ in {'VERB', 'AUX'}:
+            things = things[:-1]   # "... the kettle goes in ..."
+        if not things or len(things) > 4 or not all(_a_name(edit, k) for k in things) \
+                or any(doc[k].text in {',', ';', ':'} for k in range(end, things[0])):
+            continue
+        edit.replace[end - 1] = edit.replace.get(end - 1, doc[end - 1].text) + ','
+        out.rewrites.append(Rewrite('run_on', doc[end - 1:things[-1] + 1].text))
+
+
+def _a_name(edit: Any, k: int) -> bool:
+    """Return True for a word that can be part of the name of things ("baby wipes")."""
+    token = edit.doc[k]
+    if token.pos_ in {'NOUN', 'PROPN', 'ADJ', 'NUM'} or token.lower_ in words()['determiners']:
+        return True
+    # the tagger often reads a plural noun as a verb: "wipes", "lights"
+    return token.tag_ == 'VBZ' and edit.lemma[k] not in words()['placement_verbs']
