@@ -29,10 +29,10 @@ def test_every_set_has_floors_and_every_floor_a_set():
 
 
 def test_only_the_sets_of_the_open_language_work_are_under_the_goal():
-    """A set under the goal must say so (goal_met: false); today spoken K, held-out M to Q."""
+    """A set under the goal must say so (goal_met: false); today spoken K, held-out M to R."""
     under = sorted(name for name, floors in FLOORS.items() if not floors.get('goal_met', True))
     assert under == ['set_k.yml', 'set_m.yml', 'set_n.yml', 'set_o.yml', 'set_p.yml',
-                     'set_q.yml'], under
+                     'set_q.yml', 'set_r.yml'], under
 
 
 def test_floors_can_fail_and_keep_the_goals():

@@ -29,7 +29,7 @@ from planner_pkg.runtime.plan_diff import reworded
 SETS = [dataset_path('dynamic_dev')] + [
     os.path.join(REPO, 'test', 'data', f'dynamic_{name}.yml')
     for name in ('unseen2', 'unseen3', 'spoken', 'chat', 'spoken_chat_m', 'spoken_chat_n',
-                 'spoken_chat_o', 'mixed_p')]
+                 'spoken_chat_o', 'mixed_p', 'spoken_chat_r')]
 
 
 @pytest.fixture(scope='module')

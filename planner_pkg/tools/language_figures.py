@@ -27,7 +27,7 @@ from planner_pkg.evaluation.runner import run_dynamic, run_single
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DYNAMIC_SETS = ('dynamic_unseen2.yml', 'dynamic_unseen3.yml', 'dynamic_spoken.yml',
                 'dynamic_chat.yml', 'dynamic_spoken_chat_m.yml', 'dynamic_spoken_chat_n.yml',
-                'dynamic_spoken_chat_o.yml', 'dynamic_mixed_p.yml')
+                'dynamic_spoken_chat_o.yml', 'dynamic_mixed_p.yml', 'dynamic_spoken_chat_r.yml')
 
 
 def _gate_sets(repo: str) -> Dict[str, str]:

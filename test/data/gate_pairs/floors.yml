@@ -323,3 +323,25 @@ set_q.yml:
     spoken: 0.8  # 0.818 when set
     terse: 1.0
     written: 0.85  # 0.889 when set
+set_r.yml:
+  goal_met: false  # held-out written, spoken and chat: 0.818 first run (178d202) and at d696861; misses are object synonyms (7 of 9 missed), paraphrases and restatements
+  overall: 0.8  # 0.818 when set
+  beats_baseline_by: 0.3  # 0.333 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 0.8  # 0.833 when set
+    negation: 1.0
+    paraphrase: 0.65  # 0.667 when set
+    restatement: 0.65  # 0.667 when set
+    swapped_roles: 1.0
+    synonym: 0.2  # 0.222 when set
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    chat: 0.75  # 0.773 when set
+    polite: 0.8  # 0.833 when set
+    spoken: 0.8  # 0.818 when set
+    terse: 0.85  # 0.857 when set
+    written: 0.85  # 0.889 when set
