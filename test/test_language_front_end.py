@@ -201,7 +201,7 @@ def test_comparatives_fold_but_nouns_in_er_stay(word, base):
 
 @pytest.mark.parametrize('text, scene, expected', [
     ('so bin one is for the cans and bin two is for the bottles', ('bin 1', 'bin 2'),
-     'so the cans -> bin 1 and the bottles -> bin 2'),
+     'the cans -> bin 1 and the bottles -> bin 2'),
     ('crate one gets the blocks and crate two gets the toys', ('crate 1', 'crate 2'),
      'the blocks -> crate 1 and the toys -> crate 2'),
     ('the desk is where the laptop lives', ('desk', 'shelf'), 'the laptop -> desk'),
@@ -368,6 +368,46 @@ def test_an_emoji_after_a_word_that_needs_its_noun_ends_no_clause():
 ])
 def test_self_repairs_with_actually_and_discourse(text, scene, expected):
     assert normalize(text, scene).text == expected
+
+
+@pytest.mark.parametrize('text, scene, expected', [
+    # a noun phrase started again at once: the second, fuller one counts
+    ('the towels the beach towels go in the basket', ['basket'],
+     'the beach towels go in the basket'),
+    # a repair that names the earlier noun again restates from that noun phrase on
+    ('the hats go in the basket i mean the hats should go on the coat rack',
+     ['basket', 'coat rack'], 'the hats should go on the coat rack'),
+    # a placing verb's particle before the place says nothing about where
+    ('the other tools go out on the bench', ['bench', 'wall'], 'the other tools go on the bench'),
+    ('put the scarves back in the basket', ['basket'], 'put the scarves in the basket'),
+    ('put the scarves next to the basket', ['basket'], 'put the scarves next to the basket'),
+    # where the things are now is no new place
+    ('the hats go on the rack and the rest stays on its shelf', ['rack', 'top shelf'],
+     'the hats go on the rack and the rest stays'),
+    ('hats on the rack, everything else same as usual', ['rack', 'shelf'],
+     'hats on the rack, everything else'),
+    ('put the shoes in my closet', ['closet'], 'put the shoes in my closet'),
+    # "same place as" right after the things gets its preposition
+    ('the hats on the rack and the caps same place as the hats', ['rack'],
+     'the hats on the rack and the caps in the same place as the hats'),
+    # a bracketed aside bounds a telegraphic part; a chat "k" opens a message
+    ('hats on the rack, everything else shelf (the rack is new)', ['rack', 'shelf'],
+     'hats on the rack, everything else -> shelf (the rack is new)'),
+    ('k so hats rack scarves basket', ['rack', 'basket'], 'hats -> rack, scarves -> basket'),
+    # a typed arrow is a placement; a chat "n" after a question mark or a bracket is "and"
+    ('hats ➡️ rack, scarves → basket', ['rack', 'basket'], 'hats -> rack, scarves -> basket'),
+    ('hats on the rack k? n scarves in the basket', ['rack', 'basket'],
+     'hats on the rack? and scarves in the basket'),
+])
+def test_restarts_particles_unchanged_places_and_bare_references(text, scene, expected):
+    assert normalize(text, scene).text == expected
+
+
+def test_a_receptacle_noun_inside_same_as_is_the_reference_not_a_scene_receptacle():
+    from planner_pkg.core.language.parse import parse
+    clauses = parse('put the cups on the same shelf as the plates',
+                    ['top shelf', 'bottom shelf']).clauses
+    assert [(c.receptacle, c.like) for c in clauses] == [('', 'plates')]
 
 
 @pytest.mark.parametrize('text, scene, expected', [

@@ -16,8 +16,8 @@ from typing import Any, Optional, Sequence, Tuple
 from planner_pkg.core.language.lexicon import lexicon_data
 from planner_pkg.core.language.normalize import Normalized, Rewrite, words
 
-__all__ = ['named_references', 'not_corrections', 'receptacle_subjects',
-           'subordinate_asides', 'where_references']
+__all__ = ['bare_references', 'directional_particles', 'named_references', 'not_corrections',
+           'receptacle_subjects', 'subordinate_asides', 'unchanged_places', 'where_references']
 
 _BREAKS = {',', ';', '.', '!', '?', 'and', 'then', 'but', 'while'}
 PRO_FORMS = frozenset(lexicon_data()['pro_forms'])
@@ -277,6 +277,77 @@ def _names_things(edit: Any, j: int) -> bool:
         return True
     return lower not in _BREAKS and not token.is_punct and token.pos_ not in {
         'PRON', 'ADV', 'ADP', 'SCONJ', 'AUX', 'PART'}
+
+
+def directional_particles(edit: Any, out: Normalized) -> None:
+    """Drop the particle of a placing verb before its place: "go out on the counter".
+
+    "go up on the shelf", "put the cups back in the cabinet": spaCy's particle or adverb of
+    the verb, right before a place preposition, says nothing about where; left in, a reader
+    takes it for part of the things' name ("ingredients out"). A word that is itself a place
+    ("next to", "under", "in front of") stays, and so does any word outside spaCy's closed
+    list of function words (the tagger once read "outerwear" as a particle).
+    """
+    doc = edit.doc
+    places = words()['target_prepositions']
+    keep = places | set(words()['relations']) | set(words()['front'])
+    verbs = words()['placement_verbs']
+    for k in range(len(doc) - 1):
+        token = doc[k]
+        if not edit.alive[k] or token.dep_ not in {'prt', 'advmod'} or not token.is_stop or \
+                token.pos_ not in {'ADP', 'ADV'} or edit.lower[k] in keep:
+            continue
+        after = next((j for j in range(k + 1, len(doc)) if edit.alive[j]), None)
+        if after is None or edit.lower[after] not in places or \
+                edit.lemma[token.head.i] not in verbs:
+            continue
+        out.rewrites.append(Rewrite('filler', edit.drop(k, k + 1)))
+
+
+def unchanged_places(edit: Any, out: Normalized) -> None:
+    """Drop a place that means where the things are now: "the rest stays on its shelf".
+
+    "same as before", "same as usual", and a place owned by the things themselves ("on its
+    shelf", "in their spot", not a scene's full name) ask for no new place; read as
+    references or as receptacles they would move the things.
+    """
+    doc = edit.doc
+    places = words()['target_prepositions']
+    for k in range(len(doc) - 1):
+        if not edit.alive[k]:
+            continue
+        token = doc[k]
+        if token.tag_ == 'PRP$' and token.morph.get('Person') == ['3'] and k > 0 and \
+                edit.lower[k - 1] in places and doc[k + 1].pos_ in {'NOUN', 'PROPN'} and \
+                (k + 2 >= len(doc) or doc[k + 2].pos_ not in {'NOUN', 'PROPN'}):
+            out.rewrites.append(Rewrite('reference', edit.drop(k - 1, k + 2)))
+        elif edit.lower[k] == 'same':
+            as_at = next((j for j in range(k + 1, min(k + 3, len(doc)))
+                          if edit.lower[j] == 'as'), None)
+            if as_at is None or as_at + 1 >= len(doc):
+                continue
+            when = doc[as_at + 1]
+            then = doc[as_at + 2] if as_at + 2 < len(doc) else None
+            if when.pos_ in {'ADV', 'ADP', 'SCONJ', 'ADJ'} and (
+                    then is None or then.pos_ not in {'NOUN', 'PROPN'}
+                    or then.lower_ in words()['social_words']):
+                start = k - 1 if k > 0 and doc[k - 1].pos_ == 'DET' else k
+                out.rewrites.append(Rewrite('reference', edit.drop(start, as_at + 2)))
+
+
+def bare_references(edit: Any, out: Normalized) -> None:
+    """Give "the apricots same place as the plums" the preposition a reader expects."""
+    doc = edit.doc
+    for k in range(1, len(doc) - 2):
+        if not edit.alive[k] or edit.lower[k] != 'same' or not any(
+                edit.lower[j] == 'as' for j in range(k + 1, min(k + 4, len(doc)))):
+            continue
+        before = max((j for j in range(k) if edit.alive[j]), default=None)
+        # the end of the things' name ("the apricots", which the tagger may read as an
+        # adjective), not a preposition, a determiner or a verb's helper
+        if before is not None and doc[before].pos_ in {'NOUN', 'PROPN', 'ADJ', 'NUM'}:
+            edit.insert_before[k] = 'in the'
+            out.rewrites.append(Rewrite('reference', doc[k].text, 'in the same'))
 
 
 # ------------------------------------------------------------------ "..., before i get home"

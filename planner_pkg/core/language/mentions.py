@@ -60,6 +60,10 @@ def find_mentions(tokens: Sequence[str], receptacles: Sequence[str]) -> List[Men
     for name in receptacles:
         candidates += _head_mentions(tokens, name)
     candidates += _elliptic_mentions(tokens, receptacles)
+    references = _reference_mentions(tokens)
+    # "on the same shelf as the plates": the shelf is the reference's, not a scene shelf
+    inside = {k for m in references for k in range(m.start, list(tokens).index('as', m.start))}
+    candidates = [m for m in candidates if m.head not in inside]
     # Greedy: best-scoring, longest mentions first; no two mentions share a token.
     candidates.sort(key=lambda m: (-m.score, -(m.end - m.start), m.start))
     taken: List[Mention] = []
@@ -69,7 +73,7 @@ def find_mentions(tokens: Sequence[str], receptacles: Sequence[str]) -> List[Men
         if any(mention.start < t.end and t.start < mention.end for t in taken):
             continue
         taken.append(mention)
-    for mention in _reference_mentions(tokens):
+    for mention in references:
         if not any(mention.start < t.end and t.start < mention.end for t in taken):
             taken.append(mention)
     taken.sort(key=lambda m: m.start)

@@ -33,6 +33,8 @@ _EMOTICON = re.compile(r'(?<!\w)(?:[:;=]-?[()dDpP/\\|]+|<3|\^\^)(?!\w)')
 _SYMBOL = re.compile('[\U0001F000-\U0001FAFF\u2600-\u27BF\u2300-\u23FF\u2B00-\u2BFF'
                      '\uFE0F\u200D]')
 _TOKEN = re.compile(r"->|[A-Za-z0-9]+(?:'[A-Za-z]+)*|[^\sA-Za-z0-9]")
+# Arrows people type for a placement ("dishes → sink", "mugs ➡️ shelf"): read as "->".
+_ARROW = re.compile('\\s*(?:[\u2192\u21D2\u27F6\u2794\u279C-\u279E\u27A1]|=>)\uFE0F?\\s*')
 _WORD_SETS = ('to_before', 'reactions', 'hesitations', 'clause_openers', 'placement_verbs',
               'receiving_verbs', 'aside_openers', 'target_prepositions',
               'social_words', 'receptacle_nouns', 'place_modifiers', 'scope_words',
@@ -87,7 +89,10 @@ def normalize(text: str, receptacles: Sequence[str] = (),
 def _normalize(text: str, receptacles: Tuple[str, ...],
                objects: Tuple[str, ...]) -> Normalized:
     out = Normalized(text=text, original=text)
-    cleaned = _SYMBOL.sub(' ', _EMOTICON.sub(' ', _emoji_breaks(text)))
+    arrows = _ARROW.sub(' -> ', text)
+    if arrows != text:
+        out.rewrites.append(Rewrite('abbreviation', 'arrow', '->'))
+    cleaned = _SYMBOL.sub(' ', _EMOTICON.sub(' ', _emoji_breaks(arrows)))
     if cleaned != text:
         out.rewrites.append(Rewrite('reaction', 'emoji or emoticon'))
     tokens = _tokens(cleaned)
@@ -166,17 +171,21 @@ def _unstretched(word: str) -> Optional[str]:
 def _between_words(tokens: Sequence[Token], i: int) -> bool:
     """Return True when a one-letter word stands between words ("cups n mugs", "can u put").
 
-    Before it may also be a number or a clause break ("shelf 1 n fruit", "..., n the bowls");
-    not inside a compound ("u-shaped") nor among other letters ("vitamin b and c").
+    Before it may also be a number, a clause break or the start of the message ("shelf 1 n
+    fruit", "..., n the bowls", "k? n the cups", "k so the cups ..."); not inside a compound
+    ("u-shaped") nor among other letters ("vitamin b and c").
     """
-    if not 0 < i < len(tokens):
+    if not 0 <= i < len(tokens):
         return False
     table = words()['abbreviations']
-    before = tokens[i - 1][0]
+    before = tokens[i - 1][0] if i else '.'
+    if not i:
+        tokens = [['.', ' ']] + list(tokens)
+        i = 1
     after = tokens[i + 1][0] if i + 1 < len(tokens) else ''
     ends = after in ('', '?', '!', '.', ',')   # "... k?", "u r, ..."
     opens = (before.isalpha() and (len(before) > 1 or before.lower() in table)) \
-        or before.isdigit() or before in ',;.'
+        or before.isdigit() or before in ',;.?!)'
     # after: a word, another one-letter abbreviation ("u r the best") or the end
     closes = ends or (after.isalpha() and (len(after) > 1 or after.lower() in table
                                            or after.lower() in words()['one_letter_words']))

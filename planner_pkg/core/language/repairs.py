@@ -66,6 +66,9 @@ def _reparandum(doc: Any, before: Sequence[int], repair: int,
     own modifiers ("back"), not just its head noun.
     """
     first = doc[repair]
+    again = _restated_noun(doc, before, after, repair)
+    if again is not None:
+        return again
     for n, k in enumerate(reversed(before)):
         token = doc[k]
         if token.lower_ == first.lower_:
@@ -95,3 +98,42 @@ def _phrase_length(doc: Any, order: Sequence[int], start: int, backward: bool = 
     if not backward and run > 1 and last.pos_ not in _NOUNISH and last.lower_ not in nouns:
         return 1   # "blue and", not a noun phrase ending in its noun
     return max(run, 1)
+
+
+def _restated_noun(doc: Any, before: Sequence[int], after: Sequence[int],
+                   repair: int) -> Optional[int]:
+    """Return the start of the earlier clause when the repair starts it again.
+
+    "the knives go in the drawer i mean the knives should live in the top drawer": a repair
+    whose subject is the earlier clause's subject (the same noun) restates that clause from
+    its subject on, not from the last "the" before the marker.
+    """
+    subjects = {'nsubj', 'nsubjpass'}
+    chunk = next((c for c in doc.noun_chunks if c.start == repair), None)
+    if doc[repair].pos_ != 'DET' or chunk is None or chunk.root.dep_ not in subjects:
+        return None
+    lemma = chunk.root.lemma_.lower()
+    earlier = [k for k in before if doc[k].lemma_.lower() == lemma and doc[k].dep_ in subjects]
+    if not earlier:
+        return None
+    k = earlier[-1]
+    kept = list(before)[:list(before).index(k)]
+    while kept and doc[kept[-1]].pos_ in _CONTENT | {'DET'}:
+        k = kept.pop()
+    return k
+
+
+def restarts(edit: Any, out: Normalized) -> None:
+    """Drop a noun phrase the speaker starts again at once: "the noodles the instant noodles".
+
+    Two noun phrases in a row, the second opening with a determiner and ending in the same
+    noun, are one phrase said twice; the second, fuller one counts.
+    """
+    chunks = list(edit.doc.noun_chunks)
+    for one, two in zip(chunks, chunks[1:]):
+        if one.end != two.start or two[0].pos_ != 'DET' or not all(
+                edit.alive[k] for k in range(one.start, two.end)):
+            continue
+        if one.root.lemma_.lower() == two.root.lemma_.lower() and len(two) > len(one):
+            out.rewrites.append(Rewrite('self_repair', edit.drop(one.start, one.end),
+                                        two.text))

@@ -58,18 +58,23 @@ class _Edit:
 def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> str:
     """Apply the parse-based steps to `doc`; record each in `out`; return the new text."""
     from planner_pkg.core.language.constructions import (
+        bare_references,
+        directional_particles,
         named_references,
         not_corrections,
         receptacle_subjects,
         subordinate_asides,
+        unchanged_places,
         where_references,
     )
-    from planner_pkg.core.language.repairs import self_repairs
+    from planner_pkg.core.language.repairs import restarts, self_repairs
     from planner_pkg.core.language.telegraphic import run_on_placements, telegraphic
 
     edit = _Edit(doc)
     mentions = _receptacle_mentions(edit, receptacles)
     self_repairs(edit, out)
+    restarts(edit, out)
+    directional_particles(edit, out)
     not_corrections(edit, out)
     _clause_openers(edit, out)
     _tag_questions(edit, out)
@@ -77,6 +82,8 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     receptacle_subjects(edit, out, mentions)
     where_references(edit, out, mentions)
     named_references(edit, out, mentions)
+    unchanged_places(edit, out)
+    bare_references(edit, out)
     subordinate_asides(edit, out, mentions)
     _parentheticals(edit, out, mentions)
     _sign_offs(edit, out, mentions)
@@ -103,7 +110,11 @@ def _clause_openers(edit: _Edit, out: Normalized) -> None:
         if nxt is None:
             continue
         follower = doc[nxt]
-        if (follower.is_punct or follower.lower_ in openers
+        # before a noun only when the tagger does not make it the noun's modifier ("so
+        # vinegar cupboard ..." but not "right drawer for the cups")
+        names = follower.pos_ in {'NOUN', 'PROPN'} and doc[k].pos_ in {'CCONJ', 'ADV', 'INTJ'} \
+            and doc[k].dep_ not in {'amod', 'compound'}
+        if (follower.is_punct or follower.lower_ in openers or names
                 or follower.pos_ in {'VERB', 'AUX', 'DET', 'PRON', 'INTJ', 'CCONJ'}):
             out.rewrites.append(Rewrite('filler', edit.drop(k, k + 1)))
 

@@ -13,12 +13,12 @@ NOT_IN_LISTS = {'ADP', 'DET', 'AUX', 'PRON', 'ADV', 'SCONJ', 'PART'}
 
 
 def parts(edit: Any) -> List[Tuple[int, int]]:
-    """Return the parts of each sentence between commas, semicolons and colons."""
+    """Return the parts of each sentence between commas, semicolons, colons and brackets."""
     spans = []
     for start, end in edit.sentences:
         cut = start
         for k in range(start, end):
-            if edit.doc[k].text in {',', ';', ':'}:
+            if edit.doc[k].text in {',', ';', ':', '(', ')'}:
                 spans.append((cut, k))
                 cut = k + 1
         spans.append((cut, end))
