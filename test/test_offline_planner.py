@@ -100,6 +100,22 @@ def test_refinement_moves_only_the_named_objects_to_the_new_receptacle(planner):
                               'aspirin': 'top drawer'}
 
 
+def test_a_category_with_examples_still_takes_the_objects_it_names(planner):
+    # "like the hot drinks" names examples; the herbal tea is still tea, the coffee coffee
+    receptacles = ['floor', 'shelf', 'cabinet']
+    original = text_preference('Put heavy items on the floor and other food on the shelf.')
+    updated = original.with_update('the tea and coffee like the hot drinks go in the cabinet')
+    plan = planner.plan(Scene.of(['herbal tea', 'instant coffee', 'rice'], receptacles), updated)
+    assert plan.as_dict() == {'herbal tea': 'cabinet', 'instant coffee': 'cabinet',
+                              'rice': 'shelf'}
+
+
+def test_kinds_side_by_side_do_not_share_a_noun():
+    from planner_pkg.core.language.categories import category_parts
+    assert category_parts('tea and coffee'.split()) == ['tea', 'coffee']
+    assert category_parts('large and heavy items'.split()) == ['large items', 'heavy items']
+
+
 def test_cancel_raises_plan_cancelled(planner):
     cancel = threading.Event()
     cancel.set()

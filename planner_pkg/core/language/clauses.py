@@ -14,8 +14,9 @@ No model is needed here: this is a small, general reader of English tidying requ
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import FrozenSet, List, Optional, Sequence, Tuple
+from typing import List, Optional, Sequence, Tuple
 
+from planner_pkg.core.language.categories import category_parts, leading_attributes
 from planner_pkg.core.language.examples import example_names, is_example_list, split_examples
 from planner_pkg.core.language.mentions import find_mentions, skip_back
 from planner_pkg.core.language.vocabulary import load_vocabulary
@@ -200,7 +201,7 @@ def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rul
     if not content and kind == 'plain':
         return None
     category = ' '.join(content)
-    return Rule(category, receptacle, _category_parts(content), kind, negative, examples,
+    return Rule(category, receptacle, category_parts(content), kind, negative, examples,
                 source)
 
 
@@ -361,40 +362,7 @@ def _antecedent(rule: Optional[Rule]) -> List[str]:
     heads: List[str] = []
     for part in rule.parts or [rule.category]:
         words = part.split()
-        head = ' '.join(words[len(_leading_attributes(words, adjectives)):])
+        head = ' '.join(words[len(leading_attributes(words, adjectives)):])
         if head and head not in heads:
             heads.append(head)
     return ' and '.join(heads).split() or rule.category.split()[-1:]
-
-
-def _category_parts(content: Sequence[str]) -> List[str]:
-    """Split "books and magazines" into its categories; share a noun: "large and heavy items"."""
-    groups: List[List[str]] = [[]]
-    for word in content:
-        if word in ('and', 'or', 'plus', 'nor'):
-            if groups[-1]:
-                groups.append([])
-            continue
-        groups[-1].append(word)
-    groups = [g for g in groups if g]
-    if len(groups) <= 1:
-        return [' '.join(content)] if content else []
-    adjectives = load_vocabulary().attribute_words
-    noun = groups[-1][-1]
-    lead = _leading_attributes(groups[0], adjectives)
-    parts = []
-    for k, group in enumerate(groups):
-        if k < len(groups) - 1 and all(w in adjectives for w in group):
-            group = group + [noun]
-        elif k and len(group) == 1:
-            group = lead + group   # "small pots and pans": small pans too
-        parts.append(' '.join(group))
-    return parts
-
-
-def _leading_attributes(group: Sequence[str], adjectives: FrozenSet[str]) -> List[str]:
-    """Return the attribute words that open `group` before its noun ("small" of "small pots")."""
-    k = 0
-    while k < len(group) - 1 and group[k] in adjectives:
-        k += 1
-    return list(group[:k])

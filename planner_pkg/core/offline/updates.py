@@ -254,11 +254,16 @@ def _claim_outside(objects, rule: Rule, old_rules: Sequence[Rule],
 
 
 def _claim_named(objects, rule: Rule, taken: set, claims: Claims, ctx: Context) -> None:
-    """Claim the objects the rule's named examples mean, or that are very close to one."""
+    """Claim the objects the rule's named examples mean, or that are very close to one.
+
+    An object the rule's own category names by its head noun is claimed too: "the tea and
+    coffee like the hot drinks" takes the herbal tea, whatever the examples say.
+    """
     for o in objects:
         if o in taken:
             continue
-        named = [e for e in rule.examples if mentions_object(e, o)]
+        named = [e for e in rule.examples if mentions_object(e, o)] or \
+            [p for p in rule.phrases if _names_head(p, o)]
         near = max((ctx.sim(o, e) for e in rule.examples), default=0.0)
         if named or near >= ctx.options.named_near:
             _claim(claims, o, 2.0 + near, rule)
