@@ -398,6 +398,21 @@ def test_self_repairs_with_actually_and_discourse(text, scene, expected):
     ('hats ➡️ rack, scarves → basket', ['rack', 'basket'], 'hats -> rack, scarves -> basket'),
     ('hats on the rack k? n scarves in the basket', ['rack', 'basket'],
      'hats on the rack? and scarves in the basket'),
+    # a list may end a part after "and"; a rare word one letter off a scene word is a typo
+    ('hats on the rack and scarves basket', ['rack', 'basket'],
+     'hats on the rack and scarves -> basket'),
+    ('the hats go on the countr', ['counter'], 'the hats go on the counter'),
+    # "it" placed by a request is the last thing named before it, not a receptacle
+    ('the umbrella is too long for the basket, put it on the rack', ['rack', 'basket'],
+     'the umbrella is too long for the basket, put the umbrella on the rack'),
+    ('the scarves are wet, put them on the rack', ['rack'],
+     'the scarves are wet, put the scarves on the rack'),
+    ('i like the new rack, put the hats on it', ['rack'],
+     'i like the new rack, put the hats on it'),
+    # a spoken "like" after a determiner or a place preposition is a filler
+    ('put the hats on the like top shelf', ['top shelf'], 'put the hats on the top shelf'),
+    ('put the hats in like the basket', ['basket'], 'put the hats in the basket'),
+    ('put things like hats in the basket', ['basket'], 'put things like hats in the basket'),
 ])
 def test_restarts_particles_unchanged_places_and_bare_references(text, scene, expected):
     assert normalize(text, scene).text == expected

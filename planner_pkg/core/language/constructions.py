@@ -17,7 +17,8 @@ from planner_pkg.core.language.lexicon import lexicon_data
 from planner_pkg.core.language.normalize import Normalized, Rewrite, words
 
 __all__ = ['bare_references', 'directional_particles', 'named_references', 'not_corrections',
-           'receptacle_subjects', 'subordinate_asides', 'unchanged_places', 'where_references']
+           'placed_pronouns', 'receptacle_subjects', 'subordinate_asides', 'unchanged_places',
+           'where_references']
 
 _BREAKS = {',', ';', '.', '!', '?', 'and', 'then', 'but', 'while'}
 PRO_FORMS = frozenset(lexicon_data()['pro_forms'])
@@ -348,6 +349,55 @@ def bare_references(edit: Any, out: Normalized) -> None:
         if before is not None and doc[before].pos_ in {'NOUN', 'PROPN', 'ADJ', 'NUM'}:
             edit.insert_before[k] = 'in the'
             out.rewrites.append(Rewrite('reference', doc[k].text, 'in the same'))
+
+
+def placed_pronouns(edit: Any, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:
+    """Name what "it" or "them" stands for when a request places it: "..., put it on the bench".
+
+    The pronoun, the object of a placing verb with a receptacle after it, means the last noun
+    phrase before it that names no receptacle and agrees in number ("the pineapple is too big
+    for the bowl, put it on the counter" -> "put the pineapple on the counter"); "them" takes
+    a whole coordination ("the newspapers and magazines"). With no such phrase, or no
+    receptacle after it ("put it back there"), it stays.
+    """
+    doc = edit.doc
+    verbs = words()['placement_verbs']
+    places = words()['receptacle_nouns']
+    named = {k for s, e in mentions for k in range(s, e)}
+    chunks = [c for c in doc.noun_chunks if c.root.pos_ in {'NOUN', 'PROPN'}
+              and c.root.lemma_.lower() not in places
+              and not any(k in named for k in range(c.start, c.end))
+              and all(edit.alive[k] for k in range(c.start, c.end))]
+    for token in doc:
+        k = token.i
+        if token.lower_ not in {'it', 'them'} or token.dep_ != 'dobj' or not edit.alive[k] \
+                or edit.lemma[token.head.i] not in verbs or not _placed_after(edit, k, mentions):
+            continue
+        plural = token.lower_ == 'them'
+        before = [c for c in chunks if c.end <= k
+                  and (c.root.tag_ in {'NNS', 'NNPS'} or plural and c.root.dep_ == 'conj')
+                  == plural]
+        if not before:
+            continue
+        start, end = before[-1].start, before[-1].end
+        first = before[-1].root
+        while plural and first.dep_ == 'conj' and first.head.i < first.i:
+            first = first.head
+        start = min(start, next((c.start for c in chunks if c.root.i == first.i), start))
+        edit.replace[k] = ' '.join(doc[j].text for j in range(start, end) if edit.alive[j])
+        out.rewrites.append(Rewrite('reference', token.text, edit.replace[k]))
+
+
+def _placed_after(edit: Any, k: int, mentions: Sequence[Tuple[int, int]]) -> bool:
+    """Return True when a receptacle follows token `k` in its clause, after a preposition."""
+    places = words()['target_prepositions']
+    following = [j for j in range(k + 1, len(edit.doc)) if edit.alive[j]]
+    for j in following:
+        if edit.doc[j].text in {'.', ';', '!', '?'} or edit.lower[j] in {'and', 'but'}:
+            return False
+        if any(s == j for s, _ in mentions):
+            return any(edit.lower[i] in places for i in following if i < j)
+    return False
 
 
 # ------------------------------------------------------------------ "..., before i get home"

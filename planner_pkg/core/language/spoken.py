@@ -62,6 +62,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
         directional_particles,
         named_references,
         not_corrections,
+        placed_pronouns,
         receptacle_subjects,
         subordinate_asides,
         unchanged_places,
@@ -77,6 +78,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     directional_particles(edit, out)
     not_corrections(edit, out)
     _clause_openers(edit, out)
+    _inner_likes(edit, out)
     _tag_questions(edit, out)
     _numbers(edit, out, receptacles)
     receptacle_subjects(edit, out, mentions)
@@ -84,6 +86,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     named_references(edit, out, mentions)
     unchanged_places(edit, out)
     bare_references(edit, out)
+    placed_pronouns(edit, out, mentions)
     subordinate_asides(edit, out, mentions)
     _parentheticals(edit, out, mentions)
     _sign_offs(edit, out, mentions)
@@ -116,6 +119,22 @@ def _clause_openers(edit: _Edit, out: Normalized) -> None:
             and doc[k].dep_ not in {'amod', 'compound'}
         if (follower.is_punct or follower.lower_ in openers or names
                 or follower.pos_ in {'VERB', 'AUX', 'DET', 'PRON', 'INTJ', 'CCONJ'}):
+            out.rewrites.append(Rewrite('filler', edit.drop(k, k + 1)))
+
+
+def _inner_likes(edit: _Edit, out: Normalized) -> None:
+    """Drop a spoken "like" inside a phrase: "on the like bottom shelf", "in like the bin".
+
+    After a determiner or a place preposition "like" can only be a filler ("things like
+    books" and "i like the shelf" keep theirs).
+    """
+    doc = edit.doc
+    places = words()['target_prepositions']
+    live = edit.words()
+    for n, k in enumerate(live[1:-1], start=1):
+        before, after = doc[live[n - 1]], doc[live[n + 1]]
+        if edit.lower[k] == 'like' and (before.pos_ == 'DET' or before.lower_ in places) \
+                and after.pos_ in {'DET', 'ADJ', 'NOUN', 'PROPN', 'NUM'}:
             out.rewrites.append(Rewrite('filler', edit.drop(k, k + 1)))
 
 

@@ -29,37 +29,48 @@ def telegraphic(edit: Any, out: Normalized, mentions: Sequence[Tuple[int, int]])
     """Read "drinks middle shelf snacks top shelf" as "drinks -> middle shelf, snacks -> ...".
 
     Each part of a sentence between commas is a list or not on its own: "the cups go in the
-    sink, plates rack" has one.
+    sink, plates rack" has one. A part that is not a list may end in one after "and" ("water
+    on the bottom shelf and sugary drinks middle shelf").
     """
+    for start, end in parts(edit):
+        if _as_list(edit, out, start, end, mentions):
+            continue
+        cuts = [k for k in range(start, end) if edit.alive[k] and edit.lower[k] == 'and']
+        for cut, stop in zip(cuts, cuts[1:] + [end]):
+            _as_list(edit, out, cut + 1, stop, mentions)
+
+
+def _as_list(edit: Any, out: Normalized, start: int, end: int,
+             mentions: Sequence[Tuple[int, int]]) -> bool:
+    """Rewrite tokens [start, end) as item -> receptacle pairs if they are a list of them."""
     doc = edit.doc
     verbs = words()['placement_verbs']
     scope = words()['scope_words']
-    for start, end in parts(edit):
-        live = edit.words(start, end)
-        inside = [(s, e) for s, e in mentions if start <= s < end and edit.alive[s]]
-        named = {k for s, e in inside for k in range(s, e)}
-        # a list is names and places only: any verb, preposition, determiner or adverb
-        # ("toys anywhere but the big blue bin") makes it a sentence, not a list; scope
-        # words ("everything else") name objects
-        if not inside or '->' in doc[start:end].text or any(
-                (doc[k].pos_ in NOT_IN_LISTS and doc[k].lower_ not in scope)
-                or edit.lemma[k] in verbs
-                or (doc[k].pos_ == 'CCONJ' and doc[k].lower_ != 'and')
-                for k in live if k not in named):
-            continue
-        cursor, changed = start, []
-        for s, e in inside:
-            items = [k for k in live if cursor <= k < s and doc[k].pos_ not in {'INTJ', 'CCONJ'}]
-            if items:
-                edit.insert_before[s] = '->'
-                changed.append(doc[s:e].text)
-            cursor = e
-        if changed:
-            for _, e in inside[:-1]:
-                if e < end:
-                    edit.replace[e - 1] = doc[e - 1].text + ','
-            out.rewrites.append(Rewrite('telegraphic', doc[start:end].text,
-                                        ', '.join(changed)))
+    live = edit.words(start, end)
+    inside = [(s, e) for s, e in mentions if start <= s and e <= end and edit.alive[s]]
+    named = {k for s, e in inside for k in range(s, e)}
+    # a list is names and places only: any verb, preposition, determiner or adverb
+    # ("toys anywhere but the big blue bin") makes it a sentence, not a list; scope
+    # words ("everything else") name objects
+    if not inside or '->' in doc[start:end].text or any(
+            (doc[k].pos_ in NOT_IN_LISTS and doc[k].lower_ not in scope)
+            or edit.lemma[k] in verbs
+            or (doc[k].pos_ == 'CCONJ' and doc[k].lower_ != 'and')
+            for k in live if k not in named):
+        return False
+    cursor, changed = start, []
+    for s, e in inside:
+        items = [k for k in live if cursor <= k < s and doc[k].pos_ not in {'INTJ', 'CCONJ'}]
+        if items:
+            edit.insert_before[s] = '->'
+            changed.append(doc[s:e].text)
+        cursor = e
+    if changed:
+        for _, e in inside[:-1]:
+            if e < end:
+                edit.replace[e - 1] = doc[e - 1].text + ','
+        out.rewrites.append(Rewrite('telegraphic', doc[start:end].text, ', '.join(changed)))
+    return bool(changed)
 
 
 def run_on_placements(edit: Any, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:
