@@ -365,12 +365,6 @@ def test_an_emoji_after_a_word_that_needs_its_noun_ends_no_clause():
      'umbrellas in the garden shed'),
     ('the coats go in the front closet i mean cupboard', [],
      'the coats go in the front cupboard'),
-])
-def test_self_repairs_with_actually_and_discourse(text, scene, expected):
-    assert normalize(text, scene).text == expected
-
-
-@pytest.mark.parametrize('text, scene, expected', [
     # a noun phrase started again at once: the second, fuller one counts
     ('the towels the beach towels go in the basket', ['basket'],
      'the beach towels go in the basket'),
@@ -413,19 +407,6 @@ def test_self_repairs_with_actually_and_discourse(text, scene, expected):
     ('put the hats on the like top shelf', ['top shelf'], 'put the hats on the top shelf'),
     ('put the hats in like the basket', ['basket'], 'put the hats in the basket'),
     ('put things like hats in the basket', ['basket'], 'put things like hats in the basket'),
-])
-def test_restarts_particles_unchanged_places_and_bare_references(text, scene, expected):
-    assert normalize(text, scene).text == expected
-
-
-def test_a_receptacle_noun_inside_same_as_is_the_reference_not_a_scene_receptacle():
-    from planner_pkg.core.language.parse import parse
-    clauses = parse('put the cups on the same shelf as the plates',
-                    ['top shelf', 'bottom shelf']).clauses
-    assert [(c.receptacle, c.like) for c in clauses] == [('', 'plates')]
-
-
-@pytest.mark.parametrize('text, scene, expected', [
     # a sign-off after the last receptacle goes; a lone "please" stays
     ('the scarves go in the hall basket, cheers you are a legend', ['hall basket'],
      'the scarves go in the hall basket'),
@@ -438,5 +419,12 @@ def test_a_receptacle_noun_inside_same_as_is_the_reference_not_a_scene_receptacl
     # a star or a clock is a reaction, an arrow a placement
     ('scarves in the hall basket ⭐⏰', ['hall basket'], 'scarves in the hall basket'),
 ])
-def test_chat_sign_offs_and_symbols(text, scene, expected):
+def test_spoken_and_chat_constructions_read_as_their_plain_request(text, scene, expected):
     assert normalize(text, scene).text == expected
+
+
+def test_a_receptacle_noun_inside_same_as_is_the_reference_not_a_scene_receptacle():
+    from planner_pkg.core.language.parse import parse
+    clauses = parse('put the cups on the same shelf as the plates',
+                    ['top shelf', 'bottom shelf']).clauses
+    assert [(c.receptacle, c.like) for c in clauses] == [('', 'plates')]

@@ -58,13 +58,15 @@ class _Edit:
 def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> str:
     """Apply the parse-based steps to `doc`; record each in `out`; return the new text."""
     from planner_pkg.core.language.constructions import (
-        bare_references,
         directional_particles,
-        named_references,
         not_corrections,
-        placed_pronouns,
         receptacle_subjects,
         subordinate_asides,
+    )
+    from planner_pkg.core.language.references import (
+        bare_references,
+        named_references,
+        placed_pronouns,
         unchanged_places,
         where_references,
     )
