@@ -92,11 +92,14 @@ def planner():
 
 # First runs, before any change for these sets (main at bf66ec4): spoken 0.589 / 0.802,
 # chat 0.625 / 0.803 (conflicting / refinement, seed 0). With the front end: spoken
-# 0.755 / 0.802, chat 0.912 / 0.853; the floors sit a little below. Being developed against
-# since, the sets are regression sets now, not unseen ones.
+# 0.755 / 0.802, chat 0.912 / 0.853; after the round read off O (which joins them as a dev
+# set: 0.686 / 0.802 at its first run) spoken 0.833 / 0.906, chat 0.925 / 0.869, O 0.884 /
+# 0.925; the floors sit a little below. Being developed against since, the sets are
+# regression sets now, not unseen ones.
 @pytest.mark.parametrize('name, conflicting, refinement', [
-    ('dynamic_spoken.yml', 0.74, 0.79),
-    ('dynamic_chat.yml', 0.90, 0.84),
+    ('dynamic_spoken.yml', 0.80, 0.88),
+    ('dynamic_chat.yml', 0.90, 0.85),
+    ('dynamic_spoken_chat_o.yml', 0.86, 0.90),
 ])
 def test_spoken_and_chat_updates_stay_above_their_floors(planner, name, conflicting,
                                                          refinement):

@@ -221,7 +221,7 @@ set_l.yml:
     chat: 0.95  # 0.972 when set
 set_m.yml:
   goal_met: false  # held-out spoken and chat: 0.812 first run, 0.824 second; misses are restatements, synonyms, word order
-  overall: 0.8  # 0.824 when set
+  overall: 0.85  # 0.824 when set, 0.871 when raised (references with their receptacle, run-on lists)
   beats_baseline_by: 0.3  # 0.329 when set
   by_kind:
     added_detail: 1.0
@@ -240,7 +240,7 @@ set_m.yml:
     spoken: 0.85  # 0.860 when set
 set_n.yml:
   goal_met: false  # held-out spoken, chat and written: 0.838 first full run; misses are object synonyms, restatements, word order, references
-  overall: 0.85  # 0.838 when set, 0.863 after the 'actually' repair
+  overall: 0.9  # 0.838 when set, 0.863 after the 'actually' repair, 0.925 when raised
   beats_baseline_by: 0.4  # 0.438 when set
   by_kind:
     added_detail: 1.0
@@ -262,7 +262,7 @@ set_n.yml:
     written: 0.85  # 0.889 when set
 set_o.yml:
   goal_met: false  # held-out spoken and chat: 0.783 first run, 0.800 second; misses are object synonyms, fillers and sign-offs, paraphrases with references
-  overall: 0.8
+  overall: 0.9  # 0.917 when raised
   beats_baseline_by: 0.3
   by_kind:
     added_detail: 1.0
