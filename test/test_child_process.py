@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import signal
 import subprocess
 import sys
 import textwrap
@@ -79,6 +80,21 @@ def test_node_process_runs_the_module_with_its_ros_args_and_stops_on_sigint(slee
     finally:
         code = child.stop(timeout=30)
     assert code == 0 and not child.alive
+
+
+def test_the_child_stops_on_sigint_even_when_started_with_sigint_ignored(sleeper):
+    # A background job of a script (no job control) starts with SIGINT ignored; its children
+    # inherit that. The child must still stop on the SIGINT that stop() sends.
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        child = NodeProcess('sleeper_node', []).start()
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    try:
+        _wait_for(sleeper.exists, 60, 'the child to start')
+    finally:
+        code = child.stop(timeout=30)
+    assert code == 0
 
 
 @pytest.mark.skipif(not sys.platform.startswith('linux'), reason='checks /proc')

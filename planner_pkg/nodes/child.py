@@ -146,6 +146,9 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
               file=sys.stderr)
         raise SystemExit(2)
     parent, module = int(args[0]), args[1]
+    # A shell without job control starts background commands with SIGINT ignored, and a
+    # child inherits that; Python then installs no handler, and stop() would wait in vain.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     _follow_parent(parent)
     sys.argv = [module] + args[2:]
     runpy.run_module(module, run_name='__main__', alter_sys=True)
