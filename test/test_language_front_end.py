@@ -9,6 +9,7 @@ import os
 
 import pytest
 from rosenv import REPO
+import yaml
 
 from planner_pkg.core.data import load_scenarios
 from planner_pkg.core.language import normalize
@@ -349,81 +350,11 @@ def test_an_emoji_after_a_word_that_needs_its_noun_ends_no_clause():
     assert '.' not in normalize('put the 🧦 in the drawer', ['drawer']).text
 
 
-@pytest.mark.parametrize('text, scene, expected', [
-    # "actually" between two places is a self-repair; opening a request it stays
-    ('hang the keys on the hook actually in the bowl', ['hook', 'bowl'],
-     'hang the keys in the bowl'),
-    ('Actually, hang the keys on the hook.', ['hook'], 'Actually, hang the keys on the hook.'),
-    # discourse after the marker does not start the repair
-    ('the keys go in the bowl no wait um yeah on the hook', ['hook', 'bowl'],
-     'the keys go on the hook'),
-    # a repair that is a whole clause is not aligned with a word before it
-    ('the keys go in the bowl i mean yeah just leave them', ['bowl'],
-     'the keys go in the bowl yeah just leave them'),
-    # a repair that is a whole noun phrase restates the whole earlier one, modifiers too,
-    # spoken or typed with a star; a one-word repair restates one word
-    ('the coats go in the front closet i mean hall cupboard', [],
-     'the coats go in the hall cupboard'),
-    ('umbrellas in the porch bin pls *garden shed', ['porch bin', 'garden shed'],
-     'umbrellas in the garden shed'),
-    ('the coats go in the front closet i mean cupboard', [],
-     'the coats go in the front cupboard'),
-    # a noun phrase started again at once: the second, fuller one counts
-    ('the towels the beach towels go in the basket', ['basket'],
-     'the beach towels go in the basket'),
-    # a repair that names the earlier noun again restates from that noun phrase on
-    ('the hats go in the basket i mean the hats should go on the coat rack',
-     ['basket', 'coat rack'], 'the hats should go on the coat rack'),
-    # a placing verb's particle before the place says nothing about where
-    ('the other tools go out on the bench', ['bench', 'wall'], 'the other tools go on the bench'),
-    ('put the scarves back in the basket', ['basket'], 'put the scarves in the basket'),
-    ('put the scarves next to the basket', ['basket'], 'put the scarves next to the basket'),
-    # where the things are now is no new place
-    ('the hats go on the rack and the rest stays on its shelf', ['rack', 'top shelf'],
-     'the hats go on the rack and the rest stays'),
-    ('hats on the rack, everything else same as usual', ['rack', 'shelf'],
-     'hats on the rack, everything else'),
-    ('put the shoes in my closet', ['closet'], 'put the shoes in my closet'),
-    # "same place as" right after the things gets its preposition
-    ('the hats on the rack and the caps same place as the hats', ['rack'],
-     'the hats on the rack and the caps in the same place as the hats'),
-    # a bracketed aside bounds a telegraphic part; a chat "k" opens a message
-    ('hats on the rack, everything else shelf (the rack is new)', ['rack', 'shelf'],
-     'hats on the rack, everything else -> shelf (the rack is new)'),
-    ('k so hats rack scarves basket', ['rack', 'basket'], 'hats -> rack, scarves -> basket'),
-    # a typed arrow is a placement; a chat "n" after a question mark or a bracket is "and"
-    ('hats ➡️ rack, scarves → basket', ['rack', 'basket'], 'hats -> rack, scarves -> basket'),
-    ('hats on the rack k? n scarves in the basket', ['rack', 'basket'],
-     'hats on the rack? and scarves in the basket'),
-    # a list may end a part after "and"; a rare word one letter off a scene word is a typo
-    ('hats on the rack and scarves basket', ['rack', 'basket'],
-     'hats on the rack and scarves -> basket'),
-    ('the hats go on the countr', ['counter'], 'the hats go on the counter'),
-    # "it" placed by a request is the last thing named before it, not a receptacle
-    ('the umbrella is too long for the basket, put it on the rack', ['rack', 'basket'],
-     'the umbrella is too long for the basket, put the umbrella on the rack'),
-    ('the scarves are wet, put them on the rack', ['rack'],
-     'the scarves are wet, put the scarves on the rack'),
-    ('i like the new rack, put the hats on it', ['rack'],
-     'i like the new rack, put the hats on it'),
-    # a spoken "like" after a determiner or a place preposition is a filler
-    ('put the hats on the like top shelf', ['top shelf'], 'put the hats on the top shelf'),
-    ('put the hats in like the basket', ['basket'], 'put the hats in the basket'),
-    ('put things like hats in the basket', ['basket'], 'put things like hats in the basket'),
-    # a sign-off after the last receptacle goes; a lone "please" stays
-    ('the scarves go in the hall basket, cheers you are a legend', ['hall basket'],
-     'the scarves go in the hall basket'),
-    ('the scarves go in the hall basket, please', ['hall basket'],
-     'the scarves go in the hall basket, please'),
-    # one-letter abbreviations next to each other and at the end of a question
-    ('scarves hall basket k? u r great', ['hall basket'], 'scarves -> hall basket?'),
-    # a topic shift opening a clause is discourse, whatever follows it
-    ('btw scarves in the hall basket', ['hall basket'], 'scarves in the hall basket'),
-    # a star or a clock is a reaction, an arrow a placement
-    ('scarves in the hall basket ⭐⏰', ['hall basket'], 'scarves in the hall basket'),
-])
-def test_spoken_and_chat_constructions_read_as_their_plain_request(text, scene, expected):
-    assert normalize(text, scene).text == expected
+@pytest.mark.parametrize('case', yaml.safe_load(open(
+    os.path.join(REPO, 'test', 'data', 'front_end_cases.yml'), encoding='utf-8')),
+    ids=lambda case: case['text'][:40])
+def test_spoken_and_chat_constructions_read_as_their_plain_request(case):
+    assert normalize(case['text'], case['scene']).text == case['expected'], case['why']
 
 
 def test_a_receptacle_noun_inside_same_as_is_the_reference_not_a_scene_receptacle():

@@ -101,6 +101,7 @@ def _prep_mentions(toks: Sequence[str], known: FrozenSet[Tuple[str, ...]],
         where = inner or prep
         relation = 'front' if where == FRONT else RELATIONS.get(where[0], 'at')
         end, words = _noun_phrase(toks, j)
+        end, words = _scene_name(toks, j, known) or (end, words)
         if words and all(w in PRONOUNS for w in words):
             words = ()
         if prep[0] in ('except', 'to') and not _is_receptacle_like(words, known, lexicon):
@@ -113,6 +114,22 @@ def _prep_mentions(toks: Sequence[str], known: FrozenSet[Tuple[str, ...]],
         else:
             i += len(prep)
     return mentions
+
+
+def _scene_name(toks: Sequence[str], j: int, known: FrozenSet[Tuple[str, ...]]
+                ) -> Optional[Tuple[int, Tuple[str, ...]]]:
+    """Return (end, words) of the longest scene name at `j` that holds a preposition.
+
+    "the cupboard over the sink" is one receptacle when the scene has it, not a cupboard
+    above a sink.
+    """
+    while j < len(toks) and toks[j] in DETERMINERS:
+        j += 1
+    stems = [stem(t) for t in toks[j:j + 8]]
+    for name in sorted(known, key=len, reverse=True):
+        if len(name) > 2 and tuple(stems[:len(name)]) == name:
+            return j + len(name), tuple(toks[j:j + len(name)])
+    return None
 
 
 def _noun_mentions(toks: Sequence[str], known: FrozenSet[Tuple[str, ...]],

@@ -17,7 +17,7 @@ from planner_pkg.core.language.lexicon import lexicon_data
 from planner_pkg.core.language.normalize import Normalized, Rewrite, words
 
 __all__ = ['directional_particles', 'not_corrections', 'receptacle_subjects',
-           'subordinate_asides']
+           'subordinate_asides', 'verbs_before_placing']
 
 CLAUSE_BREAKS = {',', ';', '.', '!', '?', 'and', 'then', 'but', 'while'}
 PRO_FORMS = frozenset(lexicon_data()['pro_forms'])
@@ -194,6 +194,27 @@ def directional_particles(edit: Any, out: Normalized) -> None:
                 edit.lemma[token.head.i] not in verbs:
             continue
         out.rewrites.append(Rewrite('filler', edit.drop(k, k + 1)))
+
+
+def verbs_before_placing(edit: Any, out: Normalized) -> None:
+    """Drop a verb joined to the placing verb after it: "they get rolled up and stored in ...".
+
+    What is done to the things on the way ("rolled up", "washed and") says nothing about
+    where they go; a reader would take the verb for part of their name.
+    """
+    doc = edit.doc
+    verbs = words()['placement_verbs']
+    for token in doc:
+        placing = [c for c in token.children if c.dep_ == 'conj' and c.pos_ == 'VERB'
+                   and c.lemma_.lower() in verbs and c.i > token.i]
+        if token.pos_ != 'VERB' or token.lemma_.lower() in verbs or not placing \
+                or not edit.alive[token.i]:
+            continue
+        end = placing[0].i
+        if any(doc[j].pos_ not in {'ADP', 'ADV', 'CCONJ', 'PART'}
+               for j in range(token.i + 1, end)):
+            continue   # another phrase between: "wash the cups and put them ..."
+        out.rewrites.append(Rewrite('filler', edit.drop(token.i, end)))
 
 
 # ------------------------------------------------------------------ "..., before i get home"

@@ -177,8 +177,9 @@ def placed_pronouns(edit: Any, out: Normalized, mentions: Sequence[Tuple[int, in
     The pronoun, the object of a placing verb with a receptacle after it, means the last noun
     phrase before it that names no receptacle and agrees in number ("the pineapple is too big
     for the bowl, put it on the counter" -> "put the pineapple on the counter"); "them" takes
-    a whole coordination ("the newspapers and magazines"). With no such phrase, or no
-    receptacle after it ("put it back there"), it stays.
+    a whole coordination ("the newspapers and magazines"); "wash the cups and put them in the
+    cabinet" is "put the cups in the cabinet". With no such phrase, or no receptacle after it
+    ("put it back there"), it stays.
     """
     doc = edit.doc
     verbs = words()['placement_verbs']
@@ -206,6 +207,14 @@ def placed_pronouns(edit: Any, out: Normalized, mentions: Sequence[Tuple[int, in
         start = min(start, next((c.start for c in chunks if c.root.i == first.i), start))
         edit.replace[k] = ' '.join(doc[j].text for j in range(start, end) if edit.alive[j])
         out.rewrites.append(Rewrite('reference', token.text, edit.replace[k]))
+        # "wash the cups and put them in the cabinet": the first verb, one that places
+        # nothing, only leads up to it (not "put the paper there, don't put it ...")
+        verb = first.head
+        between = [j for j in range(end, token.head.i) if edit.alive[j]]
+        if first.dep_ == 'dobj' and token.head in verb.conjuncts and verb.i < token.head.i \
+                and edit.lemma[verb.i] not in verbs \
+                and all(doc[j].pos_ in {'CCONJ', 'ADV'} for j in between):
+            out.rewrites.append(Rewrite('filler', edit.drop(verb.i, token.head.i)))
 
 
 def _placed_after(edit: Any, k: int, mentions: Sequence[Tuple[int, int]]) -> bool:

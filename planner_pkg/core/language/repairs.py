@@ -137,3 +137,25 @@ def restarts(edit: Any, out: Normalized) -> None:
         if one.root.lemma_.lower() == two.root.lemma_.lower() and len(two) > len(one):
             out.rewrites.append(Rewrite('self_repair', edit.drop(one.start, one.end),
                                         two.text))
+
+
+def resumptive_pronouns(edit: Any, out: Normalized) -> None:
+    """Drop a pronoun that takes up the things just named: "the yoga mats they go in ...".
+
+    Spoken requests name the things, then start the clause with "they" or "it"; when the
+    pronoun is the subject of a clause that places something and follows the things' noun
+    right away, it is the same subject said twice.
+    """
+    doc = edit.doc
+    verbs = words()['placement_verbs']
+    for token in doc:
+        k = token.i
+        if token.lower_ not in {'they', 'it'} or token.dep_ not in {'nsubj', 'nsubjpass'} \
+                or not edit.alive[k]:
+            continue
+        before = max((j for j in range(k) if edit.alive[j]), default=None)
+        if before is None or doc[before].pos_ not in _NOUNISH:
+            continue
+        clause = [token.head] + list(token.head.conjuncts)
+        if any(t.lemma_.lower() in verbs for c in clause for t in c.subtree if t.pos_ == 'VERB'):
+            out.rewrites.append(Rewrite('repetition', edit.drop(k, k + 1)))

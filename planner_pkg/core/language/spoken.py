@@ -62,6 +62,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
         not_corrections,
         receptacle_subjects,
         subordinate_asides,
+        verbs_before_placing,
     )
     from planner_pkg.core.language.references import (
         bare_references,
@@ -70,14 +71,16 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
         unchanged_places,
         where_references,
     )
-    from planner_pkg.core.language.repairs import restarts, self_repairs
+    from planner_pkg.core.language.repairs import restarts, resumptive_pronouns, self_repairs
     from planner_pkg.core.language.telegraphic import run_on_placements, telegraphic
 
     edit = _Edit(doc)
     mentions = _receptacle_mentions(edit, receptacles)
     self_repairs(edit, out)
     restarts(edit, out)
+    resumptive_pronouns(edit, out)
     directional_particles(edit, out)
+    verbs_before_placing(edit, out)
     not_corrections(edit, out)
     _clause_openers(edit, out)
     _inner_likes(edit, out)

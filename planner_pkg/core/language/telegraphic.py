@@ -29,15 +29,16 @@ def telegraphic(edit: Any, out: Normalized, mentions: Sequence[Tuple[int, int]])
     """Read "drinks middle shelf snacks top shelf" as "drinks -> middle shelf, snacks -> ...".
 
     Each part of a sentence between commas is a list or not on its own: "the cups go in the
-    sink, plates rack" has one. A part that is not a list may end in one after "and" ("water
-    on the bottom shelf and sugary drinks middle shelf").
+    sink, plates rack" has one. A part that is not a list may hold one between its "and"s
+    ("water on the bottom shelf and sugary drinks middle shelf").
     """
     for start, end in parts(edit):
         if _as_list(edit, out, start, end, mentions):
             continue
         cuts = [k for k in range(start, end) if edit.alive[k] and edit.lower[k] == 'and']
-        for cut, stop in zip(cuts, cuts[1:] + [end]):
-            _as_list(edit, out, cut + 1, stop, mentions)
+        if cuts:
+            for begin, stop in zip([start] + [c + 1 for c in cuts], cuts + [end]):
+                _as_list(edit, out, begin, stop, mentions)
 
 
 def _as_list(edit: Any, out: Normalized, start: int, end: int,
@@ -47,22 +48,26 @@ def _as_list(edit: Any, out: Normalized, start: int, end: int,
     verbs = words()['placement_verbs']
     scope = words()['scope_words']
     live = edit.words(start, end)
+    while live and edit.lower[live[0]] == 'then':   # "... and then the chairs the hatch"
+        live = live[1:]
     inside = [(s, e) for s, e in mentions if start <= s and e <= end and edit.alive[s]]
     named = {k for s, e in inside for k in range(s, e)}
-    # a list is names and places only: any verb, preposition, determiner or adverb
-    # ("toys anywhere but the big blue bin") makes it a sentence, not a list; scope
-    # words ("everything else") name objects
+    # a list is names and places only: any verb, preposition or adverb ("toys anywhere but
+    # the big blue bin") makes it a sentence, not a list; the names may have their articles
+    # ("the chairs the back hatch"); scope words ("everything else") name objects
     if not inside or '->' in doc[start:end].text or any(
-            (doc[k].pos_ in NOT_IN_LISTS and doc[k].lower_ not in scope)
+            (doc[k].pos_ in NOT_IN_LISTS - {'DET'} and doc[k].lower_ not in scope)
             or edit.lemma[k] in verbs
             or (doc[k].pos_ == 'CCONJ' and doc[k].lower_ != 'and')
             for k in live if k not in named):
         return False
     cursor, changed = start, []
     for s, e in inside:
-        items = [k for k in live if cursor <= k < s and doc[k].pos_ not in {'INTJ', 'CCONJ'}]
+        items = [k for k in live if cursor <= k < s
+                 and doc[k].pos_ not in {'INTJ', 'CCONJ', 'DET'}]
         if items:
-            edit.insert_before[s] = '->'
+            at = s - 1 if s - 1 > items[-1] and doc[s - 1].pos_ == 'DET' else s
+            edit.insert_before[at] = '->'
             changed.append(doc[s:e].text)
         cursor = e
     if changed:
