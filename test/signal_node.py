@@ -3,10 +3,13 @@
 It prints "up" once its subscription exists; its callback is cheap and each message is a
 long plan, so the main thread spends most of its time inside rclpy building Python objects
 from taken messages, where a signal that raises KeyboardInterrupt used to turn a clean stop
-into a RuntimeError and exit status 1.
+into a RuntimeError and exit status 1. With SIGNAL_NODE_STUCK set, its clean-up never ends
+(as rcl's node teardown once did), and the clean-up limit is 1 s.
 """
 
+import os
 import sys
+import threading
 
 from planner_msgs.msg import Plan
 from rclpy.node import Node
@@ -24,6 +27,14 @@ class Sink(Node):
     def _on_msg(self, msg: Plan) -> None:
         self.taken += 1
 
+    def destroy_node(self) -> None:
+        if os.environ.get('SIGNAL_NODE_STUCK'):
+            threading.Event().wait()   # a teardown that never returns
+        super().destroy_node()
+
 
 if __name__ == '__main__':
+    if os.environ.get('SIGNAL_NODE_STUCK'):
+        import planner_pkg.nodes.common as common
+        common.CLEANUP_LIMIT = 1.0
     run_node(Sink, sys.argv, 'signal_sink', 'a test node taking a flood of messages')

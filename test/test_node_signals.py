@@ -7,6 +7,7 @@ while rclpy is taking one, the moment at which a stop used to fail with a Runtim
 
 from __future__ import annotations
 
+import contextlib
 import os
 import random
 import signal
@@ -94,25 +95,42 @@ def test_a_busy_node_stops_cleanly_on_a_signal(signum):
 
 
 
-def test_sigusr1_prints_every_threads_stack_and_the_node_keeps_running(tmp_path):
-    """How a stuck node is diagnosed: `kill -USR1 <pid>` (the graph tests do it on a hang)."""
-    err = tmp_path / 'sink.err'
+@contextlib.contextmanager
+def sink_logging_to(err, **env):
+    """Run signal_node.py with its stderr in `err`; yield it once up; kill it if still alive."""
     with isolated_domain() as domain, open(err, 'w', encoding='utf-8') as stream:
         child = subprocess.Popen([sys.executable, os.path.join(HERE, 'signal_node.py')],
-                                 env=child_env(domain), stdout=subprocess.PIPE, stderr=stream,
-                                 text=True)
+                                 env=dict(child_env(domain), **env), stdout=subprocess.PIPE,
+                                 stderr=stream, text=True)
         try:
             assert child.stdout.readline().strip() == 'up'
-            child.send_signal(signal.SIGUSR1)
-            deadline = time.monotonic() + 20
-            while 'most recent call first' not in err.read_text() and time.monotonic() < deadline:
-                time.sleep(0.05)  # polling the child's stderr file, bounded
-            assert child.poll() is None, 'SIGUSR1 stopped the node'
-            child.send_signal(signal.SIGINT)
-            code = child.wait(timeout=20)
+            yield child
         finally:
             if child.poll() is None:
                 child.kill()
+
+
+def test_sigusr1_prints_every_threads_stack_and_the_node_keeps_running(tmp_path):
+    """How a stuck node is diagnosed: `kill -USR1 <pid>` (the graph tests do it on a hang)."""
+    err = tmp_path / 'sink.err'
+    with sink_logging_to(err) as child:
+        child.send_signal(signal.SIGUSR1)
+        deadline = time.monotonic() + 20
+        while 'most recent call first' not in err.read_text() and time.monotonic() < deadline:
+            time.sleep(0.05)  # polling the child's stderr file, bounded
+        assert child.poll() is None, 'SIGUSR1 stopped the node'
+        child.send_signal(signal.SIGINT)
+        code = child.wait(timeout=20)
     dump = err.read_text()
     assert 'most recent call first' in dump and 'run_node' in dump, dump  # building or spinning
     assert code == 0
+
+
+def test_a_node_whose_clean_up_never_ends_still_exits_and_says_why(tmp_path):
+    err = tmp_path / 'sink.err'
+    with sink_logging_to(err, SIGNAL_NODE_STUCK='1') as child:
+        child.send_signal(signal.SIGINT)
+        code = child.wait(timeout=30)
+    dump = err.read_text()
+    assert code == 0
+    assert 'clean-up did not finish within 1 s' in dump and 'destroy_node' in dump, dump

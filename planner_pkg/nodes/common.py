@@ -10,6 +10,7 @@ from __future__ import annotations
 import faulthandler
 import gc
 import logging
+import os
 import signal
 import sys
 import threading
@@ -136,6 +137,21 @@ class StopOnSignal:
         self.requested.set()
 
 
+# How long a node's clean-up after Ctrl-C may take (its own state is saved first, then rclpy
+# and the middleware finish). Once, under heavy load on Kilted, rcl's node teardown never
+# returned; a node that stops must stop, so the process then exits anyway, saying so.
+CLEANUP_LIMIT = 10.0
+
+
+def _cleanup_stuck(name: str) -> None:
+    """Exit a node whose clean-up did not finish within `CLEANUP_LIMIT` s, with its stacks."""
+    print(f'{name}: clean-up did not finish within {CLEANUP_LIMIT:g} s after the stop; '
+          'exiting without it (the stacks follow)', file=sys.stderr, flush=True)
+    faulthandler.dump_traceback(file=sys.stderr, all_threads=True)
+    sys.stderr.flush()
+    os._exit(0)
+
+
 def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None,
               stop: Optional[StopOnSignal] = None) -> None:
     """Spin `node` until Ctrl-C, `stop` or an external shutdown, then clean up."""
@@ -153,9 +169,13 @@ def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None,
         if not stopped_by_signal(node.context):
             raise
     finally:
+        watchdog = threading.Timer(CLEANUP_LIMIT, _cleanup_stuck, args=(node.get_name(),))
+        watchdog.daemon = True
+        watchdog.start()
         executor.shutdown(timeout_sec=1.0)
         node.destroy_node()
         rclpy.try_shutdown()
+        watchdog.cancel()
 
 
 def freeze_heap() -> int:
