@@ -138,14 +138,15 @@ class StopOnSignal:
 
 
 # How long a node's clean-up after Ctrl-C may take (its own state is saved first, then rclpy
-# and the middleware finish). Once, under heavy load on Kilted, rcl's node teardown never
-# returned; a node that stops must stop, so the process then exits anyway, saying so.
+# and the middleware finish), on top of a node's `cleanup_wait` (what it waits for on purpose).
+# Once, under heavy load on Kilted, rcl's node teardown never returned; a node that stops must
+# stop, so the process then exits anyway, saying so.
 CLEANUP_LIMIT = 10.0
 
 
-def _cleanup_stuck(name: str) -> None:
-    """Exit a node whose clean-up did not finish within `CLEANUP_LIMIT` s, with its stacks."""
-    print(f'{name}: clean-up did not finish within {CLEANUP_LIMIT:g} s after the stop; '
+def _cleanup_stuck(name: str, limit: float) -> None:
+    """Exit a node whose clean-up did not finish within `limit` s, with its stacks."""
+    print(f'{name}: clean-up did not finish within {limit:g} s after the stop; '
           'exiting without it (the stacks follow)', file=sys.stderr, flush=True)
     faulthandler.dump_traceback(file=sys.stderr, all_threads=True)
     sys.stderr.flush()
@@ -169,7 +170,9 @@ def spin_node(node: Node, executor: Optional[rclpy.executors.Executor] = None,
         if not stopped_by_signal(node.context):
             raise
     finally:
-        watchdog = threading.Timer(CLEANUP_LIMIT, _cleanup_stuck, args=(node.get_name(),))
+        # a node that may wait on purpose first (a model still loading) says how long
+        limit = CLEANUP_LIMIT + float(getattr(node, 'cleanup_wait', 0.0))
+        watchdog = threading.Timer(limit, _cleanup_stuck, args=(node.get_name(), limit))
         watchdog.daemon = True
         watchdog.start()
         executor.shutdown(timeout_sec=1.0)

@@ -192,6 +192,11 @@ class SemanticGateNode(Node):
         except Exception as exc:  # noqa: BLE001 - warm-up is an optimisation only
             self.get_logger().warning(f'warm-up skipped: {exc}')
 
+    @property
+    def cleanup_wait(self) -> float:
+        """Return how long stopping may wait on purpose: for a model still loading."""
+        return 0.0 if self.queue.ready.is_set() else STOP_WAIT
+
     def _on_ready(self) -> None:
         """Announce the restored preference (unless a newer one was seen), then readiness."""
         self._ready_at = time.monotonic()
