@@ -3,8 +3,8 @@
 Usage: python scripts/dynamic_error_classes.py [NAME ...]
 (names as in test/data/dynamic_NAME.yml, or `dev`; default: every dynamic set)
 
-It runs the dynamic benchmark's protocol (seed 0, plans from the carried rules) and sorts each
-object placed wrong after the update into one of three classes:
+It runs the dynamic benchmark (`run_dynamic`, seed 0, plans from the carried rules) and sorts
+each object placed wrong after the update into one of three classes:
 - missed_update: the update changed the object's place and the plan did not follow;
 - carried: the update left the object alone and the first plan had it wrong already;
 - overreach: the update left the object alone, the first plan had it right, the second moved it.
@@ -18,35 +18,24 @@ import os
 import sys
 
 from planner_pkg.core.data import dataset_path, load_scenarios
-from planner_pkg.core.language.rules import preference_rules_of
 from planner_pkg.core.offline import OfflinePlanner
-from planner_pkg.core.types import Scene
-from planner_pkg.evaluation.runner import interrupt_after, make_preference
+from planner_pkg.evaluation.runner import run_dynamic
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def classes(path: str, planner: OfflinePlanner) -> dict:
     """Return the error counts of one dynamic set."""
-    counts = {'objects': 0, 'missed_update': 0, 'carried': 0, 'overreach': 0}
-    for s in load_scenarios(path):
-        original = make_preference(s, 'human')
-        first = planner.plan(s.unseen_scene(), original)
-        placed = {st.object_name: st.receptacle for st in first.steps[:interrupt_after(s, 0)]}
-        updated = original.with_update(s.updated_annotator_notes or '')
-        updated.rules = preference_rules_of(updated, s.receptacles, s.unseen_objects)
-        remaining = [o for o in s.unseen_objects if o not in placed]
-        second = planner.plan(Scene.of(remaining, s.receptacles), updated, placed=placed)
-        final = dict(placed)
-        final.update({st.object_name: st.receptacle for st in second.steps})
-        before, orig = first.as_dict(), {p.object_name: p.receptacle for p in s.unseen_placements}
-        for p in s.updated_placements:
-            counts['objects'] += 1
-            if final.get(p.object_name) == p.receptacle:
-                continue
-            if orig.get(p.object_name) != p.receptacle:
+    scenarios = load_scenarios(path)
+    rows = run_dynamic(scenarios, planner, seed=0, progress=False)['per_scenario']
+    counts = {'objects': sum(r['n'] for r in rows), 'missed_update': 0, 'carried': 0,
+              'overreach': 0}
+    for scenario, row in zip(scenarios, rows):
+        original = {p.object_name: p.receptacle for p in scenario.unseen_placements}
+        for wrong in row['wrong']:
+            if original.get(wrong['object']) != wrong['expected']:
                 counts['missed_update'] += 1
-            elif before.get(p.object_name) != p.receptacle:
+            elif wrong['first'] != wrong['expected']:
                 counts['carried'] += 1
             else:
                 counts['overreach'] += 1

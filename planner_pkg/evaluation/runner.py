@@ -172,7 +172,8 @@ def run_dynamic(scenarios: Sequence[Scenario], planner, seed: int = 0,
             'accuracy': len(closed_ok) / n if n else 0.0,
             'open_loop_accuracy': len(open_ok) / n if n else 0.0,
             'n': n, 'moved': moved,
-            'wrong': [{'object': o, 'expected': expected[o], 'final': final.get(o)}
+            'wrong': [{'object': o, 'expected': expected[o], 'final': final.get(o),
+                       'first': open_loop.get(o)}
                       for o in expected if final.get(o) != expected[o]],
             'repairs': _repair_counts(second),
             'llm_calls': first.diagnostics.llm_calls + second.diagnostics.llm_calls,
