@@ -8,6 +8,7 @@ known receptacle noun alone ("the desk is where the books go").
 from __future__ import annotations
 
 from dataclasses import dataclass
+import functools
 from typing import FrozenSet, List, Optional, Sequence, Tuple
 
 from planner_pkg.gate.text import Lexicon, stem
@@ -118,18 +119,28 @@ def _prep_mentions(toks: Sequence[str], known: FrozenSet[Tuple[str, ...]],
 
 def _scene_name(toks: Sequence[str], j: int, known: FrozenSet[Tuple[str, ...]]
                 ) -> Optional[Tuple[int, Tuple[str, ...]]]:
-    """Return (end, words) of the longest scene name at `j` that holds a preposition.
+    """Return (end, words) of the longest scene name of three or more words at `j`.
 
-    "the cupboard over the sink" is one receptacle when the scene has it, not a cupboard
-    above a sink.
+    Such a name may hold a preposition, where a noun phrase would stop: "the cupboard over
+    the sink" is one receptacle when the scene has it, not a cupboard above a sink.
     """
     while j < len(toks) and toks[j] in DETERMINERS:
         j += 1
-    stems = [stem(t) for t in toks[j:j + 8]]
-    for name in sorted(known, key=len, reverse=True):
-        if len(name) > 2 and tuple(stems[:len(name)]) == name:
-            return j + len(name), tuple(toks[j:j + len(name)])
-    return None
+    size = _longest_name([stem(t) for t in toks[j:j + 8]], 0, known, shortest=3)
+    return (j + size, tuple(toks[j:j + size])) if size else None
+
+
+def _longest_name(stems: Sequence[str], i: int, known: FrozenSet[Tuple[str, ...]],
+                  shortest: int = 1) -> int:
+    """Return how many words the longest scene name at `stems[i:]` has (0: none there)."""
+    return next((len(name) for name in _longest_first(known) if len(name) >= shortest
+                 and tuple(stems[i:i + len(name)]) == name), 0)
+
+
+@functools.lru_cache(maxsize=64)
+def _longest_first(known: FrozenSet[Tuple[str, ...]]) -> Tuple[Tuple[str, ...], ...]:
+    """Return the scene's stemmed names, longest first (a longer name wins its words)."""
+    return tuple(sorted(known, key=len, reverse=True))
 
 
 def _noun_mentions(toks: Sequence[str], known: FrozenSet[Tuple[str, ...]],
@@ -139,11 +150,7 @@ def _noun_mentions(toks: Sequence[str], known: FrozenSet[Tuple[str, ...]],
     stems = [stem(t) for t in toks]
     i = 0
     while i < len(toks):
-        hit = 0
-        for phrase in sorted(known, key=len, reverse=True):
-            if tuple(stems[i:i + len(phrase)]) == phrase:
-                hit = len(phrase)
-                break
+        hit = _longest_name(stems, i, known)
         if not hit and stems[i] in lexicon.receptacle_nouns:
             hit = 1
         if hit:

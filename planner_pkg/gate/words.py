@@ -18,8 +18,8 @@ from planner_pkg.core.language.words import (  # noqa: F401
 )
 from planner_pkg.gate.text import stem
 
-# DETERMINERS, FRONT, PRO_FORMS and RELATIONS (imported above) are the shared reader's own
-# tables, so the two readers cannot disagree on them.
+# DETERMINERS, FRONT, NEGATIONS, PRO_FORMS and RELATIONS (imported above) are the shared
+# reader's own tables, so the two readers cannot disagree on them.
 _CLASSES = lexicon_data()['gate_reader']
 
 CLAUSE_PUNCT = frozenset(_CLASSES['clause_punct'])

@@ -177,11 +177,10 @@ def _between_words(tokens: Sequence[Token], i: int) -> bool:
     """
     if not 0 <= i < len(tokens):
         return False
+    if i == 0:   # the start of the message opens like a clause break
+        tokens, i = [['.', ' ']] + list(tokens), 1
     table = words()['abbreviations']
-    before = tokens[i - 1][0] if i else '.'
-    if not i:
-        tokens = [['.', ' ']] + list(tokens)
-        i = 1
+    before = tokens[i - 1][0]
     after = tokens[i + 1][0] if i + 1 < len(tokens) else ''
     ends = after in ('', '?', '!', '.', ',')   # "... k?", "u r, ..."
     opens = (before.isalpha() and (len(before) > 1 or before.lower() in table)) \

@@ -96,10 +96,7 @@ def _reference_at(edit: Any, k: int) -> Optional[Tuple[int, int, str]]:
     replaced = edit.replace.get(k, '')
     if replaced.endswith('same place as'):      # a "where the Y go" already rewritten
         return k, k + 1, replaced.split()[0]
-    if edit.lower[k] != 'same':
-        return None
-    ahead = [j for j in range(k + 1, min(k + 4, len(edit.doc))) if edit.alive[j]]
-    as_at = next((j for j in ahead if edit.lower[j] == 'as'), None)
+    as_at = _same_as(edit, k, 3, live=True)
     if as_at is None:
         return None
     start, prep = k, 'in'
@@ -110,6 +107,18 @@ def _reference_at(edit: Any, k: int) -> Optional[Tuple[int, int, str]]:
         start = back.pop()
         prep = edit.lower[start]
     return start, as_at + 1, prep
+
+
+def _same_as(edit: Any, k: int, within: int, live: bool = False) -> Optional[int]:
+    """Return where "as" is when word `k` is "same" and "as" is among the next `within` words.
+
+    "(the) same as before", "the same place as the plates", "same spot as ..."; with `live`
+    only words no earlier step dropped count.
+    """
+    if edit.lower[k] != 'same':
+        return None
+    return next((j for j in range(k + 1, min(k + 1 + within, len(edit.doc)))
+                 if edit.lower[j] == 'as' and (edit.alive[j] or not live)), None)
 
 
 def _names_things(edit: Any, j: int) -> bool:
@@ -142,9 +151,8 @@ def unchanged_places(edit: Any, out: Normalized) -> None:
                 edit.lower[k - 1] in places and doc[k + 1].pos_ in {'NOUN', 'PROPN'} and \
                 (k + 2 >= len(doc) or doc[k + 2].pos_ not in {'NOUN', 'PROPN'}):
             out.rewrites.append(Rewrite('reference', edit.drop(k - 1, k + 2)))
-        elif edit.lower[k] == 'same':
-            as_at = next((j for j in range(k + 1, min(k + 3, len(doc)))
-                          if edit.lower[j] == 'as'), None)
+        else:
+            as_at = _same_as(edit, k, 2)
             if as_at is None or as_at + 1 >= len(doc):
                 continue
             when = doc[as_at + 1]
@@ -160,8 +168,7 @@ def bare_references(edit: Any, out: Normalized) -> None:
     """Give "the apricots same place as the plums" the preposition a reader expects."""
     doc = edit.doc
     for k in range(1, len(doc) - 2):
-        if not edit.alive[k] or edit.lower[k] != 'same' or not any(
-                edit.lower[j] == 'as' for j in range(k + 1, min(k + 4, len(doc)))):
+        if not edit.alive[k] or _same_as(edit, k, 3) is None:
             continue
         before = max((j for j in range(k) if edit.alive[j]), default=None)
         # the end of the things' name ("the apricots", which the tagger may read as an

@@ -66,7 +66,7 @@ def _reparandum(doc: Any, before: Sequence[int], repair: int,
     own modifiers ("back"), not just its head noun.
     """
     first = doc[repair]
-    again = _restated_noun(doc, before, after, repair)
+    again = _restated_noun(doc, before, repair)
     if again is not None:
         return again
     for n, k in enumerate(reversed(before)):
@@ -100,8 +100,7 @@ def _phrase_length(doc: Any, order: Sequence[int], start: int, backward: bool = 
     return max(run, 1)
 
 
-def _restated_noun(doc: Any, before: Sequence[int], after: Sequence[int],
-                   repair: int) -> Optional[int]:
+def _restated_noun(doc: Any, before: Sequence[int], repair: int) -> Optional[int]:
     """Return the start of the earlier clause when the repair starts it again.
 
     "the knives go in the drawer i mean the knives should live in the top drawer": a repair

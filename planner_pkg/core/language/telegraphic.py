@@ -8,8 +8,9 @@ from planner_pkg.core.language.normalize import Normalized, Rewrite, words
 
 __all__ = ['parts', 'run_on_placements', 'telegraphic']
 
-# Parts of speech that make a clause a sentence, not a list.
-NOT_IN_LISTS = {'ADP', 'DET', 'AUX', 'PRON', 'ADV', 'SCONJ', 'PART'}
+# Parts of speech that make a clause a sentence, not a list (a list's names may keep their
+# articles: "the chairs the back hatch").
+NOT_IN_LISTS = {'ADP', 'AUX', 'PRON', 'ADV', 'SCONJ', 'PART'}
 
 
 def parts(edit: Any) -> List[Tuple[int, int]]:
@@ -56,7 +57,7 @@ def _as_list(edit: Any, out: Normalized, start: int, end: int,
     # the big blue bin") makes it a sentence, not a list; the names may have their articles
     # ("the chairs the back hatch"); scope words ("everything else") name objects
     if not inside or '->' in doc[start:end].text or any(
-            (doc[k].pos_ in NOT_IN_LISTS - {'DET'} and doc[k].lower_ not in scope)
+            (doc[k].pos_ in NOT_IN_LISTS and doc[k].lower_ not in scope)
             or edit.lemma[k] in verbs
             or (doc[k].pos_ == 'CCONJ' and doc[k].lower_ != 'and')
             for k in live if k not in named):
