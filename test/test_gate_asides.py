@@ -7,7 +7,7 @@ import pytest
 from planner_pkg.core.types import Preference
 from planner_pkg.gate import SemanticGate
 from planner_pkg.gate.config import default_config
-from planner_pkg.gate.parsing import parse_request
+from planner_pkg.gate.reading import read_request as parse_request
 
 
 @pytest.fixture(scope='module')

@@ -1,13 +1,13 @@
-"""Parser of requests into (category -> receptacle) assignments (no model needed)."""
+"""The gate's reading of requests: (category -> receptacle) assignments from the shared layer."""
 
-from planner_pkg.gate.parsing import parse_request
+from planner_pkg.gate.reading import read_request as parse_request
 from planner_pkg.gate.text import is_instruction_like, stem, strip_controls, tokens
 
 
 def rules(text, receptacles=()):
     out = []
     for a in parse_request(text, receptacles).assignments:
-        items = sorted(' '.join(sorted(i.key)) for i in a.items)
+        items = sorted(' '.join(sorted(i.key)) for i in a.items if not i.aside)
         out.append((tuple(items), a.receptacle_text, a.negated))
     return out
 
@@ -64,13 +64,14 @@ def test_relative_clause_modifier_folds_to_canonical_adjective():
 
 def test_text_without_receptacle_has_no_assignment():
     request = parse_request('What a lovely morning.')
-    assert not request.parsed
+    assert not request.read
 
 
 def test_stems_and_tokens():
     assert stem('shelves') == 'shelf' and stem('boxes') == 'box' and stem('heavier') == 'heavy'
     assert stem('clothes') == 'clothes' and stem('glass') == 'glass'
-    assert tokens("Don't put it there") == ('do', 'not', 'put', 'it', 'there')
+    assert tokens("The children's V-Berth & shelf.") == (
+        'the', 'children', 'v', 'berth', 'and', 'shelf', '.')
 
 
 def test_control_characters_and_instruction_detection():
@@ -110,13 +111,13 @@ def test_british_and_american_words_fold_together():
     assert rules('Put the grey mugs in the sink.') == rules('Put the gray mugs in the sink.')
 
 
-def test_not_there_negates_the_last_receptacle():
+def test_not_there_takes_the_last_receptacle_back():
     assert rules('Keep the boots in the hall cupboard? No, not there.') == [
-        (('boot',), 'hall cupboard', False), (('boot',), 'hall cupboard', True)]
+        (('boot',), 'hall cupboard', True)]
 
 
 def test_a_scene_name_ending_in_one_is_not_the_one_before_it():
-    from planner_pkg.gate.parsing import parse_request
+    from planner_pkg.gate.reading import read_request as parse_request
 
     request = parse_request('the bottles go in bin two and the cans in bin one',
                             ['bin one', 'bin two'])

@@ -7,9 +7,10 @@ decides `rephrase`, the planner moves none. A disagreement means the two readers
 the request differently (one replans for nothing, or the other ignores the user).
 
 The agreement is measured over all the sets and held to a floor; the disagreements are
-listed in the failure message. The planner plans from the rules the gate carries (read by
-the shared reader); the gate still decides with its own reader, so the floor is what they
-reach today, not 1.0.
+listed in the failure message. The gate decides on the shared reading and the planner plans
+from the rules the gate carries (read by the same reader); they still differ in how they
+compare (the gate's keys and encoder, the planner's object matching), so the floor is what
+they reach today, not 1.0.
 """
 
 from dataclasses import replace
@@ -70,11 +71,10 @@ def test_no_request_is_rejected(outcomes):
     assert not [row for row in outcomes if row[3] == 'rejected']
 
 
-# Measured when the test was written: 0.983 (173 of 176). The three disagreements: the gate
-# took a rewording of one long preference (unseen3 #9) for a change, and the offline planner
-# moved nothing for two spoken updates the gate rightly calls new (spoken #6 "not the top
-# cabinet the bottom one", #8 "in the cabinet not on the shelf").
-FLOOR = 0.98
+# Measured when the test was written: 0.983 (173 of 176). Over the 344 rows of today's sets:
+# 0.994 (342) with the gate's own reader, 0.997 (343) once the gate read requests with the
+# shared reader; the one left is an update of the held-out mixed P set.
+FLOOR = 0.99
 
 
 # The issue's own example of the two readers disagreeing: the gate knew both synonyms, the

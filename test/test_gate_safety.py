@@ -8,7 +8,7 @@ import pytest
 from planner_pkg.core.types import Preference
 from planner_pkg.gate import GateConfig, SafetyPolicy, SemanticGate
 from planner_pkg.gate.config import find_config
-from planner_pkg.gate.parsing import parse_request
+from planner_pkg.gate.reading import read_request as parse_request
 
 POLICY = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'config',
                       'safety_policy.yaml')   # this tree's policy, not an installed copy

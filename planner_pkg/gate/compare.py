@@ -21,10 +21,9 @@ from dataclasses import dataclass
 import functools
 from typing import Callable, Dict, FrozenSet, List, Optional, Sequence, Tuple
 
-from planner_pkg.gate.items import Item
-from planner_pkg.gate.parsing import Request
+from planner_pkg.core.language.words import SIDE_WORDS
+from planner_pkg.gate.reading import SAME_AS, Item, Request
 from planner_pkg.gate.text import Lexicon, fold, stem, tokens
-from planner_pkg.gate.words import SIDE_WORDS
 
 Similarity = Callable[[str, str], float]
 Key = Tuple[str, ...]
@@ -121,6 +120,8 @@ class ReceptacleMatcher:
 
     def match(self, words: Sequence[str]) -> Key:
         """Return the anchor key of `words`, or its own stems when nothing fits."""
+        if words and words[0] == SAME_AS:   # where other things go: no scene name
+            return tuple(words)
         key = receptacle_stems(words)
         if not key or not self._anchors:
             return key
@@ -226,6 +227,8 @@ def _scene_synonym(old_key: Tuple[Key, bool], new_key: Tuple[Key, bool],
     old_base = tuple(p for p in old_place if not p.startswith('@'))
     new_base = tuple(p for p in new_place if not p.startswith('@'))
     names = matcher.names()
+    if SAME_AS in old_base[:1] + new_base[:1]:
+        return False
     if (old_base in names) == (new_base in names) or old_base not in texts \
             or new_base not in texts:
         return False
@@ -243,7 +246,7 @@ def _scene_synonym(old_key: Tuple[Key, bool], new_key: Tuple[Key, bool],
 def compare(old: Request, new: Request, sim: Similarity, th: Thresholds, lexicon: Lexicon,
             scene: Sequence[str] = ()) -> Optional[Comparison]:
     """Compare parsed requests; None when either has no assignment (compare whole texts)."""
-    if not old.parsed or not new.parsed:
+    if not old.assignments or not new.assignments:
         return None
     matcher = _matcher([old], sim, th, lexicon, scene)
     texts: Dict[Key, str] = {}
@@ -309,7 +312,7 @@ def overridden(request: Request, later: Sequence[Request], sim: Similarity, th: 
     box"), saying the first again is a change back. Items match as in `compare`; a later rule
     conflicts when it puts the item at another place, or negates the same place.
     """
-    if not request.parsed or not later:
+    if not request.assignments or not later:
         return False
     matcher = _matcher([request, *later], sim, th, lexicon, scene)
     mine = _groups(request, matcher)
@@ -342,7 +345,7 @@ def holds(request: Request, accepted: Sequence[Request], sim: Similarity, th: Th
     rules in force drawn from several requests changes nothing. (A restatement of one text is
     `compare`'s to judge, and a part of one text stays a change, as with a single text.)
     """
-    if not request.parsed or not accepted or any(not a.items for a in request.assignments):
+    if not request.assignments or not accepted or any(not a.items for a in request.assignments):
         return None
     matcher = _matcher([request, *accepted], sim, th, lexicon, scene)
     history = [_groups(parse, matcher) for parse in accepted]

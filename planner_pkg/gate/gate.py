@@ -10,15 +10,14 @@ from typing import Callable, Dict, Iterable, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from planner_pkg.core.language import normalize
 from planner_pkg.core.types import Preference, merge_texts
 from planner_pkg.gate.compare import Comparison, compare, holds, overridden
 from planner_pkg.gate.config import SAFETY_FILE, GateConfig, default_config, find_config
 from planner_pkg.gate.hygiene import check_text
 from planner_pkg.gate.language import guess_language
 from planner_pkg.gate.language import warm_up as warm_up_language
-from planner_pkg.gate.parsing import Request, parse_request
 from planner_pkg.gate.ratelimit import RateLimiter
+from planner_pkg.gate.reading import Request, read_request
 from planner_pkg.gate.safety import SafetyPolicy, Violation
 from planner_pkg.gate.scene_check import describe, judged_phrases, missing_receptacles
 from planner_pkg.gate.text import load_lexicon, strip_controls
@@ -115,7 +114,7 @@ class SemanticGate:
         vocabulary = self.policy.vocabulary() if self.policy is not None else []
         with self._lock:
             self._vectors.fetch([text] + vocabulary)
-        self._parse(normalize(text).text, ())  # loads the English pipeline too
+        self._parse(text, ())  # loads the English pipeline too
         warm_up_language()
 
     def prepare_scene(self, objects: Sequence[str], receptacles: Sequence[str]) -> None:
@@ -197,7 +196,7 @@ class SemanticGate:
         return texts
 
     def _parse(self, text: str, receptacles: Sequence[str]) -> Request:
-        return parse_request(text, receptacles, self.lexicon)
+        return read_request(text, receptacles, self.lexicon)
 
     # -- decisions ----------------------------------------------------------------------
     def decide(self, text: str, preference: Preference,
@@ -214,22 +213,24 @@ class SemanticGate:
         if rejected is not None:
             return rejected
         history = self.history_texts(preference)
-        plain = normalize(cleaned, receptacles)
-        flags = flags + [f'rewrote_{kind}' for kind in plain.kinds]
-        if not plain.text.strip(' .,!?'):
+        old_parses = [self._parse(h, receptacles) for h in history]
+        # The places the conversation has named are places too ("the cup is where ...").
+        known = tuple(dict.fromkeys(list(receptacles) + [
+            a.receptacle_text for p in old_parses for a in p.assignments]))
+        request = self._parse(cleaned, known)
+        plain = request.parsed
+        flags = flags + [f'rewrote_{kind}' for kind in dict.fromkeys(
+            r.kind for r in plain.rewrites)]
+        if not plain.plain.strip(' .,!?'):
             return GateResult(REJECTED, 'empty', 0.0, '', cleaned, flags,
                               'nothing is asked once fillers and chit-chat are set aside')
-        read = [normalize(h, receptacles).text for h in history]
-        old_parses = [self._parse(h, receptacles) for h in read]
-        known = list(receptacles) + [a.receptacle_text for p in old_parses
-                                     for a in p.assignments]
-        request = self._parse(plain.text, known)
+        read = [p.parsed.plain for p in old_parses]
         if self.policy is not None:
             violation = self._check_safety(request)
             if violation is not None:
                 LOG.info('unsafe request rejected (%s)', violation.rule)
                 return GateResult(REJECTED, 'unsafe', 0.0, '', cleaned, flags, violation.rule)
-        rejected = self._check_scene(request, receptacles, cleaned, plain.text, flags)
+        rejected = self._check_scene(request, receptacles, cleaned, plain.plain, flags)
         if rejected is not None:
             return rejected
         if not history:
@@ -237,7 +238,7 @@ class SemanticGate:
         accepted = {strip_controls(h or '') for h in preference.history or [preference.text]}
         accepted_count = sum(1 for h in history if h in accepted)
         with self._lock:
-            comparisons, cosines = self._compare_all(old_parses, request, plain.text, read,
+            comparisons, cosines = self._compare_all(old_parses, request, plain.plain, read,
                                                      receptacles, accepted_count)
         best = int(np.argmax(cosines))
         same = [i for i, c in enumerate(comparisons) if c.same]

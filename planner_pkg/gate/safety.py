@@ -30,7 +30,7 @@ from typing import Callable, Dict, FrozenSet, Iterable, List, Optional, Sequence
 
 import yaml
 
-from planner_pkg.gate.parsing import Assignment, Request
+from planner_pkg.gate.reading import Assignment, Request
 from planner_pkg.gate.text import stem, stem_phrase
 
 Phrase = Tuple[str, ...]

@@ -15,10 +15,10 @@ from __future__ import annotations
 import re
 from typing import Callable, FrozenSet, List, Sequence, Set, Tuple
 
+from planner_pkg.core.language.words import SIDE_WORDS
 from planner_pkg.gate.compare import name_stems, receptacle_stems
-from planner_pkg.gate.parsing import Request
+from planner_pkg.gate.reading import Request
 from planner_pkg.gate.text import Lexicon, fold
-from planner_pkg.gate.words import SIDE_WORDS
 
 # Receptacle-like heads the gate's lexicon does not list (appliances and a child's places).
 APPLIANCES = frozenset({'oven', 'microwave', 'stove', 'dryer', 'washer', 'machine', 'toaster',

@@ -77,77 +77,19 @@ def instruction_phrase(text: str) -> str:
     return found.group(0) if found else ''
 
 
-# Politeness and filler: removed before parsing (phrases first, then single words).
-_POLITE_PHRASES = [
-    r"if you (do not|don't|would not|wouldn't) mind", r'if (it is|it\'s) not too much trouble',
-    r'if (at all )?possible', r'if you (can|could)',
-    r'(if|when(ever)?|once) you (get|have|find) (a|the) (chance|moment|minute|min|second|sec|mo)',
-    r'when(ever)? you can', r'at your (earliest )?convenience',
-    r'thank you( (so|very) much)?( for (that|this|your help))?',
-    r'thanks( (a lot|so much|a ton|heaps|loads|a bunch|a million|mate))?',
-    r'(much|most) obliged', r'ta (very much|muchly)', r'no worries( if not)?',
-    r'(no|not a) (bother|problem|probs)( at all)?', r'nice one', r'cheers (mate|love)',
-    r'(if|when) (that|it)( all)? makes sense', r'(that|it) would be (ace|great|brilliant|lovely|'
-    r'amazing|awesome|perfect|fab|grand)', r'to be (fair|honest)',
-    r'(would|could|will) you (please )?be so kind (as to|and)', r'if you would be so kind',
-    r'be so kind (as to|and)', r'would you (please )?mind',
-    r'(could|can|would|will) you( please)?( kindly)?',
-    r'i(\'d| would) (really |so |much )?(like|love|want|prefer)( it if)? (you )?(to )?',
-    r'i (want|need) you to',
-    r'i(\'d| would) (really |truly |so |very much |greatly )?appreciate( it)?( if you)?',
-    r'go ahead and', r'(make sure|be sure|remember) (to|that you|you)',
-    r"(do not|don't) forget to", r'(that would be |it is |it\'s )?(much|greatly) appreciated',
-    r'i (would )?appreciate (it|that)', r'cheers', r'hey there', r'hi there',
-    r'(let\'s|let us)', r'try to', r'for me', r'you know',
-    r'i(\'d| would) be (grateful|thankful)( if you( could)?)?', r'do me a favou?r and',
-    r'(would|will) it be possible (for you )?to', r'is it possible (for you )?to',
-    r'could you possibly', r'when you(\'re| are) free', r'at some point',
-    r'at your leisure', r'no (rush|hurry)',
-    r'if (it|that|this)((\'s| is) (ok|okay|alright|all right|fine)| works| suits you| helps)',
-    r'(as|when) (soon as )?you (can|get a chance)', r'(right|straight) away',
-    r'(once|when) you(\'re| are) (done|finished|ready)', r'in a (bit|moment|minute|sec|second)',
-    r'i (think|guess|suppose)', r'from now on', r'(in|at) the end',
-]
-_POLITE_RE = re.compile(r'\b(?:' + '|'.join(_POLITE_PHRASES) + r')\b')
-_CONTRACTIONS = [
-    (r"\bcan't\b", 'can not'), (r"\bwon't\b", 'will not'), (r"\bshan't\b", 'shall not'),
-    (r"n't\b", ' not'), (r'\bdont\b', 'do not'), (r'\bdoesnt\b', 'does not'),
-    (r'\bshouldnt\b', 'should not'), (r'\bcannot\b', 'can not'), (r"'re\b", ' are'),
-    (r"'s\b", ''), (r"'ll\b", ' will'), (r"'d\b", ' would'), (r"'ve\b", ' have'),
-    (r"'m\b", ' am'),
-]
-# Multiword cues rewritten to one canonical token sequence before splitting into clauses.
-_REWRITES = [
-    (r'\b(anywhere|anyplace|everywhere|somewhere) (but|except|other than|apart from|besides)\b',
-     ' except '),
-    (r'\b(except for|other than|apart from|aside from)\b', ' except '),
-    (r'\bbut not\b', ' , not '), (r'\brather than\b', ' instead of '),
-    (r'\bno longer\b', ' not '), (r'\bnot any more\b', ' not '),
-    (r'\bas well as\b', ' and '), (r'\bas well\b', ' '), (r'\balong with\b', ' and '),
-    (r'\btogether with\b', ' and '), (r'\bin addition to\b', ' and '),
-    (r'\bon top of\b', ' on '), (r'\binside of\b', ' in '), (r'\boff of\b', ' off '),
-    (r'\bthe user said\b', ' '),
-    # 'left' as a verb, not a side: "are left out", "left lying around".
-    (r'\b(is|are|was|were|be|been|being|get|gets|got|getting) left\b', r' \1 '),
-    (r'\b(left )?(lying|sitting) (around|about)\b', ' out '),
-    (r'\bleft (out|around|about|behind)\b', ' out '),
-]
 _TOKEN_RE = re.compile(r'[a-z0-9]+|[,.;:!?]')
 
 
 @functools.lru_cache(maxsize=4096)
 def tokens(text: str) -> Tuple[str, ...]:
-    """Return lowercase word and clause-punctuation tokens, politeness and contractions handled."""
+    """Return the lowercase words (hyphenated ones split: "V-Berth") and clause punctuation.
+
+    The gate's comparison keys and the safety policy's phrases are built from these; the
+    request itself is read by the shared layer (`core.language`).
+    """
     s = text.lower().replace('\u2019', "'").replace('\u2018', "'").replace('`', "'")
-    s = re.sub(r'(?<=\w)-(?=\w)', ' ', s)
-    s = s.replace('&', ' and ')
-    s = re.sub(r'\s*(-->|->|=>|\u2192)\s*', ' in ', s)   # "dishes -> sink": notes style
-    s = _POLITE_RE.sub(' ', s)
-    for pattern, repl in _CONTRACTIONS:
-        s = re.sub(pattern, repl, s)
-    s = _POLITE_RE.sub(' ', s)
-    for pattern, repl in _REWRITES:
-        s = re.sub(pattern, repl, s)
+    s = re.sub(r'(?<=\w)-(?=\w)', ' ', s).replace('&', ' and ')
+    s = re.sub(r"(?<=\w)'s\b", '', s)   # a possessive: "the children's things"
     return tuple(_TOKEN_RE.findall(s))
 
 

@@ -161,3 +161,18 @@
   text: scarves in the hall basket ⭐⏰
   scene: [hall basket]
   expected: scarves in the hall basket
+- why: a place named first goes after its things (with a comma, an inverted verb, or "the
+    place for")
+  text: on the top shelf, the cookbooks
+  scene: [top shelf, counter]
+  expected: the cookbooks on the top shelf
+- why: a place named first goes after its things (with a comma, an inverted verb, or "the
+    place for")
+  text: In the freezer go the ice packs.
+  scene: [freezer, fridge]
+  expected: the ice packs in the freezer.
+- why: a place named first goes after its things (with a comma, an inverted verb, or "the
+    place for")
+  text: behind the door is the spot for the ironing board
+  scene: [door, closet]
+  expected: the ironing board behind the door

@@ -7,11 +7,13 @@ not when they are kinds side by side ("tea and coffee", both poles of one attrib
 from __future__ import annotations
 
 import functools
-from typing import Dict, FrozenSet, List, Sequence
+from typing import Dict, FrozenSet, List, Sequence, Tuple
 
+from planner_pkg.core.language.lexicon import lexicon_data
+from planner_pkg.core.language.morphology import base_form, noun_lemma
 from planner_pkg.core.language.vocabulary import load_vocabulary
 
-__all__ = ['category_parts', 'leading_attributes']
+__all__ = ['category_parts', 'fold_filler_phrases', 'leading_attributes']
 
 
 def category_parts(content: Sequence[str]) -> List[str]:
@@ -61,8 +63,45 @@ def _axes() -> Dict[str, FrozenSet[str]]:
 
 
 def leading_attributes(group: Sequence[str], adjectives: FrozenSet[str]) -> List[str]:
-    """Return the attribute words that open `group` before its noun ("small" of "small pots")."""
+    """Return the attribute words that open `group` before its noun ("small" of "small pots").
+
+    A comparative counts as its base ("bigger" of "bigger boxes").
+    """
     k = 0
-    while k < len(group) - 1 and group[k] in adjectives:
+    while k < len(group) - 1 and (group[k] in adjectives or base_form(group[k]) in adjectives):
         k += 1
     return list(group[:k])
+
+
+@functools.lru_cache(maxsize=1)
+def _filler_synonyms() -> Tuple[Tuple[Tuple[str, ...], str], ...]:
+    """Return the lexicon's object synonyms that hold a filler word, longest first.
+
+    ("need washing" -> "dirty"): the reader drops fillers ("need"), so such a phrase is
+    folded to its group's first word before, or its meaning is lost.
+    """
+    fillers = load_vocabulary().fillers
+    out = []
+    for group in lexicon_data()['synonyms']:
+        for entry in group[1:]:
+            words = entry.split()
+            if len(words) > 1 and any(w in fillers for w in words):
+                out.append((tuple(noun_lemma(w) for w in words), group[0]))
+    return tuple(sorted(out, key=lambda pair: -len(pair[0])))
+
+
+def fold_filler_phrases(words: Sequence[str]) -> List[str]:
+    """Return `words` with each synonym phrase that holds a filler word folded (see above)."""
+    lemmas = [noun_lemma(w) for w in words]
+    out: List[str] = []
+    k = 0
+    while k < len(words):
+        hit = next(((len(p), head) for p, head in _filler_synonyms()
+                    if tuple(lemmas[k:k + len(p)]) == p), None)
+        if hit:
+            out.append(hit[1])
+            k += hit[0]
+        else:
+            out.append(words[k])
+            k += 1
+    return out

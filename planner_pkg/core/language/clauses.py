@@ -13,22 +13,43 @@ No model is needed here: this is a small, general reader of English tidying requ
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import List, Optional, Sequence, Tuple
 
-from planner_pkg.core.language.categories import category_parts, leading_attributes
+from planner_pkg.core.language.categories import (
+    category_parts,
+    fold_filler_phrases,
+)
 from planner_pkg.core.language.examples import example_names, is_example_list, split_examples
 from planner_pkg.core.language.mentions import find_mentions, skip_back
+from planner_pkg.core.language.phrases import (
+    antecedent,
+    apposition,
+    has_relative,
+    head_noun,
+    list_start,
+    negated,
+    qualifier_only,
+    subject,
+    without_place_relative,
+)
+from planner_pkg.core.language.tags import (
+    Tags,
+    after_placing_verb,
+    content_only,
+    is_placing,
+    tags_of,
+    word_tags,
+)
+from planner_pkg.core.language.tails import tail
 from planner_pkg.core.language.vocabulary import load_vocabulary
 from planner_pkg.core.language.words import (
-    DETERMINERS,
     DISCOURSE_BREAK,
     ELLIPSIS_ENDS,
     ELSE_WORDS,
     EXCEPT_WORDS,
     FRONT,
-    MODALS,
-    NEGATIONS,
+    LOCATOR_PREPS,
     PART_BREAK,
     PRO_FORMS,
     PRONOUNS,
@@ -36,9 +57,13 @@ from planner_pkg.core.language.words import (
     SENTENCE_END,
     SWAP_CUES,
     SWAP_JOINS,
+    TARGET_PREPS,
     content_words,
+    negative_prep_at,
     tokenize,
 )
+
+_NAMING = frozenset({'NOUN', 'PROPN', 'ADJ', 'NUM'})   # tags of words that name things
 
 
 @dataclass
@@ -70,45 +95,95 @@ class Reading:
     swap: bool = False
     swap_receptacles: List[str] = field(default_factory=list)
     swap_items: List[str] = field(default_factory=list)  # "swap the mugs and the glasses"
+    # things named after the last place: (things, their part's words, maybe chit-chat)
+    loose: List[Tuple[str, str, bool]] = field(default_factory=list)
+    # "in the bin, not on the bench": the same things kept from the second place; implied by
+    # the rule before, so planning needs them not, but a request with one says more
+    contrasts: List[Rule] = field(default_factory=list)
 
 
 def read_preference(text: str, receptacles: Sequence[str], source: int = 0) -> Reading:
     """Return the rules of one preference text, grounded to `receptacles`."""
     tokens = tokenize(text)
+    tags = word_tags(text)
     mentions = find_mentions(tokens, receptacles)
     targets = [m for m in mentions if m.target]
     rules: List[Rule] = []
+    contrasts: List[Rule] = []
+    relative_subject = False   # the last rule's clause holds a relative word
     previous_end = 0
     previous_category: Optional[Rule] = None
     for mention in targets:
-        prep = skip_back(tokens, mention.start)
-        segment = list(tokens[previous_end:max(prep, previous_end)])
-        # A clause never runs across a sentence end.
-        for k in range(len(segment) - 1, -1, -1):
-            if segment[k] in SENTENCE_END:
-                segment = segment[k + 1:]
-                break
-        rule = _read_clause(segment, mention.receptacle, previous_category, source)
+        prep, segment = _clause_words(tokens, previous_end, mention, tags)
+        rule = _read_clause(segment, mention.receptacle, previous_category, source, tags)
+        bare = previous_category is not None and not any(
+            tags_of(w, tags) & _NAMING for w in segment)
+        if rule is None and bare and (mention.negated or negated(segment, tags)):
+            # "on the table instead of the chair", "in the bin, not on the bench": the same
+            # things kept from that place, which the planner needs not (`Reading.contrasts`)
+            contrasts.append(replace(previous_category, receptacle=mention.receptacle,
+                                     negative=True, parts=list(previous_category.parts)))
+        elif rule is None and bare and rules and relative_subject and any(
+                is_placing(w, tags) for w in segment):
+            # "anything that gets left on the stairs goes in the basket": the first place was
+            # in the relative clause that says which things; the verb after it places them
+            last = rules[-1]
+            last.category = ' '.join(content_words(last.span.split())) or last.category
+            last.parts = [last.category]   # "left on sofa": the first place says which
+            last.receptacle, last.relation = mention.receptacle, _relation(tokens, prep)
         window = (previous_end, mention.end)
         previous_end = mention.end
         if rule is None:
             continue
         rule.relation = _relation(tokens, prep)
+        rule.negative = rule.negative or mention.negated
         rule.span = _span(tokens, window, rule)
         if mention.like:
-            noun = _head_noun(rule)
+            noun = head_noun(rule)
             rule.like = ' '.join(noun if w in ELLIPSIS_ENDS else w
                                  for w in mention.like.split() if noun or w not in ELLIPSIS_ENDS)
             if not rule.like:
                 continue
         rules.append(rule)
         previous_category = rule
+        relative_subject = has_relative(segment, tags)
+    # After the last place asked for: a place named there only locates ("in the tin on the
+    # amp") or is a thing with a receptacle's name ("and the spare hooks go in there too").
+    loose, not_there = tail(tokens, targets[-1].end if targets else len(tokens), tags)
+    if not_there and rules:   # "... in the ottoman? no, not there": taken back
+        rules[-1].negative = True
+    swap, swap_receptacles, items = _swap(tokens, mentions)
+    return Reading(rules, swap, swap_receptacles, items, loose if rules else [], contrasts)
+
+
+def _clause_words(tokens: Sequence[str], start: int, mention, tags: Tags
+                  ) -> Tuple[int, List[str]]:
+    """Return (the preposition before `mention`, the words of its clause from `start`)."""
+    prep = skip_back(tokens, mention.start)
+    # The whole of a negative preposition ("out of") is left out of the clause; a word
+    # before a place named with no preposition ("the bike helmets the left cubby") is in.
+    cut = prep - negative_prep_at(tokens, prep) + 1 if mention.negated else prep
+    if prep >= 0 and not mention.negated and not mention.like and \
+            tokens[prep] not in TARGET_PREPS | LOCATOR_PREPS | {'up'}:
+        cut = prep + 1
+    if tuple(tokens[max(0, prep - 2):prep + 1]) == FRONT:
+        cut = prep - 2   # "in front of"
+    segment = list(tokens[start:max(cut, start)])
+    # A clause never runs across a sentence end.
+    for k in range(len(segment) - 1, -1, -1):
+        if segment[k] in SENTENCE_END:
+            segment = segment[k + 1:]
+            break
+    return prep, without_place_relative(segment, tags)
+
+
+def _swap(tokens: Sequence[str], mentions) -> Tuple[bool, List[str], List[str]]:
+    """Return (whether the text asks to swap, the receptacles, the two groups it names)."""
     swap = any(cue in ' '.join(tokens) for cue in SWAP_CUES)
     span = _swap_span(tokens) if swap else None
-    swap_receptacles = [m.receptacle for m in mentions if m.receptacle
-                        and (span is None or span[0] <= m.start < span[1])]
-    items = _swap_items(tokens, mentions, span) if span else []
-    return Reading(rules, swap, swap_receptacles, items)
+    receptacles = [m.receptacle for m in mentions if m.receptacle
+                   and (span is None or span[0] <= m.start < span[1])]
+    return swap, receptacles, _swap_items(tokens, mentions, span) if span else []
 
 
 def _swap_span(tokens: Sequence[str]) -> Optional[Tuple[int, int]]:
@@ -167,10 +242,10 @@ def _split_parts(segment: Sequence[str]) -> List[List[str]]:
 
 
 def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rule],
-                 source: int) -> Optional[Rule]:
+                 source: int, tags: Tags) -> Optional[Rule]:
     """Return the rule of one clause, or None when it names no objects."""
     examples: List[str] = []
-    picked = _pick_part(_split_parts(segment), examples)
+    picked = _pick_part(_split_parts(segment), examples, tags)
     if picked is None:
         return None  # "so nothing spills on the desk"
     chosen, flags_text = picked
@@ -179,23 +254,26 @@ def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rul
             return None
         rule = Rule(previous.category, receptacle, list(previous.parts), previous.kind,
                     False, list(previous.examples), source)
-        rule.negative = _negated(segment)
+        rule.negative = negated(segment, tags)
         return rule
-    words = _apposition(_subject(chosen))
-    negative = _negated(flags_text)
+    words = fold_filler_phrases(apposition(subject(after_placing_verb(chosen, tags))))
+    negative = negated(flags_text, tags)
     outside, at = _not_kind(words)
     if outside:
-        # "anything that isn't formal": everything but that kind, not a negated rule
+        # "anything that isn't formal": everything but that kind, not a negated rule (a
+        # negation before "anything" still negates: "don't put anything that isn't ...")
+        lead = chosen[:chosen.index(words[at])] if words[at] in chosen else words[:at]
         return Rule(' '.join(outside), receptacle, [' '.join(outside)], 'non',
-                    _negated(words[:at]), examples, source)
+                    negated(lead, tags), examples, source)
     kind, out, exclude = _scan_exclusion(words)
     content = content_words(out)
     if kind == 'non':
         category, parts, kind = _non_category(content, exclude, chosen)
         return Rule(category, receptacle, parts, kind, negative, examples, source)
     kind, content = _other_or_else(content)
+    content = content_only(content, tags)
     if PRO_FORMS.intersection(content):
-        noun = _antecedent(previous)
+        noun = antecedent(previous, tags)
         content = [x for w in content for x in (noun if w in PRO_FORMS else [w])]
     content = [w for w in content if w not in PRONOUNS]
     if not content and kind == 'plain':
@@ -205,16 +283,18 @@ def _read_clause(segment: Sequence[str], receptacle: str, previous: Optional[Rul
                 source)
 
 
-def _pick_part(parts: Sequence[List[str]], examples: List[str]
+def _pick_part(parts: Sequence[List[str]], examples: List[str], tags: Tags
                ) -> Optional[Tuple[Optional[List[str]], List[str]]]:
     """Return (the part naming the objects or None, the part whose flags count).
 
     Parts are read from the last; named examples are added to `examples` on the way. Return
-    None for a clause about nothing ("so nothing spills on the desk").
+    None for a clause about nothing ("so nothing spills on the desk"). A comma list is one
+    part ("the stapler, the tape and the glue").
     """
     chosen: Optional[List[str]] = None
     verb_part: Optional[List[str]] = None
-    for part in reversed(parts):
+    for index in range(len(parts) - 1, -1, -1):
+        part = parts[index]
         if is_example_list(part):
             examples.extend(example_names(part))
             continue
@@ -229,9 +309,11 @@ def _pick_part(parts: Sequence[List[str]], examples: List[str]
             verb_part = part
         if all(t in PRONOUNS for t in content):
             continue
-        if chosen is None and _qualifier_only(content) and len(parts) > 1:
+        if chosen is None and qualifier_only(content) and len(parts) > 1:
             continue  # "dresses, light or dark, hang in": the noun is in another part
-        chosen = part
+        start = list_start(parts, index, tags)
+        chosen = part if start is None else [w for p in parts[start:index] for w in p + [
+            'and']] + part
         break
     return chosen, verb_part or []
 
@@ -312,57 +394,3 @@ def _not_kind(words: Sequence[str]) -> Tuple[List[str], int]:
     return [], 0
 
 
-def _qualifier_only(content: Sequence[str]) -> bool:
-    """Return True for a part of attribute words only ("light or dark")."""
-    adjectives = load_vocabulary().attribute_words
-    return all(w in adjectives or w in ('and', 'or') for w in content)
-
-
-def _subject(words: Sequence[str]) -> List[str]:
-    """Return the words before a modal verb once they hold content, else all words."""
-    for k, word in enumerate(words):
-        if word in MODALS and content_words(words[:k]):
-            return list(words[:k])
-    return list(words)
-
-
-def _negated(words: Sequence[str]) -> bool:
-    return any(w in NEGATIONS for w in words)
-
-
-def _head_noun(rule: Optional[Rule]) -> str:
-    if rule is None or not rule.category:
-        return ''
-    return rule.category.split()[-1]
-
-
-def _apposition(words: List[str]) -> List[str]:
-    """Fold "the red potatoes the little ones" into "the little red potatoes".
-
-    "ones" opening a second noun phrase right after a first one is that first noun.
-    """
-    k = next((i for i, w in enumerate(words) if w in PRO_FORMS), None)
-    if k is None:
-        return words
-    d = next((i for i in range(k - 1, -1, -1) if words[i] in DETERMINERS), None)
-    if not d or not content_words(words[d - 1:d]):
-        return words
-    first = next(i for i in range(d) if content_words(words[i:i + 1]))
-    return words[:first] + words[d + 1:k] + words[first:d] + words[k + 1:]
-
-
-def _antecedent(rule: Optional[Rule]) -> List[str]:
-    """Return what "ones" stands for after `rule`: its parts without their leading attributes.
-
-    "the small pots and pans go right and the big ones left": the big pots and pans.
-    """
-    if rule is None or not rule.category:
-        return []
-    adjectives = load_vocabulary().attribute_words
-    heads: List[str] = []
-    for part in rule.parts or [rule.category]:
-        words = part.split()
-        head = ' '.join(words[len(leading_attributes(words, adjectives)):])
-        if head and head not in heads:
-            heads.append(head)
-    return ' and '.join(heads).split() or rule.category.split()[-1:]

@@ -16,7 +16,7 @@ from typing import Any, Optional, Sequence, Tuple
 from planner_pkg.core.language.lexicon import lexicon_data
 from planner_pkg.core.language.normalize import Normalized, Rewrite, words
 
-__all__ = ['directional_particles', 'not_corrections', 'receptacle_subjects',
+__all__ = ['directional_particles', 'fronted_places', 'not_corrections', 'receptacle_subjects',
            'subordinate_asides', 'verbs_before_placing']
 
 CLAUSE_BREAKS = {',', ';', '.', '!', '?', 'and', 'then', 'but', 'while'}
@@ -39,14 +39,20 @@ def receptacle_subjects(edit: Any, out: Normalized, mentions: Sequence[Tuple[int
         items = [k for k in range(items_start, min(stop, verb or stop)) if edit.alive[k]]
         if not items or any((s <= k < e) for s, e in mentions for k in items):
             continue
-        said = doc[first:stop].text
         place = ' '.join(edit.replace.get(k, doc[k].text) for k in range(start, end)
                          if edit.alive[k])
         things = ' '.join(edit.replace.get(k, doc[k].text) for k in items)
-        edit.drop(first, stop)
-        edit.alive[first] = True
-        edit.replace[first] = f'{things} -> {place}'
-        out.rewrites.append(Rewrite('receptacle_first', said, f'{things} -> {place}'))
+        _rewrite(edit, out, 'receptacle_first', (first, stop), f'{things} -> {place}')
+
+
+def _rewrite(edit: Any, out: Normalized, kind: str, span: Tuple[int, int], text: str) -> None:
+    """Put `text` in place of the words of `span`; record the rewrite in `out`."""
+    first, stop = span
+    said = edit.doc[first:stop].text
+    edit.drop(first, stop)
+    edit.alive[first] = True
+    edit.replace[first] = text
+    out.rewrites.append(Rewrite(kind, said, text))
 
 
 def _clause_start(edit: Any, start: int) -> Optional[int]:
@@ -75,12 +81,16 @@ def _receiving(edit: Any, end: int) -> Optional[Tuple[int, Optional[int]]]:
     receptacle is not followed by a verb of receiving.
     """
     verb = _next_alive(edit, end)
+    if verb is not None and edit.lower[verb] in ('that', 'which'):
+        verb = _next_alive(edit, verb + 1)   # "crate three that's for the cords"
     if verb is None:
         return None
     lemma = edit.lemma[verb]
     after = _next_alive(edit, verb + 1)
     if after is None:
         return None
+    if lemma == 'be':   # "is the place for X" as "is for X"
+        after = _after_role(edit, after)
     if lemma == 'be' and edit.lower[after] == 'for':
         first = _next_alive(edit, after + 1)
         return (first, None) if first is not None else None
@@ -97,6 +107,68 @@ def _receiving(edit: Any, end: int) -> Optional[Tuple[int, Optional[int]]]:
             return None
         return first, last
     return None
+
+
+def _after_role(edit: Any, k: int) -> int:
+    """Return where "the place for X" goes on after "the place" ("for"), else `k`."""
+    j = k
+    if edit.doc[j].pos_ == 'DET':
+        j = _next_alive(edit, j + 1)
+    if j is None or edit.lower[j] not in words()['place_nouns']:
+        return k
+    after = _next_alive(edit, j + 1)
+    return after if after is not None and edit.lower[after] == 'for' else k
+
+
+def fronted_places(edit: Any, out: Normalized, mentions: Sequence[Tuple[int, int]]) -> None:
+    """Put a place named first after its things ("on the hook, the robe").
+
+    Also "in the fridge goes the milk", "under the sink is the place for the sprays": the
+    clause must open with a target preposition and name things after the place.
+    """
+    mentions = sorted(set(mentions) | set(edit.names))
+    places = words()['target_prepositions']
+    for start, end in mentions:
+        prep = _before_phrase(edit, start)
+        if prep is None or edit.lower[prep] not in places or not edit.alive[start]:
+            continue
+        if not _opens_clause(edit, prep):
+            continue
+        k = _next_alive(edit, end)
+        if k is not None and edit.doc[k].text == ',':
+            k = _next_alive(edit, k + 1)
+        if k is not None and edit.lemma[k] in words()['placement_verbs'] | {'be'}:
+            k = _next_alive(edit, k + 1)   # "in the fridge goes the milk"
+            role = _after_role(edit, k) if k is not None else k
+            if role != k:   # "... is the place for the sprays"
+                k = _next_alive(edit, role + 1)
+        if k is None:
+            continue
+        stop = _clause_end(edit, k, mentions)
+        things = [j for j in range(k, stop) if edit.alive[j]]
+        if not any(edit.doc[j].pos_ in {'NOUN', 'PROPN'} for j in things) or \
+                any(s <= j < e for s, e in mentions for j in things):
+            continue
+        place = ' '.join([edit.lower[prep]] + [edit.replace.get(j, edit.doc[j].text)
+                                               for j in range(prep + 1, end) if edit.alive[j]])
+        text = ' '.join(edit.replace.get(j, edit.doc[j].text) for j in things)
+        _rewrite(edit, out, 'place_first', (prep, stop), f'{text} {place}')
+
+
+def _before_phrase(edit: Any, start: int) -> Optional[int]:
+    """Return the live word before a phrase and its determiners, or None at the start."""
+    k = start - 1
+    while k >= 0 and (not edit.alive[k] or edit.doc[k].pos_ == 'DET'):
+        k -= 1
+    return k if k >= 0 else None
+
+
+def _opens_clause(edit: Any, k: int) -> bool:
+    """Return True when no live word precedes `k` in its clause."""
+    j = k - 1
+    while j >= 0 and not edit.alive[j]:
+        j -= 1
+    return j < 0 or edit.lower[j] in CLAUSE_BREAKS or edit.lower[j] == ';'
 
 
 def _clause_end(edit: Any, k: int, mentions: Sequence[Tuple[int, int]]) -> int:

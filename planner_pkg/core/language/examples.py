@@ -9,7 +9,7 @@ from planner_pkg.core.language.vocabulary import load_vocabulary
 from planner_pkg.core.language.words import DETERMINERS, EXAMPLE_MARKERS
 
 # "I'd like them in the box": after these words "like" is the verb, not a list of examples.
-_LIKE_AS_VERB_AFTER = frozenset(lexicon_data()['offline_reader']['like_as_verb_after'])
+_LIKE_AS_VERB_AFTER = frozenset(lexicon_data()['reader']['like_as_verb_after'])
 _OPENERS = (['such', 'as'], ['for', 'example'])
 
 

@@ -1,6 +1,6 @@
-# The lexicon of planner_pkg's language layer: every hand-written word list the offline readers
-# use (the gate's, the offline planner's and summary's, the speech and chat front end's), in one
-# file, loaded by planner_pkg.core.language.lexicon. General household English, not fitted to any
+# The lexicon of planner_pkg's language layer: every hand-written word list of the offline
+# reading of requests (the one reader that the gate, the offline planner and summary share, and
+# the speech and chat front end), in one file, loaded by planner_pkg.core.language.lexicon. General household English, not fitted to any
 # test sentence. Words are matched lower-cased; nouns are compared by lemma (plurals folded), so
 # list singular forms where a section says so. A user may point the gate at a copy of this file
 # (gate config `lexicon: PATH`).
@@ -84,23 +84,24 @@ surface_receptacles: [table, shelf, counter, countertop, desk, sofa, couch, chai
 # Prepositions that put something somewhere ("in", "onto", "next to" is read as "to"): a
 # receptacle word after one (and a few determiners or modifiers) names where things go.
 target_prepositions: [in, "on", into, onto, inside, to, at, under, within, atop, beside, near, by,
-  underneath, beneath, towards, toward, over, above, upon]
+  underneath, beneath, towards, toward, over, above, upon, behind]
+# Prepositions that keep something away from a place ("keep the bleach out of the pantry",
+# "anywhere but the shelf"): a receptacle after one is where the things must not go.
+negative_prepositions: [[away, from], [instead, of], ["off"], [out, of], [anywhere,
+    but], [anywhere, except], [anywhere, other, than], [everywhere, but]]
 
-# Determiners and negations, as both readers take them (the gate's tokens split "don't" into
-# "do not"; the offline reader keeps it whole, hence both spellings).
+# Determiners and negations (the reader keeps "don't" whole, so both spellings are listed).
 determiners: [the, a, an, my, your, our, their, his, her, its, this, that, these, those, some,
   any, all, every, each, both, either]
 negations: [not, never, "no", avoid, stop, "don't", dont, "doesn't", doesnt, "shouldn't",
-  shouldnt, "mustn't", "can't", cannot, "aren't", "isn't", "won't"]
-# Negative pronouns: a negation to the gate ("nothing goes on the stove"), while the offline
-# reader takes a clause about nothing as no rule at all ("so nothing spills on the shelf").
+  shouldnt, "mustn't", mustnt, "can't", cant, cannot, "aren't", arent, "isn't", isnt, "won't",
+  wont]
 # The spatial relation a preposition before a receptacle names: in/on/into/at are one
 # relation (tidying speech uses them interchangeably); under, beside, behind, in front of and
 # above are distinct placements. Every reader takes them from here.
 relations: {under: under, underneath: under, beneath: under, below: under, beside: near, near:
     near, by: near, next: near, close: near, behind: behind, above: above}
 front: [in, front, of]
-negative_pronouns: [nothing, none, nowhere]
 
 # ============================================================ objects and their kinds
 # Object and modifier synonyms: folded everywhere in category phrases.
@@ -641,7 +642,7 @@ categories:
     members: [umbrella, raincoat, rain boots, rain jacket, poncho]
 
 # ============================================================ reading requests
-# Words that carry no category meaning (offline reader) in a tidying request: verbs of placing, auxiliaries,
+# Words that carry no category meaning in a tidying request: verbs of placing, auxiliaries,
 # discourse markers, pronouns of the speaker.
 fillers: [
   put, puts, putting, place, places, placing, placed, move, moves, moving, moved, set, sets,
@@ -711,7 +712,7 @@ abbreviations:
 to_before: [the, a, an, my, your, ur, his, her, our, their, this, that, these, those]
 
 # Words of greeting, thanks and praise: a sentence made only of these asks for nothing.
-social_words: [thanks, thank, you, your, "you're", the, best, great, awesome, amazing, hi,
+social_words: [thanks, thank, ta, you, your, "you're", the, best, great, awesome, amazing, hi,
                hey, hello, morning, afternoon, evening, good, night, cheers, love, bye, see,
                later, mate, buddy, dear, much, so, very, really, a, lot, appreciate,
                appreciated, ok, okay, please, star, legend, champ, wonderful, perfect, nice,
@@ -776,6 +777,9 @@ aside_openers: [before, after, when, whenever, while, until, till, once, because
 # Verbs (lemmas) whose subject is a place and whose object is the things it receives: "crate
 # one gets the blocks", "the top drawer holds the forks" (with "be for" and "be where ... go").
 receiving_verbs: [get, hold, take, keep, store, house, contain]
+# Nouns that name a receptacle's role: "the basket is the place for the remotes", "under the
+# sink is the spot for the sprays".
+place_nouns: [place, spot, home, location, spot]
 
 # Modifiers people name receptacles by (with receptacle_nouns and the scene's own names, what a
 # typo may be corrected to).
@@ -786,10 +790,9 @@ place_modifiers: [top, bottom, middle, upper, lower, left, right, front, back, i
                   behind, beside, next, toy, storage, laundry, recycling, garbage, trash,
                   kitchen, bathroom, bedroom, shoe, coat, spice, fruit, bread, wine]
 
-# ============================================================ the offline reader's word classes
-# Closed word classes only the offline reader (planner_pkg/core/offline) uses, until one reader
-# replaces both.
-offline_reader:
+# ============================================================ the reader's word classes
+# Closed word classes of the reader (planner_pkg/core/language: clauses, mentions, examples).
+reader:
   # words that end a part of a clause like a comma
   discourse_break: [although, because, but, since, so, then, though, while]
   # prepositions after which a receptacle only locates another ("the tray on the desk")
@@ -818,70 +821,8 @@ offline_reader:
   # words that stand for the previous head noun ("the metal ones")
   ellipsis_ends: [one, ones]
 
-# ============================================================ the gate reader's word classes
-# Closed word classes only the gate's reader (planner_pkg/gate) uses, until one reader replaces
-# both; planner_pkg/gate/words.py builds its sets (verb forms included) from them.
-gate_reader:
-  clause_punct: ["!", ",", ".", ":", ";", "?"]
-  clause_words: [also, and, but, meanwhile, nor, or, otherwise, plus, so, then, whereas, while,
-    with]
-  multi_preps: [[in, front, of], [out, of], [away, from], [instead, of], [next, to], [close, to]]
-  single_preps: [above, at, behind, below, beneath, beside, by, except, in, inside, into, near,
-    "off", "on", onto, over, to, under, underneath, upon, within]
-  neg_preps: [[away, from], [except], [instead, of], ["off"], [out, of]]
-  pronouns: [anything, everything, here, it, something, that, them, there, these, they, this,
-    those]
-  relative: [from, that, where, which, who, whose, with, without]
-  verbs: [are, arrange, away, back, be, been, being, belong, belonging, belongs, bring, brings,
-    can, contain, contains, could, designated, did, do, does, down, drop, drops, fold, folds, get,
-    gets, go, goes, going, gone, had, hang, hangs, has, have, holds, hung, is, keep, keeps, kept,
-    laid, lay, lays, leave, leaves, lies, like, live, lives, make, may, meant, might, move, moved,
-    moves, must, need, needed, needs, organise, organize, ought, out, pile, place, placed, places,
-    placing, pop, put, puts, putting, relocate, reserved, reside, resides, rest, rests, return,
-    sets, shall, should, shove, sit, sits, slide, sort, stack, stacks, stash, stay, stays, store,
-    stored, stores, storing, supposed, take, takes, throw, throws, tidied, tidy, toss, tosses,
-    tuck, tucks, up, want, wants, was, were, will, would]
-  base_verbs: [put, place, drop, store, set, lay, toss, throw, stack, stash, tuck, hang, move,
-    bring, take, keep, leave, stow, pile, arrange, organize, organise, return, carry, sort, tidy,
-    dump, slot, slide, pack, load, unload, deposit, belong, go, sit, stay, live, rest, park, lean,
-    prop, position, shift, transfer, insert, chuck, plop, plonk, settle, lodge, hide, gather,
-    collect, display, clear, stick, shove, fit, squeeze, relocate, reposition, hang, belong, end,
-    wind]
-  irregular_forms: [threw, thrown, took, taken, brought, kept, left, laid, hung, went, gone, sat]
-  side_words: [back, big, bottom, first, front, large, last, left, little, lower, middle, other,
-    right, second, small, third, top, upper]
-  aside_cues: [am, are, be, if, is, was, were, would]
-  leading_verbs: [bag, bin, box, drop, dump, file, hang, hook, line, park, pile, place, pop, put,
-    rack, set, shelve, slot, stack, stand, stick, store, stow]
-  discourse: [ah, alright, anyway, awesome, brilliant, cheers, cool, fine, good, great, listen,
-    look, lovely, now, oh, ok, okay, perfect, right, so, sorry, ta, well]
-  dismissive: [anyhow, whatever, whichever]
-  modal_subjects: [he, i, it, one, she, that, they, we, which, who, you]
-  everything: [anything, everything, something, whatever]
-  not_places: [accident, brand, category, color, colour, date, day, default, hand, height, kind,
-    length, mistake, name, owner, person, room, shape, size, type, week, weight]
-  # generated verb forms that are mostly nouns or other words
-  not_verb_forms: [displays, ends, fits, god, left, places, set, sited, sites, slides, sticks,
-    winds]
-  # past participles of verbs that double as nouns: never a modifier ("the reports get filed")
-  noun_participles: [binned, dumped, filed, hooked, parked, piled, popped, racked, shelved,
-    slotted, stacked, stowed]
-  # words with no category meaning in an item (with determiners, pronouns, verbs and negations)
-  filler: [absolutely, actually, afterward, afterwards, again, ahead, all, alright, also, always,
-    anyway, anyways, anywhere, appropriate, area, as, away, basically, carefully, certainly,
-    completely, correct, correctly, definitely, designated, directly, each, else, er, erm,
-    eventually, every, everywhere, exactly, except, finally, first, for, generally, gently, guess,
-    hello, hereby, hey, hi, hmm, honestly, hopefully, i, ideally, if, immediately, instead, just,
-    kindly, later, like, literally, maybe, me, mean, mind, mostly, much, neatly, nicely, normally,
-    now, of, often, ok, okay, once, only, other, others, own, place, please, pls, plz, possibly,
-    precisely, preferably, probably, promptly, proper, properly, quickly, really, reckon,
-    remaining, rest, safely, securely, set, simply, so, somewhere, soon, spot, still, straight,
-    suppose, sure, ta, thank, thanks, that, then, think, though, thx, tidily, to, today, tomorrow,
-    tonight, too, totally, ty, typically, uh, um, umm, us, usual, usually, very, we, well, what,
-    whatever, when, whenever, where, which, who, whose, yeah, "yes", you]
-  # words that may stand in a receptacle phrase though they are filler elsewhere
-  np_words: [area, back, clear, designated, display, end, file, first, fit, other, own, pack,
-    place, proper, rest, set, sort, spot, stick, usual]
-  # placement verbs whose object follows them ("just wondering, put the mail ...")
-  object_verbs: [put, place, pop, stick, store, keep, stow, stash, hang, stack, toss, throw, chuck,
-    shove, move, bring, take, leave]
+# Words that set receptacles of one kind apart ("the left drawer", "the big box"): two
+# phrases that differ in one are two receptacles to the gate, never synonyms.
+side_words: [back, big, bottom, first, front, large, last, left, little, lower, middle, other,
+  right, second, small, third, top, upper]
+

@@ -14,6 +14,7 @@ from planner_pkg.core.language.vocabulary import load_vocabulary
 from planner_pkg.core.language.words import (
     DETERMINERS,
     ELLIPSIS_ENDS,
+    FRONT,
     LOCATOR_PREPS,
     MODALS,
     PART_BREAK,
@@ -21,6 +22,7 @@ from planner_pkg.core.language.words import (
     SENTENCE_END,
     TARGET_PREPS,
     content_words,
+    negative_prep_at,
     singular,
     tokenize,
 )
@@ -37,6 +39,8 @@ class Mention:
     score: float
     target: bool = True
     like: str = ''  # "the same place as the metal ones": where those go, not a scene name
+    negated: bool = False  # after a negative preposition: "off the table", "out of the sink"
+    partial: bool = False  # some of the name's modifiers are not there ("the can": "trash can")
 
 
 def _same_word(token: str, word: str) -> float:
@@ -78,7 +82,62 @@ def find_mentions(tokens: Sequence[str], receptacles: Sequence[str]) -> List[Men
             taken.append(mention)
     taken.sort(key=lambda m: m.start)
     _mark_targets(tokens, taken)
+    # A part of a name where no place is asked for is not the place: "put the cans in the
+    # trash can" names the trash can once.
+    taken = [m for m in taken if m.target or not m.partial]
+    if not any(m.target for m in taken):
+        _bare_target(tokens, taken)
+    _telegraphic_targets(tokens, taken)
     return taken
+
+
+def _telegraphic_targets(tokens: Sequence[str], taken: Sequence[Mention]) -> None:
+    """Make a mention a target when its part is "things place" ("..., dead leaves compost bin").
+
+    The part (between commas or sentence ends) holds no other mention, opens with the things
+    and ends with the place, with no preposition before it: the notes style.
+    """
+    breaks = PART_BREAK | SENTENCE_END
+    for k, mention in enumerate(taken):
+        if mention.target or mention.like:
+            continue
+        # The phrase may have taken the things as modifiers: the name starts at its first word.
+        words = _receptacle_words(mention.receptacle)
+        first = next((j for j in range(mention.start, mention.head + 1)
+                      if any(_same_word(tokens[j], w) for w in words)), mention.head)
+        before = skip_back(tokens, first)
+        if before < 0 or tokens[before] in TARGET_PREPS | LOCATOR_PREPS | breaks:
+            continue
+        start = next((j for j in range(before, -1, -1) if tokens[j] in breaks), -1)
+        if k and taken[k - 1].end > start:
+            continue
+        if mention.end < len(tokens) and tokens[mention.end] not in breaks:
+            continue
+        if content_words([t for t in tokens[start + 1:before + 1] if t.isalnum()]):
+            mention.start, mention.target = first, True
+
+
+def _bare_target(tokens: Sequence[str], taken: Sequence[Mention]) -> None:
+    """Make the last mention a target when things come right before it, no preposition.
+
+    "the bike helmets the left cubby", "scarves: basket": a request with no target
+    preposition anywhere that names things and then a place means the things go there.
+    """
+    for mention in reversed(taken):
+        before = skip_back(tokens, mention.start)
+        if before < 0 or tokens[before] in TARGET_PREPS | LOCATOR_PREPS or \
+                tokens[before] in SENTENCE_END:
+            continue
+        start = next((k for k in range(before, -1, -1) if tokens[k] in SENTENCE_END), -1)
+        # The phrase may have taken the things as modifiers: the name starts at its first word.
+        words = _receptacle_words(mention.receptacle)
+        first = next((j for j in range(mention.start, mention.head + 1)
+                      if any(_same_word(tokens[j], w) for w in words)), mention.head)
+        if first > mention.start:
+            before = first - 1
+        if content_words([t for t in tokens[start + 1:before + 1] if t.isalnum()]):
+            mention.start, mention.target = first, True
+            return
 
 
 def _head_mentions(tokens: Sequence[str], name: str) -> List[Mention]:
@@ -105,7 +164,10 @@ def _head_mentions(tokens: Sequence[str], name: str) -> List[Mention]:
             unmatched += 2  # 'cabinet 1' must not match 'cabinet 2'
         span_end = max([end] + [j + 1 for j in used])
         score = strength + matched - 0.5 * unmatched
-        out.append(Mention(start, span_end, i, name, score))
+        # A modifier found past a locating preposition ("the drawer inside the closet") is
+        # weaker evidence than one in the phrase: "the cans in the trash can" names the can.
+        score -= 0.25 * len(used & set(after))
+        out.append(Mention(start, span_end, i, name, score, partial=unmatched > 0))
     return out
 
 
@@ -132,7 +194,9 @@ def _mark_targets(tokens: Sequence[str], taken: Sequence[Mention]) -> None:
             continue  # "the same place as the Y" is always where the clause goes
         before = skip_back(tokens, mention.start)
         prep = tokens[before] if before >= 0 else ''
-        mention.target = prep in TARGET_PREPS or prep == 'up'
+        mention.negated = before >= 0 and negative_prep_at(tokens, before) > 0
+        front = tuple(tokens[max(0, before - 2):before + 1]) == FRONT   # "in front of"
+        mention.target = prep in TARGET_PREPS or prep == 'up' or mention.negated or front
         if k and mention.target:
             previous = taken[k - 1]
             between = [t for t in tokens[previous.end:mention.start] if t not in DETERMINERS]

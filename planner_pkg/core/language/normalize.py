@@ -36,7 +36,7 @@ _TOKEN = re.compile(r"->|[A-Za-z0-9]+(?:'[A-Za-z]+)*|[^\sA-Za-z0-9]")
 # Arrows people type for a placement ("dishes → sink", "mugs ➡️ shelf"): read as "->".
 _ARROW = re.compile('\\s*(?:[\u2192\u21D2\u27F6\u2794\u279C-\u279E\u27A1]|=>)\uFE0F?\\s*')
 _WORD_SETS = ('to_before', 'reactions', 'hesitations', 'clause_openers', 'placement_verbs',
-              'receiving_verbs', 'aside_openers', 'target_prepositions',
+              'receiving_verbs', 'place_nouns', 'aside_openers', 'target_prepositions',
               'social_words', 'receptacle_nouns', 'place_modifiers', 'scope_words',
               'topic_shifts', 'one_letter_words')
 

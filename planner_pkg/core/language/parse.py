@@ -16,6 +16,7 @@ from typing import List, Sequence, Tuple
 
 from planner_pkg.core.language.clauses import Reading, Rule, read_preference
 from planner_pkg.core.language.normalize import Rewrite, normalize
+from planner_pkg.core.language.places import named_places
 from planner_pkg.core.types import PreferenceRule
 
 __all__ = ['parse', 'ParsedRequest', 'preference_rules', 'reading_of']
@@ -32,6 +33,9 @@ class ParsedRequest:
     swap: bool = False
     swap_receptacles: Tuple[str, ...] = ()
     swap_items: Tuple[str, ...] = ()
+    # things named after the last place: (things, their part's words, maybe chit-chat)
+    loose: Tuple[Tuple[str, str, bool], ...] = ()
+    contrasts: Tuple[Rule, ...] = ()   # "..., not on the bench" (`Reading.contrasts`)
 
     def reading(self, source: int = 0) -> Reading:
         """Return the clauses as a fresh `Reading` (its rules may be changed by the caller)."""
@@ -40,19 +44,29 @@ class ParsedRequest:
         return Reading(rules, self.swap, list(self.swap_receptacles), list(self.swap_items))
 
 
-def parse(text: str, receptacles: Sequence[str] = (),
-          objects: Sequence[str] = ()) -> ParsedRequest:
-    """Return what `text` asks, grounded to the scene's `receptacles` (and its `objects`)."""
-    return _parse(text or '', tuple(receptacles), tuple(objects))
+def parse(text: str, receptacles: Sequence[str] = (), objects: Sequence[str] = (),
+          unlisted: bool = False) -> ParsedRequest:
+    """Return what `text` asks, grounded to the scene's `receptacles` (and its `objects`).
+
+    With `unlisted`, a place the text names that is none of `receptacles` is a clause's
+    receptacle too, as written (`places.named_places`): the gate judges such places, the
+    planner plans only to the scene's.
+    """
+    return _parse(text or '', tuple(receptacles), tuple(objects), unlisted)
 
 
 @functools.lru_cache(maxsize=2048)
-def _parse(text: str, receptacles: Tuple[str, ...], objects: Tuple[str, ...]) -> ParsedRequest:
+def _parse(text: str, receptacles: Tuple[str, ...], objects: Tuple[str, ...],
+           unlisted: bool) -> ParsedRequest:
     plain = normalize(text, receptacles, objects)
-    reading = read_preference(plain.text, receptacles)
+    names = receptacles
+    if unlisted:
+        names += tuple(p for p in named_places(plain.text) if p not in receptacles)
+    reading = read_preference(plain.text, names)
     return ParsedRequest(text, plain.text, tuple(plain.rewrites), tuple(reading.rules),
                          reading.swap, tuple(reading.swap_receptacles),
-                         tuple(reading.swap_items))
+                         tuple(reading.swap_items), tuple(reading.loose),
+                         tuple(reading.contrasts))
 
 
 def preference_rules(parsed: ParsedRequest, revision: int) -> List[PreferenceRule]:

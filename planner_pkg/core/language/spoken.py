@@ -59,6 +59,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     """Apply the parse-based steps to `doc`; record each in `out`; return the new text."""
     from planner_pkg.core.language.constructions import (
         directional_particles,
+        fronted_places,
         not_corrections,
         receptacle_subjects,
         subordinate_asides,
@@ -87,6 +88,7 @@ def rewrite_parsed(doc: Any, out: Normalized, receptacles: Tuple[str, ...]) -> s
     _tag_questions(edit, out)
     _numbers(edit, out, receptacles)
     receptacle_subjects(edit, out, mentions)
+    fronted_places(edit, out, mentions)
     where_references(edit, out, mentions)
     named_references(edit, out, mentions)
     unchanged_places(edit, out)

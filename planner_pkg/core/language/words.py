@@ -15,12 +15,14 @@ from planner_pkg.core.language.vocabulary import load_vocabulary
 
 _TOKEN = re.compile(r"[a-z0-9]+(?:['’\-][a-z0-9]+)*|[,;:.!?()]")
 _ARROW = re.compile(r'\s*(?:-+>|=+>|→|⇒)\s*')
-_CLASSES = lexicon_data()['offline_reader']
+_CLASSES = lexicon_data()['reader']
 SENTENCE_END = {'.', '!', '?'}
 PART_BREAK = {',', ';', ':', '(', ')'}
 DISCOURSE_BREAK = frozenset(_CLASSES['discourse_break'])
 
 TARGET_PREPS = frozenset(lexicon_data()['target_prepositions'])
+# "off", "out of", "anywhere but": a receptacle after one is where things must not go.
+NEGATIVE_PREPS = tuple(tuple(p) for p in lexicon_data()['negative_prepositions'])
 LOCATOR_PREPS = frozenset(_CLASSES['locator_preps'])
 DETERMINERS = frozenset(lexicon_data()['determiners'])
 PRO_FORMS = frozenset(lexicon_data()['pro_forms'])
@@ -39,6 +41,8 @@ RELATIVE_WORDS = frozenset(_CLASSES['relative_words'])
 ELLIPSIS_ENDS = frozenset(_CLASSES['ellipsis_ends'])
 # The spatial relation a preposition names ("under the bed"), and the words of "in front of".
 RELATIONS = dict(lexicon_data()['relations'])
+# Words that set receptacles of one kind apart ("left", "big"): never synonyms to the gate.
+SIDE_WORDS = frozenset(lexicon_data()['side_words'])
 FRONT = tuple(lexicon_data()['front'])
 
 
@@ -47,6 +51,15 @@ def tokenize(text: str) -> List[str]:
     text = text.lower().replace('’', "'").replace('&', ' and ').replace('/', ' or ')
     text = _ARROW.sub(' to ', text)  # terse "fruit -> shelf"
     return _TOKEN.findall(text)
+
+
+def negative_prep_at(tokens: Sequence[str], end: int) -> int:
+    """Return how many words of a negative preposition end at `end` ("out of"), else 0."""
+    for phrase in NEGATIVE_PREPS:
+        start = end - len(phrase) + 1
+        if start >= 0 and tuple(tokens[start:end + 1]) == phrase:
+            return len(phrase)
+    return 0
 
 
 def singular(word: str) -> str:

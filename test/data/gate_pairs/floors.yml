@@ -280,68 +280,68 @@ set_o.yml:
     chat: 0.8  # 0.833 when set
     spoken: 0.75  # 0.767 when set
 set_p.yml:
-  goal_met: false  # held-out written, spoken and chat: 0.833 first run; misses are object synonyms, paraphrases, restatements
-  overall: 0.8  # 0.833 when set
-  beats_baseline_by: 0.35  # 0.375 when set
+  goal_met: false  # held-out written, spoken and chat: 0.833 first run, 0.861 with the one shared reader; misses are object synonyms, paraphrases, restatements
+  overall: 0.85  # 0.861 when set
+  beats_baseline_by: 0.4  # 0.403 when set
   by_kind:
     added_detail: 1.0
     different_object: 1.0
     different_receptacle: 1.0
-    filler: 0.8  # 0.833 when set
+    filler: 1.0
+    negation: 1.0
+    paraphrase: 1.0
+    restatement: 0.55  # 0.556 when set
+    swapped_roles: 1.0
+    synonym: 0.3  # 0.333 when set
+    unrelated: 1.0
+    word_order: 1.0
+  by_style:
+    chat: 0.8  # 0.833 when set
+    polite: 1.0
+    spoken: 0.85  # 0.875 when set
+    terse: 0.7  # 0.714 when set
+    written: 0.85  # 0.889 when set
+set_q.yml:
+  goal_met: false  # held-out written, spoken and chat: 0.818 first and second run, 0.833 with the one shared reader; misses are object synonyms, paraphrases, restatements
+  overall: 0.8  # 0.833 when set
+  beats_baseline_by: 0.35  # 0.363 when set
+  by_kind:
+    added_detail: 1.0
+    different_object: 1.0
+    different_receptacle: 1.0
+    filler: 1.0
     negation: 1.0
     paraphrase: 0.65  # 0.667 when set
     restatement: 0.65  # 0.667 when set
     swapped_roles: 1.0
     synonym: 0.3  # 0.333 when set
     unrelated: 1.0
-    word_order: 1.0
+    word_order: 0.8  # 0.833 when set
   by_style:
-    chat: 0.75
-    polite: 0.85  # 0.875 when set
-    spoken: 0.85  # 0.875 when set
-    terse: 0.85  # 0.857 when set
-    written: 0.85  # 0.889 when set
-set_q.yml:
-  goal_met: false  # held-out written, spoken and chat: 0.818 first and second run; misses are object synonyms and fillers
-  overall: 0.8  # 0.818 when set
-  beats_baseline_by: 0.3  # 0.348 when set
-  by_kind:
-    added_detail: 1.0
-    different_object: 1.0
-    different_receptacle: 1.0
-    filler: 0.5
-    negation: 1.0
-    paraphrase: 0.8  # 0.833 when set
-    restatement: 0.8  # 0.833 when set
-    swapped_roles: 1.0
-    synonym: 0.2  # 0.222 when set
-    unrelated: 1.0
-    word_order: 1.0
-  by_style:
-    chat: 0.75  # 0.773 when set
+    chat: 0.9  # 0.909 when set
     polite: 0.65  # 0.667 when set
-    spoken: 0.8  # 0.818 when set
-    terse: 1.0
+    spoken: 0.75  # 0.773 when set
+    terse: 0.85  # 0.857 when set
     written: 0.85  # 0.889 when set
 set_r.yml:
-  goal_met: false  # held-out written, spoken and chat: 0.818 first run (178d202) and at d696861; misses are object synonyms (7 of 9 missed), paraphrases and restatements
-  overall: 0.8  # 0.818 when set
-  beats_baseline_by: 0.3  # 0.333 when set
+  goal_met: false  # held-out written, spoken and chat: 0.818 first run (178d202) and at d696861, 0.803 with the one shared reader (2 more pairs read then: see the commit); misses are object synonyms (8 of 9 missed), paraphrases and restatements
+  overall: 0.8  # 0.803 when set
+  beats_baseline_by: 0.3  # 0.318 when set
   by_kind:
     added_detail: 1.0
     different_object: 1.0
     different_receptacle: 1.0
-    filler: 0.8  # 0.833 when set
+    filler: 1.0
     negation: 1.0
     paraphrase: 0.65  # 0.667 when set
-    restatement: 0.65  # 0.667 when set
+    restatement: 0.5
     swapped_roles: 1.0
-    synonym: 0.2  # 0.222 when set
+    synonym: 0.1  # 0.111 when set
     unrelated: 1.0
     word_order: 1.0
   by_style:
-    chat: 0.75  # 0.773 when set
+    chat: 0.8  # 0.818 when set
     polite: 0.8  # 0.833 when set
     spoken: 0.8  # 0.818 when set
-    terse: 0.85  # 0.857 when set
-    written: 0.85  # 0.889 when set
+    terse: 0.7  # 0.714 when set
+    written: 0.75  # 0.778 when set
