@@ -124,3 +124,8 @@ def test_a_scene_name_ending_in_one_is_not_the_one_before_it():
     assert [a.receptacle_text for a in request.assignments] == ['bin two', 'bin one']
     again = parse_request('the mugs go in the left cabinet and the cups in the right one')
     assert [a.receptacle_text for a in again.assignments] == ['left cabinet', 'right cabinet']
+
+
+def test_things_after_the_last_place_go_with_the_last_clause_not_a_contrast():
+    assert rules('the towels go on the rail, not on the floor, and the mats too') == [
+        (('mat', 'towel'), 'rail', False), (('towel',), 'floor', True)]

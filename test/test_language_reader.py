@@ -1,6 +1,7 @@
 """The shared reader's mechanisms, one case each (test/data/reader_cases.yml)."""
 
 import os
+import random
 
 import pytest
 import yaml
@@ -28,3 +29,24 @@ def test_planning_rules_leave_contrasts_and_loose_things_out():
     parsed = parse('the towels go on the rail, not on the floor, and the mats too',
                    ['rail', 'floor'])
     assert [r.receptacle for r in parsed.reading().rules] == ['rail']
+
+
+ODD_WORDS = ['the', 'one', 'ones', 'in', 'of', 'front', 'behind', 'off', 'out', 'away', 'from',
+             'anywhere', 'but', 'not', "don't", 'no', 'there', 'that', 'where', 'whatever',
+             'put', 'goes', 'is', 'the place for', 'box', 'shelf', 'top', 'can', 'trash can',
+             'mugs', 'and', ',', '.', '?', ';', ':', '->', '*', "'s", 'thats', 'thanks', 'um',
+             'i mean', 'no wait', 'same place as', 'them', 'with', '\U0001F600', '2', 'two',
+             'left', 'instead', 'too', '(', ')', '-', '"', 'Ä', '中文']
+
+
+def test_token_soup_never_breaks_the_reader():
+    """Whatever order odd words come in, the reader returns a reading (seeded, 200 texts)."""
+    rng = random.Random(0)
+    for _ in range(200):
+        text = ' '.join(rng.choice(ODD_WORDS) for _ in range(rng.randint(0, 14)))
+        scene = rng.sample(['box', 'top shelf', 'bin 2', 'trash can', 'door'], rng.randint(0, 3))
+        for unlisted in (False, True):
+            parsed = parse(text, scene, unlisted=unlisted)
+            assert all(r.receptacle or r.like for r in parsed.clauses), text
+            if not unlisted:
+                assert {r.receptacle for r in parsed.clauses} <= set(scene) | {''}, text

@@ -87,7 +87,7 @@ def make_item(phrase: str, lexicon: Lexicon, scope: str = 'plain') -> Item:
 
 
 def _worded(phrase: str) -> bool:
-    """Return True unless every word of `phrase` is courtesy ("cheers"), which is no thing."""
+    """Return True when `phrase` has a word (not only punctuation or symbols)."""
     return any(w.isalnum() for w in tokens(phrase))
 
 
@@ -113,9 +113,9 @@ def request_of(parsed: ParsedRequest, lexicon: Optional[Lexicon] = None) -> Requ
     # heaps"); for a part that may be chit-chat (`aside`) `compare` tells by its words.
     loose = tuple(replace(make_item(things, lexicon), words=tuple(part.split()), aside=aside)
                   for things, part, aside in parsed.loose if _worded(things))
-    if assignments and loose:   # named after the last place: asked with it (or chit-chat)
-        last = assignments[-1]
-        assignments[-1] = replace(last, items=last.items + loose)
+    if parsed.clauses and loose:   # with the last clause, not with a contrast after it
+        k = len(parsed.clauses) - 1
+        assignments[k] = replace(assignments[k], items=assignments[k].items + loose)
     return Request(tuple(assignments), loose, parsed)
 
 

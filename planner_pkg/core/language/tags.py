@@ -20,7 +20,7 @@ from planner_pkg.core.language.nlp import parse
 
 __all__ = ['after_placing_verb', 'content_only', 'is_placing', 'tags_of', 'word_tags']
 
-# word -> (lemmas, coarse tags, the dependencies of its placing-verb uses)
+# word -> (lemmas, coarse tags and the reader's marks, the dependencies of its verb uses)
 Tags = Dict[str, Tuple[FrozenSet[str], FrozenSet[str], FrozenSet[str]]]
 # Words of these tags are no part of a category; a verb is none before it either.
 _FUNCTION = frozenset({'ADV', 'INTJ', 'SCONJ', 'AUX', 'PART', 'PRON', 'DET', 'ADP', 'CCONJ'})
@@ -41,9 +41,9 @@ def word_tags(text: str) -> Tags:
     for token in doc:
         lemmas, pos, deps = out.setdefault(token.lower_, (set(), set(), set()))
         lemmas.add(token.lemma_.lower())
-        # A participle is a modifier ("the folded towels"), whatever the tagger's coarse tag;
-        # so may a past form be ("freshly washed ones" is often tagged a past tense).
         pos.add(token.pos_)
+        # A participle may be a modifier ("the folded towels"), whatever the coarse tag; so
+        # may a past form be ("freshly washed ones" is often tagged a past tense).
         if token.tag_ in ('VBN', 'VBG', 'VBD'):
             pos.add('PARTICIPLE')
         if token.tag_ in ('WDT', 'WP', 'WP$'):
@@ -54,7 +54,7 @@ def word_tags(text: str) -> Tags:
                                                                       'conj', 'relcl'):
             # "the reports get filed", "shoes left lying around": said of them, not a kind
             pos.add('PREDICATE')
-        if token.pos_ == 'VERB':   # "acl+obj": a use in a reduced relative, with an object
+        if token.pos_ == 'VERB':   # "ROOT+obj": the clause's verb, with an object
             objects = any(c.dep_ in ('dobj', 'obj') for c in token.children)
             deps.add(token.dep_ + ('+obj' if objects else ''))
     for token in doc:
