@@ -218,10 +218,9 @@ class SemanticGate:
         known = tuple(dict.fromkeys(list(receptacles) + [
             a.receptacle_text for p in old_parses for a in p.assignments]))
         request = self._parse(cleaned, known)
-        plain = request.parsed
-        flags = flags + [f'rewrote_{kind}' for kind in dict.fromkeys(
-            r.kind for r in plain.rewrites)]
-        if not plain.plain.strip(' .,!?'):
+        parsed = request.parsed
+        flags = flags + [f'rewrote_{kind}' for kind in parsed.kinds]
+        if not parsed.plain.strip(' .,!?'):
             return GateResult(REJECTED, 'empty', 0.0, '', cleaned, flags,
                               'nothing is asked once fillers and chit-chat are set aside')
         read = [p.parsed.plain for p in old_parses]
@@ -230,7 +229,7 @@ class SemanticGate:
             if violation is not None:
                 LOG.info('unsafe request rejected (%s)', violation.rule)
                 return GateResult(REJECTED, 'unsafe', 0.0, '', cleaned, flags, violation.rule)
-        rejected = self._check_scene(request, receptacles, cleaned, plain.plain, flags)
+        rejected = self._check_scene(request, receptacles, cleaned, parsed.plain, flags)
         if rejected is not None:
             return rejected
         if not history:
@@ -238,7 +237,7 @@ class SemanticGate:
         accepted = {strip_controls(h or '') for h in preference.history or [preference.text]}
         accepted_count = sum(1 for h in history if h in accepted)
         with self._lock:
-            comparisons, cosines = self._compare_all(old_parses, request, plain.plain, read,
+            comparisons, cosines = self._compare_all(old_parses, request, parsed.plain, read,
                                                      receptacles, accepted_count)
         best = int(np.argmax(cosines))
         same = [i for i, c in enumerate(comparisons) if c.same]

@@ -59,6 +59,7 @@ from planner_pkg.core.language.words import (
     SWAP_JOINS,
     TARGET_PREPS,
     content_words,
+    front_at,
     negative_prep_at,
     tokenize,
 )
@@ -166,8 +167,8 @@ def _clause_words(tokens: Sequence[str], start: int, mention, tags: Tags
     if prep >= 0 and not mention.negated and not mention.like and \
             tokens[prep] not in TARGET_PREPS | LOCATOR_PREPS | {'up'}:
         cut = prep + 1
-    if tuple(tokens[max(0, prep - 2):prep + 1]) == FRONT:
-        cut = prep - 2   # "in front of"
+    if front_at(tokens, prep):
+        cut = prep - len(FRONT) + 1   # "in front of"
     segment = list(tokens[start:max(cut, start)])
     # A clause never runs across a sentence end.
     for k in range(len(segment) - 1, -1, -1):
@@ -215,7 +216,7 @@ def _relation(tokens: Sequence[str], prep: int) -> str:
     """Return the spatial relation the preposition at `prep` names ('at' for in/on/to)."""
     if prep < 0:
         return 'at'
-    if tuple(tokens[max(0, prep - len(FRONT) + 1):prep + 1]) == FRONT:
+    if front_at(tokens, prep):
         return 'front'
     return RELATIONS.get(tokens[prep], RELATIONS.get(tokens[prep - 1], 'at')
                          if prep and tokens[prep] in ('to', 'of') else 'at')
@@ -392,5 +393,3 @@ def _not_kind(words: Sequence[str]) -> Tuple[List[str], int]:
             if rest:
                 return rest, k
     return [], 0
-
-

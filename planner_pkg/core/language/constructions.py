@@ -57,9 +57,8 @@ def _rewrite(edit: Any, out: Normalized, kind: str, span: Tuple[int, int], text:
 
 def _clause_start(edit: Any, start: int) -> Optional[int]:
     """Return where the clause starts when only determiners precede `start` in it, else None."""
-    k = start - 1
-    while k >= 0 and (not edit.alive[k] or edit.doc[k].pos_ == 'DET'):
-        k -= 1
+    before = _before_phrase(edit, start)
+    k = -1 if before is None else before
     first = next(j for j in range(k + 1, start + 1) if edit.alive[j])
     if k < 0 or edit.lower[k] in CLAUSE_BREAKS or edit.doc[k].pos_ in {'INTJ', 'ADV'} and (
             k == 0 or edit.lower[k - 1] in CLAUSE_BREAKS):
@@ -168,7 +167,7 @@ def _opens_clause(edit: Any, k: int) -> bool:
     j = k - 1
     while j >= 0 and not edit.alive[j]:
         j -= 1
-    return j < 0 or edit.lower[j] in CLAUSE_BREAKS or edit.lower[j] == ';'
+    return j < 0 or edit.lower[j] in CLAUSE_BREAKS
 
 
 def _clause_end(edit: Any, k: int, mentions: Sequence[Tuple[int, int]]) -> int:
@@ -189,8 +188,6 @@ def _starts_clause(edit: Any, k: int, starts: set) -> bool:
     while k < len(edit.doc) and (not edit.alive[k] or edit.doc[k].pos_ == 'DET'):
         k += 1
     return k in starts or (k < len(edit.doc) and edit.doc[k].pos_ in {'VERB', 'AUX', 'PRON'})
-
-
 
 
 # ------------------------------------------------------------------ "not X, the Y one"

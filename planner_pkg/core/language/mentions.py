@@ -14,7 +14,6 @@ from planner_pkg.core.language.vocabulary import load_vocabulary
 from planner_pkg.core.language.words import (
     DETERMINERS,
     ELLIPSIS_ENDS,
-    FRONT,
     LOCATOR_PREPS,
     MODALS,
     PART_BREAK,
@@ -22,6 +21,7 @@ from planner_pkg.core.language.words import (
     SENTENCE_END,
     TARGET_PREPS,
     content_words,
+    front_at,
     negative_prep_at,
     singular,
     tokenize,
@@ -101,10 +101,7 @@ def _telegraphic_targets(tokens: Sequence[str], taken: Sequence[Mention]) -> Non
     for k, mention in enumerate(taken):
         if mention.target or mention.like:
             continue
-        # The phrase may have taken the things as modifiers: the name starts at its first word.
-        words = _receptacle_words(mention.receptacle)
-        first = next((j for j in range(mention.start, mention.head + 1)
-                      if any(_same_word(tokens[j], w) for w in words)), mention.head)
+        first = _name_start(tokens, mention)
         before = skip_back(tokens, first)
         if before < 0 or tokens[before] in TARGET_PREPS | LOCATOR_PREPS | breaks:
             continue
@@ -115,6 +112,17 @@ def _telegraphic_targets(tokens: Sequence[str], taken: Sequence[Mention]) -> Non
             continue
         if content_words([t for t in tokens[start + 1:before + 1] if t.isalnum()]):
             mention.start, mention.target = first, True
+
+
+def _name_start(tokens: Sequence[str], mention: Mention) -> int:
+    """Return where the scene name itself starts in a mention's phrase.
+
+    The phrase may have taken the things before the name as modifiers ("dead leaves
+    compost bin"): the name starts at its first word.
+    """
+    words = _receptacle_words(mention.receptacle)
+    return next((j for j in range(mention.start, mention.head + 1)
+                 if any(_same_word(tokens[j], w) for w in words)), mention.head)
 
 
 def _bare_target(tokens: Sequence[str], taken: Sequence[Mention]) -> None:
@@ -129,10 +137,7 @@ def _bare_target(tokens: Sequence[str], taken: Sequence[Mention]) -> None:
                 tokens[before] in SENTENCE_END:
             continue
         start = next((k for k in range(before, -1, -1) if tokens[k] in SENTENCE_END), -1)
-        # The phrase may have taken the things as modifiers: the name starts at its first word.
-        words = _receptacle_words(mention.receptacle)
-        first = next((j for j in range(mention.start, mention.head + 1)
-                      if any(_same_word(tokens[j], w) for w in words)), mention.head)
+        first = _name_start(tokens, mention)
         if first > mention.start:
             before = first - 1
         if content_words([t for t in tokens[start + 1:before + 1] if t.isalnum()]):
@@ -195,8 +200,8 @@ def _mark_targets(tokens: Sequence[str], taken: Sequence[Mention]) -> None:
         before = skip_back(tokens, mention.start)
         prep = tokens[before] if before >= 0 else ''
         mention.negated = before >= 0 and negative_prep_at(tokens, before) > 0
-        front = tuple(tokens[max(0, before - 2):before + 1]) == FRONT   # "in front of"
-        mention.target = prep in TARGET_PREPS or prep == 'up' or mention.negated or front
+        mention.target = prep in TARGET_PREPS or prep == 'up' or mention.negated or \
+            front_at(tokens, before)
         if k and mention.target:
             previous = taken[k - 1]
             between = [t for t in tokens[previous.end:mention.start] if t not in DETERMINERS]

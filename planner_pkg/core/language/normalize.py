@@ -61,7 +61,12 @@ class Normalized:
     @property
     def kinds(self) -> List[str]:
         """Return the kinds of rewrite applied, each once, in order."""
-        return list(dict.fromkeys(r.kind for r in self.rewrites))
+        return rewrite_kinds(self.rewrites)
+
+
+def rewrite_kinds(rewrites: Sequence[Rewrite]) -> List[str]:
+    """Return the kinds of `rewrites`, each once, in order."""
+    return list(dict.fromkeys(r.kind for r in rewrites))
 
 
 @functools.lru_cache(maxsize=1)

@@ -15,7 +15,7 @@ import functools
 from typing import List, Sequence, Tuple
 
 from planner_pkg.core.language.clauses import Reading, Rule, read_preference
-from planner_pkg.core.language.normalize import Rewrite, normalize
+from planner_pkg.core.language.normalize import Rewrite, normalize, rewrite_kinds
 from planner_pkg.core.language.places import named_places
 from planner_pkg.core.types import PreferenceRule
 
@@ -36,6 +36,11 @@ class ParsedRequest:
     # things named after the last place: (things, their part's words, maybe chit-chat)
     loose: Tuple[Tuple[str, str, bool], ...] = ()
     contrasts: Tuple[Rule, ...] = ()   # "..., not on the bench" (`Reading.contrasts`)
+
+    @property
+    def kinds(self) -> List[str]:
+        """Return the kinds of rewrite the front end applied, each once, in order."""
+        return rewrite_kinds(self.rewrites)
 
     def reading(self, source: int = 0) -> Reading:
         """Return the clauses as a fresh `Reading` (its rules may be changed by the caller)."""

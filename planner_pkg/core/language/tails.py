@@ -36,12 +36,14 @@ _CLAUSE = frozenset({'VERB', 'AUX'})
 _FUNCTION = frozenset({'DET', 'CCONJ', 'ADP'})
 
 
-@functools.lru_cache(maxsize=1)
-def _social() -> frozenset:
-    return frozenset(lexicon_data()['social_words'])
 # A noun names things (X: a word the parse does not have), and so does a pro-form with its
 # modifier ("but only the wooden ones").
 _NOMINAL = frozenset({'NOUN', 'PROPN', 'X'})
+
+
+@functools.lru_cache(maxsize=1)
+def _social() -> frozenset:
+    return frozenset(lexicon_data()['social_words'])
 
 
 def tail(tokens: Sequence[str], start: int, tags: Tags

@@ -62,6 +62,12 @@ def negative_prep_at(tokens: Sequence[str], end: int) -> int:
     return 0
 
 
+def front_at(tokens: Sequence[str], end: int) -> bool:
+    """Return True when "in front of" ends at `end`."""
+    start = end - len(FRONT) + 1
+    return start >= 0 and tuple(tokens[start:end + 1]) == FRONT
+
+
 def singular(word: str) -> str:
     """Return the singular of an English noun (spaCy's lemmatiser tables, plus the lexicon)."""
     return noun_lemma(word)
